@@ -105,7 +105,9 @@ $(REFS_H): $(GEN_REFS)
 
 # the estimator's calibration (film maps from the reference film solver) and the recorded
 # trace of the target run, generated from the engine configuration: never hand-copied
-$(GEN_CAL): host_sim/tools/gen_cal.c $(HOSTSIM_OBJ) $(HOST_FW_OBJ) $(HOST_HAL_OBJ)
+# (not rs_play.o: it embeds the generated calibration itself)
+GEN_CAL_OBJ  := $(filter-out $(BUILD)/host/obj/host_sim/rs_play.o,$(HOSTSIM_OBJ))
+$(GEN_CAL): host_sim/tools/gen_cal.c $(GEN_CAL_OBJ) $(HOST_FW_OBJ) $(HOST_HAL_OBJ)
 	@mkdir -p $(@D)
 	$(CC) $(WARN_HOST) $(OMP) $(HOST_OPT) $(INC) -Ihost_sim $^ -o $@ -lm
 

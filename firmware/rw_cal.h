@@ -50,6 +50,9 @@
 #define RW_ASP_N 81u          /**< asperity-table nodes */
 #define RW_ASP_H0_MIN (-2.0f) /**< first node H0 = h0 / sigma */
 #define RW_ASP_DH 0.1f        /**< node spacing in H0 (last node H0 = 6) */
+#define RW_DIST_N 41u         /**< rows of the face distribution of W_A (H0 = RW_ASP_H0_MIN + i RW_DIST_DH) */
+#define RW_DIST_DH 0.2f       /**< their spacing in H0 (the nearest row is used) */
+#define RW_DIST_Q_ONE 4096.0f /**< sub_int: 1 sub-strip = 4096 */
 
 /** One ring. */
 typedef struct {
@@ -78,7 +81,10 @@ typedef struct {
     float ln_wasp[RW_ASP_N]; /**< its logarithm (geometric interpolation) */
     float ac[RW_ASP_N];      /**< A_c / L [m^2/m] */
     float ln_ac[RW_ASP_N];
-    uint16_t sub_cum[RW_ASP_N][RW_FM_NSUB + 1u]; /**< cumulative share of W_A over the sub-strips, top first: 0 .. 65535 = 1 */
+    /* distribution of W_A over the face, RW_DIST_N rows: C(u) the cumulative share of W_A over the
+     * first u sub-strips (top first) and its integral Q(u) = int_0^u C (sub-strip units), at u = 0..NSUB */
+    uint16_t sub_cum[RW_DIST_N][RW_FM_NSUB + 1u]; /**< C: 0 .. 65535 = 1 */
+    uint16_t sub_int[RW_DIST_N][RW_FM_NSUB + 1u]; /**< Q: RW_DIST_Q_ONE = 1 sub-strip (Q < NSUB) */
 } rw_cal_ring_t;
 
 /** The whole estimator calibration. */

@@ -87,7 +87,7 @@ rw_status_t rw_est_push_sample(rw_est_t *est, float crank_deg, float p_cyl_pa, f
     if (est->model != NULL) {
         /* dt from the crank advance at the new speed; 0 for a first sample */
         const float dt_s = est->have_last ? adv / (6.0f * speed_rpm) : 0.0f;
-        rw_est_step(est->model, p_cyl_pa, speed_rpm, &k, dt_s, est->have_last && adv > c->max_step_deg);
+        rw_est_step(est->model, crank_deg, p_cyl_pa, speed_rpm, &k, dt_s, est->have_last && adv > c->max_step_deg);
     }
     if (est->have_last) {
         if (adv > c->max_step_deg) {
@@ -117,9 +117,6 @@ rw_status_t rw_est_push_sample(rw_est_t *est, float crank_deg, float p_cyl_pa, f
 /* ------------------------------------------------------------ model */
 
 #define RW_EST_PI 3.14159265f
-#ifndef RW_EST_WEAR_TRAVEL_BINS
-#define RW_EST_WEAR_TRAVEL_BINS 0.5f /* travel per face position, in bins (1: wear_max_rel_err 14..16 %, 0.5: 5..8 %) */
-#endif
 
 void rw_est_cal_from(const rw_cal_t *cal, rw_est_cal_t *out)
 {
@@ -161,9 +158,7 @@ rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
         o->a_c_m2 = 0.0f;
         o->t_film_k = 0.0f;
         o->mu_pas = 0.0f;
-        o->dist.cum0 = cal->ring[r].sub_cum[0];
-        o->dist.cum1 = cal->ring[r].sub_cum[0];
-        o->dist.w = 0.0f;
+        o->dist_row = 0u;
         o->evals = 0u;
         o->flags = 0u;
         est_cycle_zero(&m->acc[r]);
@@ -171,13 +166,25 @@ rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
     }
     m->acc_t_s = 0.0f;
     for (r = 0u; r < RW_CAL_RINGS; ++r) {
-        m->wprev[r].w_asp_n = 0.0f;
-        m->wprev[r].z_top_m = 0.0f;
-        m->wprev[r].valid = 0u;
-        m->wprev[r].pad_[0] = 0u;
-        m->wprev[r].pad_[1] = 0u;
-        m->wprev[r].pad_[2] = 0u;
+        unsigned j;
+        for (j = 0u; j < RW_EST_WEAR_DEG; ++j) {
+            m->wacc[r].w_ndeg[j] = 0.0f;
+            m->wacc[r].row[j] = 0u;
+        }
+        m->w_prev_n[r] = 0.0f;
     }
+    {
+        /* piston position at every crank degree of a revolution (the wear deposits' face positions) */
+        unsigned j;
+        for (j = 0u; j <= RW_EST_WEAR_DEG; ++j) {
+            rw_kin_f32_t k;
+            m->wx_m[j] = (rw_kin_eval_f32(cal->stroke_m, cal->rod_m, 1000.0f, (float)j, &k) == RW_OK) ? k.x_m : 0.0f;
+        }
+    }
+    m->deg_prev = 0.0f;
+    m->wear_next = 0u;
+    m->wear_have_prev = 0u;
+    m->pad2_ = 0u;
     rw_wear_tab_init(&m->wear);
     m->diag.steps = 0u;
     m->diag.ring_evals = 0u;
@@ -204,8 +211,35 @@ rw_status_t rw_est_attach(rw_est_t *est, rw_est_model_t *m)
     return RW_OK;
 }
 
-void rw_est_step(rw_est_model_t *m, float p_cyl_pa, float speed_rpm, const rw_kin_f32_t *kin, float dt_s,
-                 int bridged)
+/* deposit accumulator e (ring e / RW_EST_WEAR_DEG, crank degree e % RW_EST_WEAR_DEG) into the
+ * liner table and the ring's total, and clear it: Eq. 19 per unit area, dh = kappa p_asp ds /
+ * (3 sigma_s), the face swept over the degree's travel (rw_wear_tab_sweep) */
+static void est_wear_deposit(rw_est_model_t *m, unsigned e)
+{
+    const rw_cal_t *c = m->cal;
+    const unsigned r = e / RW_EST_WEAR_DEG, j = e - r * RW_EST_WEAR_DEG;
+    const rw_cal_ring_t *cr = &c->ring[r];
+    const float wd = m->wacc[r].w_ndeg[j];
+    if (wd > 0.0f) {
+        const float z0 = cr->position_m + m->wx_m[j], z1 = cr->position_m + m->wx_m[j + 1u];
+        const float sv = rw_fabs_f32(z1 - z0) * wd * (c->wear_kappa / 3.0f); /* travel x load x kappa / 3 [N m] */
+        rw_wear_tab_add_ring(&m->wear, r, rw_wear_tab_lsb(&m->wear, sv / (cr->width_m * cr->circ_m * cr->yield_pa)));
+        /* the liner bins hold the bore's circumferential mean (the gap arc is not worn) */
+        rw_wear_tab_sweep(&m->wear, c, cr, z0, z1, sv / (RW_EST_PI * c->bore_m * c->liner_yield_pa), m->wacc[r].row[j]);
+        m->wacc[r].w_ndeg[j] = 0.0f;
+    }
+}
+
+void rw_est_wear_flush(rw_est_model_t *m)
+{
+    unsigned e;
+    for (e = 0u; e < RW_CAL_RINGS * RW_EST_WEAR_DEG; ++e) {
+        est_wear_deposit(m, e);
+    }
+}
+
+void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed_rpm, const rw_kin_f32_t *kin,
+                 float dt_s, int bridged)
 {
     const rw_cal_t *c = m->cal;
     unsigned r, g, budget = RW_EST_STEP_EVALS;
@@ -226,7 +260,7 @@ void rw_est_step(rw_est_model_t *m, float p_cyl_pa, float speed_rpm, const rw_ki
         rw_ring_in_t in;
         rw_ring_out_t *o = &m->out[r];
         rw_est_ring_cycle_t *a = &m->acc[r];
-        float z_top, f, tl, sv;
+        float z_top, f, tl;
         unsigned fl;
         in.v_piston_mps = kin->v_mps;
         in.a_piston_mps2 = kin->a_mps2;
@@ -262,38 +296,39 @@ void rw_est_step(rw_est_model_t *m, float p_cyl_pa, float speed_rpm, const rw_ki
         if (fl & RW_RING_F_COLLAPSE) {
             rw_sat_inc_u16(&m->diag.ring_collapse);
         }
-        /* wear: Eq. 19 per unit area, dh = kappa p_asp ds / (3 sigma_s), over the travel of the
-         * step from the previous sample, the load trapezoidal in time (as host_sim/rs_wear) */
-        {
-            rw_est_wear_prev_t *pv = &m->wprev[r];
-            if (pv->valid && !bridged) {
-                const float dx = z_top - pv->z_top_m;
-                const float ds = rw_fabs_f32(dx);
-                const float w_mean = 0.5f * (pv->w_asp_n + o->w_asp_n);
-                sv = ds * c->wear_kappa / 3.0f;
-                if (w_mean > 0.0f && sv > 0.0f) {
-                    /* the face swept over [previous, current] position: RW_EST_WEAR_SUB positions at most,
-                     * one per half bin of travel */
-                    const float half_bin = RW_EST_WEAR_TRAVEL_BINS * c->wear_dz_m;
-                    unsigned ns = 1u + (unsigned)(ds / half_bin), k;
-                    float vol;
-                    if (ns > RW_EST_WEAR_SUB) {
-                        ns = RW_EST_WEAR_SUB;
+        /* wear: the step's mean asperity load (trapezoidal in time) times its crank degrees, into the
+         * accumulators of the degrees it covers (deposited later, est_wear_deposit); nothing over a
+         * bridged gap (its travel is unknown when the piston may have reversed inside it) */
+        if (m->wear_have_prev && !bridged) {
+            const float wm = 0.5f * (m->w_prev_n[r] + o->w_asp_n);
+            if (wm > 0.0f) {
+                rw_est_wear_acc_t *wa = &m->wacc[r];
+                float adv = crank_deg - m->deg_prev, ang = m->deg_prev;
+                unsigned k;
+                if (adv < 0.0f) {
+                    adv += 720.0f;
+                }
+                for (k = 0u; k < RW_EST_WEAR_SPAN && adv > 0.0f; ++k) {
+                    unsigned j = (unsigned)ang;
+                    float seg = (float)(j + 1u) - ang, add;
+                    if (seg > adv) {
+                        seg = adv;
                     }
-                    vol = sv * w_mean / (RW_EST_PI * c->bore_m * c->liner_yield_pa) / (float)ns;
-                    rw_wear_tab_add_ring(&m->wear, r,
-                                         rw_wear_tab_lsb(&m->wear, sv * w_mean / (cr->width_m * cr->circ_m * cr->yield_pa)));
-                    /* the liner bins hold the bore's circumferential mean (the gap arc is not worn) */
-                    for (k = 0u; k < ns; ++k) {
-                        const float zk = pv->z_top_m + dx * (((float)k + 0.5f) / (float)ns);
-                        rw_wear_tab_face(&m->wear, c, zk, cr->width_m, vol, &o->dist);
+                    j = (j >= 720u) ? 0u : (j >= RW_EST_WEAR_DEG ? j - RW_EST_WEAR_DEG : j);
+                    add = wm * seg;
+                    if (add > wa->w_ndeg[j]) {
+                        wa->row[j] = o->dist_row; /* the dominant contribution's distribution */
                     }
+                    wa->w_ndeg[j] += add;
+                    ang += seg;
+                    if (ang >= 720.0f) {
+                        ang -= 720.0f;
+                    }
+                    adv -= seg;
                 }
             }
-            pv->w_asp_n = o->w_asp_n;
-            pv->z_top_m = z_top;
-            pv->valid = 1u;
         }
+        m->w_prev_n[r] = o->w_asp_n;
         /* cycle sums */
         if (o->h_min_m < a->h_min_m) {
             a->h_min_m = o->h_min_m;
@@ -305,6 +340,11 @@ void rw_est_step(rw_est_model_t *m, float p_cyl_pa, float speed_rpm, const rw_ki
         a->f_abs_mean_n += rw_fabs_f32(o->f_hydro_n + o->f_asp_n) * dt_s;
         a->p_fric_mean_w += rw_fabs_f32((o->f_hydro_n + o->f_asp_n) * kin->v_mps) * dt_s;
     }
+    m->deg_prev = crank_deg;
+    m->wear_have_prev = 1u;
+    /* one wear accumulator deposited per sample: bounded, the same cost every sample */
+    est_wear_deposit(m, m->wear_next);
+    m->wear_next = (uint16_t)((m->wear_next + 1u < RW_CAL_RINGS * RW_EST_WEAR_DEG) ? m->wear_next + 1u : 0u);
     m->acc_t_s += dt_s;
 }
 

@@ -64,9 +64,9 @@ typedef struct {
 } rw_est_diag_t;
 
 /** Film-map evaluations one sample may spend on all rings together (bounded work per step). */
-#define RW_EST_STEP_EVALS 14u
+#define RW_EST_STEP_EVALS 7u
 /** Evaluations each ring is guaranteed within that budget. */
-#define RW_EST_RING_MIN_EVALS 2u
+#define RW_EST_RING_MIN_EVALS 1u
 
 /** Saturating counters of the model. */
 typedef struct {
@@ -91,16 +91,16 @@ typedef struct {
     float p_fric_mean_w; /**< time mean of the friction power [W] */
 } rw_est_ring_cycle_t;
 
-/** Per ring, the previous sample's asperity load and face position (wear over the step's travel). */
-typedef struct {
-    float w_asp_n;
-    float z_top_m;
-    uint8_t valid;
-    uint8_t pad_[3];
-} rw_est_wear_prev_t;
+/** Wear accumulators: one per ring and crank degree of a revolution (both strokes of the cycle
+ * sweep the same face positions), deposited into the liner table round-robin, one a sample. */
+#define RW_EST_WEAR_DEG 360u
+/** Most crank-degree bins one sample's step is split over (steps up to max_step_deg + 1). */
+#define RW_EST_WEAR_SPAN 8u
 
-/** Most face positions one ring's wear of one step is spread over (one per half bin of travel). */
-#define RW_EST_WEAR_SUB 4u
+typedef struct {
+    float w_ndeg[RW_EST_WEAR_DEG]; /**< sum of (mean asperity load x crank degrees) since its deposit [N deg] */
+    uint8_t row[RW_EST_WEAR_DEG];  /**< face-distribution row of its dominant contribution */
+} rw_est_wear_acc_t;
 
 /** Estimator model state: caller-owned (static), initialise with rw_est_model_init(). */
 typedef struct {
@@ -111,14 +111,20 @@ typedef struct {
     rw_est_ring_cycle_t acc[RW_CAL_RINGS];    /**< cycle in progress (sums) */
     rw_est_ring_cycle_t cycle[RW_CAL_RINGS];  /**< last completed cycle */
     float acc_t_s;           /**< time covered by the cycle in progress */
-    rw_est_wear_prev_t wprev[RW_CAL_RINGS];
+    rw_est_wear_acc_t wacc[RW_CAL_RINGS];
+    float wx_m[RW_EST_WEAR_DEG + 1u]; /**< piston position below TDC at each crank degree 0..360 [m] */
+    float w_prev_n[RW_CAL_RINGS];     /**< asperity load of the previous sample [N] */
+    float deg_prev;                   /**< crank angle of the previous sample [deg] */
+    uint16_t wear_next;               /**< next accumulator to deposit (ring * RW_EST_WEAR_DEG + degree) */
+    uint8_t wear_have_prev;           /**< deg_prev / w_prev_n valid */
+    uint8_t pad2_;
     rw_wear_tab_t wear;
     rw_est_model_diag_t diag;
     uint8_t have_cycle;      /**< 1 once a cycle completed */
     uint8_t pad_[3];
 } rw_est_model_t;
 
-RW_STATIC_ASSERT(sizeof(rw_est_model_t) <= 3072u, rw_est_model_t_fits_budget);
+RW_STATIC_ASSERT(sizeof(rw_est_model_t) <= 14336u, rw_est_model_t_fits_budget);
 
 /** Estimator instance: caller-owned, initialise with rw_est_init(). */
 typedef struct {
@@ -163,12 +169,22 @@ rw_status_t rw_est_attach(rw_est_t *est, rw_est_model_t *m);
 
 /**
  * One model step (called by rw_est_push_sample for accepted samples; public
- * for tests): cylinder pressure, speed, kinematics at the new sample, dt_s
- * since the previous one (0: first sample, state only), bridged = 1 over a gap.
+ * for tests): crank angle [0, 720) deg, cylinder pressure, speed, kinematics at
+ * the new sample, dt_s since the previous one (0: first sample, state only),
+ * bridged = 1 over a gap.
  * Bounded: fixed loops and iteration caps only.
  */
-void rw_est_step(rw_est_model_t *m, float p_cyl_pa, float speed_rpm, const rw_kin_f32_t *kin, float dt_s,
-                 int bridged);
+void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed_rpm, const rw_kin_f32_t *kin,
+                 float dt_s, int bridged);
+
+/**
+ * Deposit every wear accumulator into the liner table now (normally one is
+ * deposited per sample, so the table lags the model by at most
+ * RW_CAL_RINGS * RW_EST_WEAR_DEG samples, 2.5 cycles at one sample per degree).
+ * For shutdown, tests and comparisons; bounded (RW_CAL_RINGS * RW_EST_WEAR_DEG
+ * deposits), not for the sample loop.
+ */
+void rw_est_wear_flush(rw_est_model_t *m);
 
 /** Close the cycle in progress (called at each 720 -> 0 wrap): publishes m->cycle. */
 void rw_est_cycle_done(rw_est_model_t *m);

@@ -5,35 +5,11 @@
 
 #define FM_HALF ((float)(RW_FM_NS - 1u) * 0.5f)
 
-/* Linear interpolation on the triangle of cell (ix, iy) that contains (s, t),
- * the cell split along the fold line of its quadrant of the octahedral
- * square (x + y = +-1 in quadrants 1 and 3, x - y = +-1 in 2 and 4), so the
- * kinks of the map along the equator lie on triangle edges. */
-static float fm_tri(const int16_t (*g)[RW_FM_NS], unsigned ix, unsigned iy, float s, float t, int anti)
+/* e^z by its Taylor polynomial of degree 6 for the axis weights, which change by up to e^2
+ * between film nodes near the flow-factor clamp (relative error < 3e-3 at |z| = 2, < 2e-5 at 1) */
+static float fm_expm6(float z)
 {
-    const float f00 = (float)g[iy][ix], f10 = (float)g[iy][ix + 1u];
-    const float f01 = (float)g[iy + 1u][ix], f11 = (float)g[iy + 1u][ix + 1u];
-    if (anti) {
-        if (s + t <= 1.0f) {
-            return f00 + s * (f10 - f00) + t * (f01 - f00);
-        }
-        return f11 + (1.0f - s) * (f01 - f11) + (1.0f - t) * (f10 - f11);
-    }
-    if (s >= t) {
-        return f00 + s * (f10 - f00) + t * (f11 - f10);
-    }
-    return f00 + t * (f01 - f00) + s * (f11 - f01);
-}
-
-/* geometric interpolation k[i] (k[i+1]/k[i])^w between q nodes, the power
- * e^(w d), d = l[i+1] - l[i] (l = ln k), by its Taylor polynomial of degree
- * 5 (|w d| <= ~1 between nodes: relative error < 2e-4); no exp call */
-static float fm_geo(const float *k, const float *l, unsigned i, float w)
-{
-    /* the axis weights change by up to e^2 between film nodes near the flow-factor clamp:
-     * degree 6 (relative error < 3e-3 at |z| = 2, < 2e-5 at 1) */
-    const float z = w * (l[i + 1u] - l[i]);
-    return k[i] * (1.0f + z * (1.0f + z * (0.5f + z * (1.0f / 6.0f + z * (1.0f / 24.0f + z * (1.0f / 120.0f + z * (1.0f / 720.0f)))))));
+    return 1.0f + z * (1.0f + z * (0.5f + z * (1.0f / 6.0f + z * (1.0f / 24.0f + z * (1.0f / 120.0f + z * (1.0f / 720.0f))))));
 }
 
 /* e^z for |z| <~ 0.7 by its Taylor polynomial of degree 4 (relative error < 1.5e-3 at |z| = 0.7,
@@ -79,14 +55,76 @@ static unsigned fm_cell(float x, float *frac)
     return i;
 }
 
-unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq, float dp_pa, int want_fric,
+/* the three vertices of the triangle holding (s, t) in cell (ix, iy) as
+ * offsets from vertex (ix, iy), and the value / gradient weights:
+ * f = f[P] + sl (f[Q] - f[P]) + tl (f[R] - f[S]) with gs = df/ds, gt = df/dt
+ * read off the same differences.  The cell is split along the fold line of
+ * its quadrant of the octahedral square (x + y = +-1 in quadrants 1 and 3,
+ * x - y = +-1 in 2 and 4), so the kinks of the map along the equator lie on
+ * triangle edges. */
+typedef struct {
+    unsigned p, q, r, s; /* value f[p] + sl (f[q] - f[p]) + tl (f[r] - f[s]) */
+    float sl, tl;        /* local coordinates of the point */
+    int mode;            /* (d1, d2) = the two differences: 0 (gs, gt) = (d1, d2), 1 = -(d1, d2), 2 = (d2, d1) */
+} fm_tri_t;
+
+static void fm_tri_pick(float s, float t, int anti, fm_tri_t *k)
+{
+    const unsigned o00 = 0u, o10 = 1u, o01 = RW_FM_NS, o11 = RW_FM_NS + 1u;
+    if (anti) {
+        if (s + t <= 1.0f) { /* f00 + s (f10 - f00) + t (f01 - f00) */
+            k->p = o00; k->q = o10; k->r = o01; k->s = o00; k->sl = s; k->tl = t; k->mode = 0;
+        } else { /* f11 + (1 - s) (f01 - f11) + (1 - t) (f10 - f11) */
+            k->p = o11; k->q = o01; k->r = o10; k->s = o11; k->sl = 1.0f - s; k->tl = 1.0f - t; k->mode = 1;
+        }
+    } else if (s >= t) { /* f00 + s (f10 - f00) + t (f11 - f10) */
+        k->p = o00; k->q = o10; k->r = o11; k->s = o10; k->sl = s; k->tl = t; k->mode = 0;
+    } else { /* f00 + t (f01 - f00) + s (f11 - f01) */
+        k->p = o00; k->q = o01; k->r = o11; k->s = o01; k->sl = t; k->tl = s; k->mode = 2;
+    }
+}
+
+/* one map in slices iq and iq + 1 at the triangle: blended value g, its slice difference gq
+ * (d g / d wq) and its gradient (gs, gt) in cell coordinates */
+typedef struct {
+    float g, gq, gs, gt;
+} fm_val_t;
+
+static void fm_eval(const int16_t *m0, const int16_t *m1, float sc0, float sc1, float wq, const fm_tri_t *k,
+                    fm_val_t *v)
+{
+    const float p0 = (float)m0[k->p] * sc0, p1 = (float)m1[k->p] * sc1;
+    const float q0 = (float)m0[k->q] * sc0, q1 = (float)m1[k->q] * sc1;
+    const float r0 = (float)m0[k->r] * sc0, r1 = (float)m1[k->r] * sc1;
+    const float s0 = (float)m0[k->s] * sc0, s1 = (float)m1[k->s] * sc1;
+    const float d1_0 = q0 - p0, d1_1 = q1 - p1; /* the two differences, per slice */
+    const float d2_0 = r0 - s0, d2_1 = r1 - s1;
+    const float d1 = d1_0 + wq * (d1_1 - d1_0), d2 = d2_0 + wq * (d2_1 - d2_0);
+    v->g = p0 + wq * (p1 - p0) + k->sl * d1 + k->tl * d2;
+    v->gq = (p1 - p0) + k->sl * (d1_1 - d1_0) + k->tl * (d2_1 - d2_0);
+    if (k->mode == 0) {
+        v->gs = d1;
+        v->gt = d2;
+    } else if (k->mode == 1) {
+        v->gs = -d1;
+        v->gt = -d2;
+    } else {
+        v->gs = d2;
+        v->gt = d1;
+    }
+}
+
+unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq, float dmu_sq, float dp_pa,
                     rw_fm_out_t *out)
 {
-    const float t_lo = r->t_lo, t_hi = r->t_hi;
-    unsigned flags = 0u, iq, ix, iy;
+    const float t_lo = r->t_lo, t_hi = r->t_hi, bw = r->width_m;
+    unsigned flags = 0u, iq, ix, iy, base;
     float t = h0_m / r->sigma_m + RW_FM_H_SHIFT;
-    float hs, pu, ps, pg, r1, a, b, x, y, s, u, gq, wq, g0, g1;
-    int anti;
+    float hs, ih, dlh, inv_dq, gq, wq, du, ds, dg, ku, ks, kg, cs, pu, ps, pg, r1, a, b, x, y, s, u;
+    float su, ss, al, gx, gy, dpu, dps, dpg, cu_, cs_, cg_, dl;
+    int anti, upper;
+    fm_tri_t k;
+    fm_val_t vl, vf;
     if (!(t >= t_lo)) {
         t = t_lo;
         flags |= RW_FM_CLAMP_LO;
@@ -96,7 +134,10 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
         flags |= RW_FM_CLAMP_HI;
     }
     hs = r->sigma_m * t;
-    gq = (fm_ln(t) - r->q0) / r->dq;
+    ih = 1.0f / hs;
+    dlh = (flags != 0u) ? 0.0f : ih; /* d ln hs / d h0 = d q / d h0 */
+    inv_dq = 1.0f / r->dq;
+    gq = (fm_ln(t) - r->q0) * inv_dq;
     if (gq < 0.0f) {
         gq = 0.0f;
     }
@@ -108,85 +149,99 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
     if (wq > 1.0f) {
         wq = 1.0f;
     }
+    /* axis weights, geometric in q: k = k_i e^(wq d), d ln k / dq = d / dq */
+    du = r->lk_u[iq + 1u] - r->lk_u[iq];
+    ds = r->lk_s[iq + 1u] - r->lk_s[iq];
+    dg = r->lk_g[iq + 1u] - r->lk_g[iq];
+    ku = r->k_u[iq] * fm_expm6(wq * du);
+    ks = r->k_s[iq] * fm_expm6(wq * ds);
+    kg = r->k_g[iq] * fm_expm6(wq * dg);
     /* weighted forcing (rw_cal.h) */
-    pu = 6.0f * mu_u * r->width_m / (hs * hs) * fm_geo(r->k_u, r->lk_u, iq, wq);
-    ps = 12.0f * mu_sq * r->width_m * r->width_m / (hs * hs * hs) * fm_geo(r->k_s, r->lk_s, iq, wq);
-    pg = dp_pa * fm_geo(r->k_g, r->lk_g, iq, wq);
+    pu = 6.0f * mu_u * bw * (ih * ih) * ku;
+    cs = 12.0f * bw * bw * (ih * ih * ih) * ks;
+    ps = mu_sq * cs;
+    pg = dp_pa * kg;
     r1 = rw_fabs_f32(pu) + rw_fabs_f32(ps) + rw_fabs_f32(pg);
     out->load_n = 0.0f;
     out->fric_n = 0.0f;
+    out->dload_npm = 0.0f;
     if (!(r1 > 0.0f)) {
         return flags;
     }
     a = pu / r1;
     b = ps / r1;
-    if (pg >= 0.0f) {
+    su = (pu >= 0.0f) ? 1.0f : -1.0f;
+    ss = (ps >= 0.0f) ? 1.0f : -1.0f;
+    upper = (pg >= 0.0f);
+    if (upper) {
         x = a;
         y = b;
     } else {
-        x = (1.0f - rw_fabs_f32(b)) * (a >= 0.0f ? 1.0f : -1.0f);
-        y = (1.0f - rw_fabs_f32(a)) * (b >= 0.0f ? 1.0f : -1.0f);
+        x = (1.0f - rw_fabs_f32(b)) * su;
+        y = (1.0f - rw_fabs_f32(a)) * ss;
     }
     ix = fm_cell(x, &s);
     iy = fm_cell(y, &u);
     /* quadrant of the cell: same signs -> anti-diagonal fold */
     anti = ((float)ix + 0.5f < FM_HALF) == ((float)iy + 0.5f < FM_HALF);
-    g0 = fm_tri(r->load[iq], ix, iy, s, u, anti) * r->load_scale[iq];
-    g1 = fm_tri(r->load[iq + 1u], ix, iy, s, u, anti) * r->load_scale[iq + 1u];
-    out->load_n = r1 * r->width_m * r->circ_m * (g0 + wq * (g1 - g0));
-    if (want_fric) {
-        g0 = fm_tri(r->fric[iq], ix, iy, s, u, anti) * r->fric_scale[iq];
-        g1 = fm_tri(r->fric[iq + 1u], ix, iy, s, u, anti) * r->fric_scale[iq + 1u];
-        out->fric_n = r1 * hs * r->circ_m * (g0 + wq * (g1 - g0));
-    }
+    fm_tri_pick(s, u, anti, &k);
+    base = iy * RW_FM_NS + ix;
+    fm_eval(&r->load[iq][0][0] + base, &r->load[iq + 1u][0][0] + base, r->load_scale[iq], r->load_scale[iq + 1u],
+            wq, &k, &vl);
+    fm_eval(&r->fric[iq][0][0] + base, &r->fric[iq + 1u][0][0] + base, r->fric_scale[iq], r->fric_scale[iq + 1u],
+            wq, &k, &vf);
+    out->load_n = r1 * bw * r->circ_m * vl.g;
+    out->fric_n = r1 * hs * r->circ_m * vf.g;
+    /* d(R1 G)/d(component), G linear in (x, y) on the triangle (docs/ESTIMATOR.md) */
+    dpu = pu * dlh * (du * inv_dq - 2.0f);
+    dps = ps * dlh * (ds * inv_dq - 3.0f) + cs * dmu_sq;
+    dpg = pg * dlh * (dg * inv_dq);
+    /* load */
+    gx = vl.gs * FM_HALF;
+    gy = vl.gt * FM_HALF;
+    al = vl.g - gx * x - gy * y;
+    cu_ = al * su + gx;
+    cs_ = al * ss + gy;
+    cg_ = upper ? al : -(al + gx * su + gy * ss);
+    dl = cu_ * dpu + cs_ * dps + cg_ * dpg + r1 * vl.gq * inv_dq * dlh;
+    out->dload_npm = bw * r->circ_m * dl;
     return flags;
 }
 
-unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, float *w_asp_n, float *a_c_m2, rw_fm_dist_t *dist)
+unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *o)
 {
-    const float gh = (h0_m / r->sigma_m - RW_ASP_H0_MIN) / RW_ASP_DH;
+    const float isig = 1.0f / r->sigma_m;
+    const float gh = (h0_m * isig - RW_ASP_H0_MIN) * (1.0f / RW_ASP_DH);
     unsigned k, flags = 0u;
-    float w, lw, la;
+    float w, d, gr;
     if (!(gh < (float)(RW_ASP_N - 1u))) {
-        *w_asp_n = 0.0f;
-        if (a_c_m2 != NULL) {
-            *a_c_m2 = 0.0f;
-        }
-        if (dist != NULL) {
-            dist->cum0 = r->sub_cum[RW_ASP_N - 1u];
-            dist->cum1 = r->sub_cum[RW_ASP_N - 1u];
-            dist->w = 0.0f;
-        }
+        o->w_n = 0.0f;
+        o->dw_npm = 0.0f;
+        o->a_c_m2 = 0.0f;
+        o->dlnac_pm = 0.0f;
+        o->row = (uint8_t)(RW_DIST_N - 1u);
         return RW_FM_CLAMP_HI;
     }
     if (gh < 0.0f) {
-        /* below the table: ln W_A continued with its end slope (monotone) */
-        k = 0u;
-        w = gh;
-        flags = RW_FM_CLAMP_LO;
-    } else {
-        k = (unsigned)gh;
-        w = gh - (float)k;
-    }
-    if (flags != 0u) {
         /* below the table (rare): exact exponential of the continued logarithm */
-        lw = r->ln_wasp[0] + w * (r->ln_wasp[1] - r->ln_wasp[0]);
-        *w_asp_n = rw_exp_f32(lw) * r->circ_m;
-        if (a_c_m2 != NULL) {
-            la = r->ln_ac[0] + w * (r->ln_ac[1] - r->ln_ac[0]);
-            *a_c_m2 = rw_exp_f32(la) * r->circ_m;
-        }
-    } else {
-        *w_asp_n = r->wasp[k] * fm_expm(w * (r->ln_wasp[k + 1u] - r->ln_wasp[k])) * r->circ_m;
-        if (a_c_m2 != NULL) {
-            *a_c_m2 = r->ac[k] * fm_expm(w * (r->ln_ac[k + 1u] - r->ln_ac[k])) * r->circ_m;
-        }
+        d = r->ln_wasp[1] - r->ln_wasp[0];
+        o->w_n = rw_exp_f32(r->ln_wasp[0] + gh * d) * r->circ_m;
+        o->dw_npm = o->w_n * d * (isig * (1.0f / RW_ASP_DH));
+        o->a_c_m2 = rw_exp_f32(r->ln_ac[0] + gh * (r->ln_ac[1] - r->ln_ac[0])) * r->circ_m;
+        o->dlnac_pm = (r->ln_ac[1] - r->ln_ac[0]) * (isig * (1.0f / RW_ASP_DH));
+        o->row = 0u;
+        return RW_FM_CLAMP_LO;
     }
-    if (dist != NULL) {
-        dist->cum0 = r->sub_cum[k];
-        dist->cum1 = r->sub_cum[k + 1u];
-        dist->w = (w < 0.0f) ? 0.0f : w;
-    }
+    k = (unsigned)gh;
+    w = gh - (float)k;
+    d = r->ln_wasp[k + 1u] - r->ln_wasp[k];
+    o->w_n = r->wasp[k] * fm_expm(w * d) * r->circ_m;
+    o->dw_npm = o->w_n * d * (isig * (1.0f / RW_ASP_DH));
+    d = r->ln_ac[k + 1u] - r->ln_ac[k];
+    o->a_c_m2 = r->ac[k] * fm_expm(w * d) * r->circ_m;
+    o->dlnac_pm = d * (isig * (1.0f / RW_ASP_DH));
+    gr = gh * (RW_ASP_DH / RW_DIST_DH) + 0.5f;
+    o->row = (uint8_t)((unsigned)gr < RW_DIST_N ? (unsigned)gr : RW_DIST_N - 1u);
     return flags;
 }
 

@@ -18,36 +18,42 @@
 #define RW_FM_CLAMP_LO 1u /**< film below the table: evaluated at its first node */
 #define RW_FM_CLAMP_HI 2u /**< film above the table */
 
-/** Film forcing of one evaluation, prepared once per h0. */
+/** One evaluation of the film maps at h0, with the derivatives along h0. */
 typedef struct {
-    float load_n; /**< film force above the cavity pressure, whole ring [N] */
-    float fric_n; /**< film friction, whole ring [N] (only when asked for) */
+    float load_n;    /**< film force above the cavity pressure, whole ring [N] */
+    float fric_n;    /**< film friction, whole ring [N] */
+    float dload_npm; /**< d load_n / d h0 [N/m] (the squeeze term through dmu_sq) */
 } rw_fm_out_t;
 
 /**
  * Hydrodynamic film of ring r at h0_m [m] with mu_u = mu U [Pa m] (liner
- * velocity relative to the ring, + down the bore), mu_sq = mu dh0/dt [Pa m]
- * and dp_pa = p_above - p_below [Pa].  want_fric = 0 skips the friction map.
- * @return 0 or RW_FM_CLAMP_* flags
+ * velocity relative to the ring, + down the bore), mu_sq = mu dh0/dt [Pa m],
+ * dmu_sq = d mu_sq / d h0 [Pa] (the implicit squeeze: mu_sq is linear in h0)
+ * and dp_pa = p_above - p_below [Pa].  The derivatives are exact for the
+ * interpolated map (piecewise linear in the direction, linear in q; at a
+ * triangle edge one side's).  Friction has no derivative (the balance
+ * does not need it; its output is taken at the last evaluation).  Cost: fixed, one triangle in two q slices.
+ * @return 0 or RW_FM_CLAMP_* flags (clamped: the film-axis derivative is 0)
  */
-unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq, float dp_pa, int want_fric,
+unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq, float dmu_sq, float dp_pa,
                     rw_fm_out_t *out);
 
-/** Distribution of the asperity load over the face: the two cumulative-share rows around h0
- * (rw_cal_ring_t.sub_cum) and the weight of the second. */
+/** Asperity contact of one ring at one h0. */
 typedef struct {
-    const uint16_t *cum0, *cum1;
-    float w;
-} rw_fm_dist_t;
+    float w_n;       /**< Greenwood-Tripp asperity load, whole ring [N] */
+    float dw_npm;    /**< d w_n / d h0 [N/m] (<= 0) */
+    float a_c_m2;    /**< real contact area [m^2] */
+    float dlnac_pm;  /**< d ln a_c_m2 / d h0 [1/m] */
+    uint8_t row;     /**< nearest row of the face distribution (rw_cal_ring_t.sub_cum / sub_int) */
+} rw_fm_asp_t;
 
 /**
- * Greenwood-Tripp asperity load of the whole ring [N] at h0_m; optionally
- * the real contact area [m^2] (a_c_m2) and the distribution of the load
- * over the face (dist, may be NULL).  Below the
- * table ln W_A is continued linearly; above it W_A = A_c = 0.
+ * Greenwood-Tripp asperity load, its slope, the real contact area and the
+ * face-distribution row of ring r at h0_m.  Below the table ln W_A and ln A_c
+ * are continued linearly; above it everything is 0.
  * @return 0 or RW_FM_CLAMP_* flags
  */
-unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, float *w_asp_n, float *a_c_m2, rw_fm_dist_t *dist);
+unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *a);
 
 /**
  * Viscosity [Pa s] of the oil at t_k [K] and gauge pressure p_gauge_pa [Pa]:

@@ -11,10 +11,18 @@
  * variable-step BDF2 derivative of h0 (backward Euler for the first step and
  * after a reset), as the reference's storage term.
  *
- * Bounded work: at most max_evals <= RW_RING_MAX_EVALS map evaluations per step
- * (safeguarded secant / Illinois); a balance not closed within them is
- * completed with the best bracketed estimate, clamped to
- * [RW_RING_H0_MIN_SIGMA sigma, RW_RING_H0_MAX_M], and flagged.
+ * Force balance: Newton on h0 with the maps' exact slope (rw_fm_film and
+ * rw_fm_asp give d/dh0, the implicit squeeze included), started from the
+ * quadratic extrapolation of the last three steps; the step ends with the
+ * Newton update of its last evaluation (outputs linearised there, the
+ * asperity load evaluated at the final h0), so one evaluation per step is a
+ * linearly implicit (Rosenbrock-Euler type) step of the stiff squeeze
+ * equation.  Another evaluation is made while the Newton step exceeds
+ * RW_RING_DX_ACC sigma, up to max_evals <= RW_RING_MAX_EVALS; a bracket of
+ * the root (the residual decreases in h0) keeps every iterate inside it.
+ * A step whose last Newton step is still above RW_RING_DX_ACC sigma is
+ * flagged RW_RING_F_NOCONV; h0 is always clamped to
+ * [RW_RING_H0_MIN_SIGMA sigma, RW_RING_H0_MAX_M].
  *
  * State: caller-owned rw_ring_est_t, one per ring; not reentrant per
  * instance.  float32.
@@ -26,15 +34,15 @@
 #include "rw_film_map.h"
 #include "rw_lube.h"
 
-#define RW_RING_MAX_EVALS 8          /**< film-map evaluations per step (fixed bound) */
-#define RW_RING_TOL 1e-3f            /**< |residual| / load accepted (h0 within ~2e-3 sigma) */
+#define RW_RING_MAX_EVALS 4          /**< film-map evaluations per step (fixed bound) */
+#define RW_RING_DX_ACC 0.02f         /**< Newton step / sigma below which the step ends (residual ~ step^2) */
 #define RW_RING_H0_MAX_M 100e-6f     /**< radial collapse stop, as the reference */
 #define RW_RING_H0_MIN_SIGMA (-3.0f) /**< lowest h0 / sigma (physical clamp) */
 #define RW_RING_K_OIL_WPMK 0.13f     /**< oil thermal conductivity, as rs_ringdyn */
 #define RW_RING_P_ATM_PA 101325.0f   /**< gauge reference of the lubricant laws */
 
 /** Flags of one step. */
-#define RW_RING_F_NOCONV 1u    /**< balance not closed in RW_RING_MAX_EVALS: clamped estimate */
+#define RW_RING_F_NOCONV 1u    /**< last Newton step above RW_RING_DX_ACC sigma (evaluations used up) */
 #define RW_RING_F_COLLAPSE 2u  /**< radial collapse (h0 at the stop) */
 #define RW_RING_F_CLAMP 4u     /**< h0 or the film outside the tables (clamped) */
 
@@ -54,7 +62,7 @@ typedef struct {
     float f_hydro_n, f_asp_n;   /**< friction on the ring [N], sign as the reference */
     float a_c_m2;               /**< real contact area [m^2] */
     float t_film_k, mu_pas;
-    rw_fm_dist_t dist;          /**< distribution of w_asp over the face */
+    uint8_t dist_row;           /**< face distribution of w_asp (rw_fm_asp_t.row) */
     uint8_t evals, flags;
 } rw_ring_out_t;
 
@@ -62,13 +70,14 @@ typedef struct {
 typedef struct {
     float h0_1, h0_2, h0_3; /**< h0 of the previous three steps [m] */
     float dt_1;             /**< previous step [s] */
-    float slope;            /**< d residual / d h0 of the last step [N/m] (< 0) */
+    float slope;            /**< d residual / d h0 of the last step [N/m] (< 0; fallback slope) */
     float f_prev_down_n;    /**< previous friction (flank rule) */
     float mu_prev_pas;      /**< viscosity at p = 0 and the previous film temperature */
     float p_film_pa;        /**< previous mean film pressure above the cavity [Pa] (effective viscosity) */
     uint8_t levels;         /**< 0..3 stored time levels */
     int8_t flank;
-    uint8_t pad_[2];
+    uint8_t last_noconv;    /**< the previous step ended unconverged (the predictor restarts from it) */
+    uint8_t pad_;
 } rw_ring_est_t;
 
 RW_STATIC_ASSERT(sizeof(rw_ring_est_t) <= 44u, rw_ring_est_t_size);
@@ -79,7 +88,7 @@ void rw_ring_est_init(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring);
 /** Forget the time history (after a gap): the next step is backward Euler. */
 void rw_ring_est_reset_history(rw_ring_est_t *s);
 
-/** One step with at most max_evals (2..RW_RING_MAX_EVALS) film-map evaluations; always completes
+/** One step with at most max_evals (1..RW_RING_MAX_EVALS) film-map evaluations; always completes
  * (see the file comment).  @return out->flags */
 unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, const rw_ring_in_t *in,
                           unsigned max_evals, rw_ring_out_t *out);

@@ -1,6 +1,8 @@
 /* Liner wear table in integer fixed point.  See rw_wear_tab.h. */
 #include "rw_wear_tab.h"
 
+#include "rw_math.h"
+
 void rw_wear_tab_init(rw_wear_tab_t *t)
 {
     unsigned i;
@@ -81,44 +83,81 @@ float rw_wear_tab_liner_m(const rw_wear_tab_t *t, unsigned bin)
     return (float)t->liner_lsb[bin] * RW_WEAR_LSB_M;
 }
 
-/* cumulative share at face coordinate uu in sub-strips (0..RW_FM_NSUB) */
-static float wear_cdf(const rw_fm_dist_t *d, float uu)
+/* cumulative share C(u) of distribution row c at face coordinate u [sub-strips], 0 above, 1 below */
+static float wear_c(const uint16_t *c, float u)
 {
     unsigned j;
-    float f, c0, c1;
-    if (uu >= (float)RW_FM_NSUB) {
+    float f;
+    if (!(u > 0.0f)) {
+        return 0.0f;
+    }
+    if (u >= (float)RW_FM_NSUB) {
         return 1.0f;
     }
-    j = (unsigned)uu;
-    f = uu - (float)j;
-    c0 = (float)d->cum0[j] + f * (float)(int32_t)(d->cum0[j + 1u] - d->cum0[j]);
-    c1 = (float)d->cum1[j] + f * (float)(int32_t)(d->cum1[j + 1u] - d->cum1[j]);
-    return (c0 + d->w * (c1 - c0)) * (1.0f / 65535.0f);
+    j = (unsigned)u;
+    f = u - (float)j;
+    return ((float)c[j] + f * (float)((int32_t)c[j + 1u] - (int32_t)c[j])) * (1.0f / 65535.0f);
 }
 
-void rw_wear_tab_face(rw_wear_tab_t *t, const rw_cal_t *cal, float z_top_m, float height_m, float vol_m2,
-                      const rw_fm_dist_t *dist)
+/* its integral Q(u) = int_0^u C [sub-strips] from the node values q (RW_DIST_Q_ONE units) */
+static float wear_q(const uint16_t *c, const uint16_t *q, float u)
+{
+    unsigned j;
+    float f, c0;
+    if (!(u > 0.0f)) {
+        return 0.0f;
+    }
+    if (u >= (float)RW_FM_NSUB) {
+        return (float)q[RW_FM_NSUB] * (1.0f / RW_DIST_Q_ONE) + (u - (float)RW_FM_NSUB);
+    }
+    j = (unsigned)u;
+    f = u - (float)j;
+    c0 = (float)c[j] * (1.0f / 65535.0f);
+    return (float)q[j] * (1.0f / RW_DIST_Q_ONE) +
+           f * (c0 + 0.5f * f * ((float)((int32_t)c[j + 1u] - (int32_t)c[j]) * (1.0f / 65535.0f)));
+}
+
+void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r, float z0_m, float z1_m,
+                       float vol_m2, unsigned row)
 {
     const float inv_dz = 1.0f / cal->wear_dz_m;
-    const float g0 = (z_top_m - cal->wear_z0_m) * inv_dz;
-    const float g1 = g0 + height_m * inv_dz;
-    const float per_g = (float)RW_FM_NSUB / (g1 - g0); /* sub-strips per bin height */
+    const float ihs = (float)RW_FM_NSUB / r->width_m; /* sub-strips per metre */
+    const float d = z1_m - z0_m;
+    const float zlo = d >= 0.0f ? z0_m : z1_m;
+    const float g0 = (zlo - cal->wear_z0_m) * inv_dz;
+    const float g1 = g0 + (rw_fabs_f32(d) + r->width_m) * inv_dz;
     const float scale = vol_m2 * inv_dz;
-    float c_lo = 0.0f;
+    const float u0 = (cal->wear_z0_m - z0_m) * ihs, u1 = (cal->wear_z0_m - z1_m) * ihs; /* face coordinate of depth 0 */
+    const float du = cal->wear_dz_m * ihs;                                                /* one bin in sub-strips */
+    const int small = !(rw_fabs_f32(d) * ihs >= RW_WEAR_SWEEP_MIN_STRIPS);
+    const float um = 0.5f * (u0 + u1), qs = small ? 0.0f : 1.0f / (d * ihs);
+    const uint16_t *c, *q;
+    float s_lo = 0.0f;
     unsigned k, b;
-    if (!(vol_m2 > 0.0f) || !(height_m > 0.0f)) {
+    if (!(vol_m2 > 0.0f) || row >= RW_DIST_N) {
         return;
     }
     if (!(g0 >= 0.0f) || !(g1 <= (float)RW_WEAR_BINS)) {
         rw_sat_inc_u16(&t->outside);
         return;
     }
+    c = r->sub_cum[row];
+    q = r->sub_int[row];
     b = (unsigned)g0;
-    for (k = 0u; k < RW_WEAR_FACE_MAX_BINS && b < RW_WEAR_BINS; ++k, ++b) {
+    for (k = 0u; k < RW_WEAR_SWEEP_MAX_BINS && b < RW_WEAR_BINS; ++k, ++b) {
         const int last = !((float)(b + 1u) < g1);
-        const float c_hi = last ? 1.0f : wear_cdf(dist, ((float)(b + 1u) - g0) * per_g);
-        rw_wear_tab_add_liner(t, b, rw_wear_tab_lsb(t, scale * (c_hi - c_lo)), 1u);
-        c_lo = c_hi;
+        float s_hi = 1.0f;
+        if (!last) {
+            /* swept share above the lower edge of bin b: the mean of C over the face positions */
+            const float ue = (float)(b + 1u) * du;
+            s_hi = small ? wear_c(c, ue + um) : (wear_q(c, q, ue + u0) - wear_q(c, q, ue + u1)) * qs;
+        } else if (k + 1u == RW_WEAR_SWEEP_MAX_BINS) {
+            rw_sat_inc_u16(&t->clamped);
+        }
+        if (s_hi > s_lo) {
+            rw_wear_tab_add_liner(t, b, rw_wear_tab_lsb(t, scale * (s_hi - s_lo)), 1u);
+            s_lo = s_hi;
+        }
         if (last) {
             break;
         }

@@ -26,7 +26,6 @@
 #define RW_WEAR_TAB_H
 
 #include "rw_cal.h"
-#include "rw_film_map.h"
 
 #define RW_WEAR_LSB_M 1.0e-18f
 #define RW_WEAR_INV_LSB 1.0e18f
@@ -60,22 +59,27 @@ void rw_wear_tab_add_ring(rw_wear_tab_t *t, unsigned ring, uint32_t inc_lsb);
  */
 void rw_wear_tab_strip(rw_wear_tab_t *t, const rw_cal_t *cal, float z_top_m, float height_m, float depth_m);
 
-/** Most bins one ring face covers (face height <= (RW_WEAR_FACE_MAX_BINS - 1) bins). */
-#define RW_WEAR_FACE_MAX_BINS 8u
+/** Most bins one sweep deposits into (face height plus travel <= RW_WEAR_SWEEP_MAX_BINS - 1 bins;
+ * a longer sweep loses the rest, counted in `clamped`). */
+#define RW_WEAR_SWEEP_MAX_BINS 16u
+/** Below this travel [sub-strips] the swept share is taken at the midpoint position. */
+#define RW_WEAR_SWEEP_MIN_STRIPS 0.25f
 
 /**
- * Deposit the liner wear of one ring face in one sample: the face spans
- * [z_top_m, z_top_m + height_m] (depth below the liner top), vol_m2 is the
- * worn volume per unit circumference (depth times height) and dist its
- * distribution over the face (cumulative shares over RW_FM_NSUB equal
- * sub-strips, interpolated between two table rows).  Each bin gains
- * vol / bin height times the share of the face inside it, the cumulative
- * share evaluated only at the bin edges (exact for the piecewise-uniform
- * distribution, a few operations per bin).  A face outside the table is
- * counted in `outside`.
+ * Deposit the liner wear of one ring face over one sample: the face top
+ * moves uniformly from depth z0_m to z1_m (below the liner top), wearing
+ * vol_m2 per unit circumference spread evenly over the travel, distributed
+ * over the face by row `row` of the ring's distribution (rw_cal_ring_t
+ * sub_cum / sub_int).  Bin b gains vol / dz times the swept share between
+ * its edges, S(e) = [Q((e - z0)/hs) - Q((e - z1)/hs)] hs / (z1 - z0) with hs
+ * the sub-strip height and Q the integral of the cumulative share C: exact
+ * for the piecewise-linear C, two table lookups per bin edge.  For a travel
+ * below RW_WEAR_SWEEP_MIN_STRIPS sub-strips the midpoint's C is used (exact
+ * unless a node of C lies inside the travel).  A sweep outside the table is
+ * counted in `outside`; nothing is deposited then.
  */
-void rw_wear_tab_face(rw_wear_tab_t *t, const rw_cal_t *cal, float z_top_m, float height_m, float vol_m2,
-                      const rw_fm_dist_t *dist);
+void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r, float z0_m, float z1_m,
+                       float vol_m2, unsigned row);
 
 /** Liner bin depth [m] as float (for reports; the exact value is liner_lsb). */
 float rw_wear_tab_liner_m(const rw_wear_tab_t *t, unsigned bin);

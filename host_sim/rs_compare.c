@@ -189,6 +189,7 @@ int rs_compare_main(int argc, char **argv)
             const long deg = k % 720L;
             const double p = rs_trace_p_pa(&pl.trace, (double)deg);
             if (k == n - 719L) {
+                rw_est_wear_flush(&model); /* the table holds everything before the compared cycle */
                 memcpy(wear_start, model.wear.liner_lsb, sizeof wear_start);
                 memcpy(ring_start, model.wear.ring_lsb, sizeof ring_start);
             }
@@ -207,6 +208,7 @@ int rs_compare_main(int argc, char **argv)
                 }
             }
         }
+        rw_est_wear_flush(&model); /* ... and now everything to its end */
         for (i = 0; i < (int)RW_WEAR_BINS; ++i) {
             wear_est[i] = (double)(model.wear.liner_lsb[i] - wear_start[i]) * 1e-18;
         }

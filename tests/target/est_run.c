@@ -174,6 +174,7 @@ int main(void)
             }
         }
     }
+    rw_est_wear_flush(&g_model); /* the deferred deposits, after the timed steps */
     for (b = 0u; b < RW_WEAR_BINS; ++b) {
         put_c('W');
         put_u(b);
