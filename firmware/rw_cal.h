@@ -69,6 +69,18 @@ typedef struct {
     float yield_pa;         /**< ring yield strength (wear, study Eq. 19) [Pa] */
     float h_min_off_m;      /**< rigid minimum of the face shape (h_min = h0 + this) [m] */
     float q0, dq;           /**< film axis: q_i = q0 + i dq */
+    /* derived from the above by the generator (the estimator's per-sample arithmetic) */
+    float inv_sigma_pm;     /**< 1 / sigma_m [1/m] */
+    float inv_dq, q0_dq;    /**< 1 / dq, q0 / dq */
+    float bl_m2;            /**< width_m circ_m: face area B L [m^2] */
+    float c_u_m, c_s_m2;    /**< 6 width_m, 12 width_m^2 (Reynolds forcing scales) */
+    float f_elastic_n;      /**< p_elastic_pa B L: the ring's own tension [N] */
+    float back_m2;          /**< back_height_m circ_m [m^2] */
+    float flank_m2;         /**< radial_width_m circ_m: axial gas area [m^2] */
+    float weight_n;         /**< mass_kg 9.81 [N] */
+    float inv_strip_pm;     /**< RW_FM_NSUB / width_m: face sub-strips per metre */
+    float wear_ring_k;      /**< kappa / (3 B L yield_pa): ring wear depth per (N m) of load x travel [1/(N)] */
+    float wear_liner_k;     /**< kappa / (3 pi D liner yield): liner worn area per (N m) [m/N] */
     float t_lo, t_hi;       /**< exp(q) at the first and last node (H0 + shift) */
     float k_u[RW_FM_NQ], k_s[RW_FM_NQ], k_g[RW_FM_NQ];    /**< axis weights of P_U, P_S, P_G per q node */
     float lk_u[RW_FM_NQ], lk_s[RW_FM_NQ], lk_g[RW_FM_NQ]; /**< their logarithms */
@@ -98,12 +110,16 @@ typedef struct {
     float wear_kappa;       /**< wear constant kappa [-] of Eq. 19 */
     float wear_z0_m;        /**< depth of the top of bin 0 below the liner top [m] (0, as host_sim/rs_wear) */
     float wear_dz_m;        /**< bin height [m] */
-    /* oil: Roelands (model/rw_lube) tabulated in temperature and gauge pressure,
-     * mu = exp(bilinear ln mu), nodes t_k = mu_t0_k + i mu_dt_k, p = j mu_dp_pa */
+    float wear_inv_dz_pm;   /**< 1 / wear_dz_m (derived) */
+    /* oil: Roelands (model/rw_lube) tabulated in temperature, at each node ln(mu / mu0) fitted by
+     * p (c1 + c2 p) over the gauge pressures 0 .. (RW_MU_NP - 1) mu_dp_pa (least squares on
+     * RW_MU_NP points), nodes t_k = mu_t0_k + i mu_dt_k; between nodes ln mu0 and c1, c2 linear */
     rw_roelands_f32_t roelands;
     float mu_t0_k, mu_dt_k, mu_dp_pa;
-    float mu_tab[RW_MU_NT][RW_MU_NP];   /**< [Pa s] */
-    float lnmu_tab[RW_MU_NT][RW_MU_NP]; /**< ln of it */
+    float mu0_tab[RW_MU_NT];   /**< mu at p = 0 [Pa s] */
+    float lnmu0_tab[RW_MU_NT]; /**< its logarithm */
+    float mu_c1[RW_MU_NT];     /**< [1/Pa] */
+    float mu_c2[RW_MU_NT];     /**< [1/Pa^2] */
     /* gas network (isothermal chambers, study Eq. 15-16) */
     float cd_area_m2[RW_CAL_CHAMBERS + 1u]; /**< Cd A of gaps 1..5 */
     float rt_over_v[RW_CAL_CHAMBERS];       /**< R T_i / V_i [J/(kg m^3)] */

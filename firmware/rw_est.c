@@ -222,10 +222,10 @@ static void est_wear_deposit(rw_est_model_t *m, unsigned e)
     const float wd = m->wacc[r].w_ndeg[j];
     if (wd > 0.0f) {
         const float z0 = cr->position_m + m->wx_m[j], z1 = cr->position_m + m->wx_m[j + 1u];
-        const float sv = rw_fabs_f32(z1 - z0) * wd * (c->wear_kappa / 3.0f); /* travel x load x kappa / 3 [N m] */
-        rw_wear_tab_add_ring(&m->wear, r, rw_wear_tab_lsb(&m->wear, sv / (cr->width_m * cr->circ_m * cr->yield_pa)));
+        const float sw = rw_fabs_f32(z1 - z0) * wd; /* load x travel [N m] */
+        rw_wear_tab_add_ring(&m->wear, r, rw_wear_tab_lsb(&m->wear, sw * cr->wear_ring_k));
         /* the liner bins hold the bore's circumferential mean (the gap arc is not worn) */
-        rw_wear_tab_sweep(&m->wear, c, cr, z0, z1, sv / (RW_EST_PI * c->bore_m * c->liner_yield_pa), m->wacc[r].row[j]);
+        rw_wear_tab_sweep(&m->wear, c, cr, z0, z1, sw * cr->wear_liner_k, m->wacc[r].row[j]);
         m->wacc[r].w_ndeg[j] = 0.0f;
     }
 }

@@ -37,107 +37,68 @@ static float fm_ln(float t)
     return (float)e * 0.693147181f + 2.0f * z * (1.0f + z2 * (1.0f / 3.0f + z2 * (0.2f + z2 * (1.0f / 7.0f + z2 * (1.0f / 9.0f)))));
 }
 
-static unsigned fm_cell(float x, float *frac)
+/* e^z for the geometric interpolation of the axis weights: degree 4 while |z| <= 0.5
+ * (relative error < 3e-4), degree 6 beyond (the weights change by up to e^2 between film
+ * nodes near the flow-factor clamp: < 3e-3 at |z| = 2) */
+static float fm_expw(float z)
 {
-    float gx = (x + 1.0f) * FM_HALF;
-    unsigned i;
-    if (gx < 0.0f) {
-        gx = 0.0f;
+    if (rw_fabs_f32(z) <= 0.5f) {
+        return fm_expm(z);
     }
-    if (gx > (float)(RW_FM_NS - 1u)) {
-        gx = (float)(RW_FM_NS - 1u);
-    }
-    i = (unsigned)gx;
-    if (i > RW_FM_NS - 2u) {
-        i = RW_FM_NS - 2u;
-    }
-    *frac = gx - (float)i;
-    return i;
+    return fm_expm6(z);
 }
 
-/* the three vertices of the triangle holding (s, t) in cell (ix, iy) as
- * offsets from vertex (ix, iy), and the value / gradient weights:
- * f = f[P] + sl (f[Q] - f[P]) + tl (f[R] - f[S]) with gs = df/ds, gt = df/dt
- * read off the same differences.  The cell is split along the fold line of
- * its quadrant of the octahedral square (x + y = +-1 in quadrants 1 and 3,
- * x - y = +-1 in 2 and 4), so the kinks of the map along the equator lie on
- * triangle edges. */
+/* The triangle of cell (ix, iy) holding the point (s, t) in cell units: the
+ * cell is split along the fold line of its quadrant of the octahedral
+ * square (x + y = +-1 in quadrants 1 and 3, x - y = +-1 in 2 and 4), so the
+ * kinks of the map along the equator lie on triangle edges.  With vertices
+ * P, Q, R (offsets from vertex (ix, iy)) the value is
+ *   f = f(P) + sl (f(Q) - f(P)) + tl (f(R) - f(P or Q)),
+ * the gradient read off the same two differences (mode). */
 typedef struct {
-    unsigned p, q, r, s; /* value f[p] + sl (f[q] - f[p]) + tl (f[r] - f[s]) */
-    float sl, tl;        /* local coordinates of the point */
-    int mode;            /* (d1, d2) = the two differences: 0 (gs, gt) = (d1, d2), 1 = -(d1, d2), 2 = (d2, d1) */
+    unsigned p, q, r; /* vertex offsets */
+    float sl, tl;     /* local coordinates */
+    int d2q;          /* second difference from Q (1) or P (0) */
+    int mode;         /* (gs, gt) = 0: (d1, d2), 1: -(d1, d2), 2: (d2, d1) */
 } fm_tri_t;
 
 static void fm_tri_pick(float s, float t, int anti, fm_tri_t *k)
 {
-    const unsigned o00 = 0u, o10 = 1u, o01 = RW_FM_NS, o11 = RW_FM_NS + 1u;
     if (anti) {
         if (s + t <= 1.0f) { /* f00 + s (f10 - f00) + t (f01 - f00) */
-            k->p = o00; k->q = o10; k->r = o01; k->s = o00; k->sl = s; k->tl = t; k->mode = 0;
+            k->p = 0u; k->q = 1u; k->r = RW_FM_NS; k->sl = s; k->tl = t; k->d2q = 0; k->mode = 0;
         } else { /* f11 + (1 - s) (f01 - f11) + (1 - t) (f10 - f11) */
-            k->p = o11; k->q = o01; k->r = o10; k->s = o11; k->sl = 1.0f - s; k->tl = 1.0f - t; k->mode = 1;
+            k->p = RW_FM_NS + 1u; k->q = RW_FM_NS; k->r = 1u; k->sl = 1.0f - s; k->tl = 1.0f - t; k->d2q = 0; k->mode = 1;
         }
     } else if (s >= t) { /* f00 + s (f10 - f00) + t (f11 - f10) */
-        k->p = o00; k->q = o10; k->r = o11; k->s = o10; k->sl = s; k->tl = t; k->mode = 0;
+        k->p = 0u; k->q = 1u; k->r = RW_FM_NS + 1u; k->sl = s; k->tl = t; k->d2q = 1; k->mode = 0;
     } else { /* f00 + t (f01 - f00) + s (f11 - f01) */
-        k->p = o00; k->q = o01; k->r = o11; k->s = o01; k->sl = t; k->tl = s; k->mode = 2;
-    }
-}
-
-/* one map in slices iq and iq + 1 at the triangle: blended value g, its slice difference gq
- * (d g / d wq) and its gradient (gs, gt) in cell coordinates */
-typedef struct {
-    float g, gq, gs, gt;
-} fm_val_t;
-
-static void fm_eval(const int16_t *m0, const int16_t *m1, float sc0, float sc1, float wq, const fm_tri_t *k,
-                    fm_val_t *v)
-{
-    const float p0 = (float)m0[k->p] * sc0, p1 = (float)m1[k->p] * sc1;
-    const float q0 = (float)m0[k->q] * sc0, q1 = (float)m1[k->q] * sc1;
-    const float r0 = (float)m0[k->r] * sc0, r1 = (float)m1[k->r] * sc1;
-    const float s0 = (float)m0[k->s] * sc0, s1 = (float)m1[k->s] * sc1;
-    const float d1_0 = q0 - p0, d1_1 = q1 - p1; /* the two differences, per slice */
-    const float d2_0 = r0 - s0, d2_1 = r1 - s1;
-    const float d1 = d1_0 + wq * (d1_1 - d1_0), d2 = d2_0 + wq * (d2_1 - d2_0);
-    v->g = p0 + wq * (p1 - p0) + k->sl * d1 + k->tl * d2;
-    v->gq = (p1 - p0) + k->sl * (d1_1 - d1_0) + k->tl * (d2_1 - d2_0);
-    if (k->mode == 0) {
-        v->gs = d1;
-        v->gt = d2;
-    } else if (k->mode == 1) {
-        v->gs = -d1;
-        v->gt = -d2;
-    } else {
-        v->gs = d2;
-        v->gt = d1;
+        k->p = 0u; k->q = RW_FM_NS; k->r = RW_FM_NS + 1u; k->sl = t; k->tl = s; k->d2q = 1; k->mode = 2;
     }
 }
 
 unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq, float dmu_sq, float dp_pa,
                     rw_fm_out_t *out)
 {
-    const float t_lo = r->t_lo, t_hi = r->t_hi, bw = r->width_m;
-    unsigned flags = 0u, iq, ix, iy, base;
-    float t = h0_m / r->sigma_m + RW_FM_H_SHIFT;
-    float hs, ih, dlh, inv_dq, gq, wq, du, ds, dg, ku, ks, kg, cs, pu, ps, pg, r1, a, b, x, y, s, u;
-    float su, ss, al, gx, gy, dpu, dps, dpg, cu_, cs_, cg_, dl;
-    int anti, upper;
+    unsigned flags = 0u, iq, ix, iy;
+    float t = h0_m * r->inv_sigma_pm + RW_FM_H_SHIFT;
+    float hs, ih, ih2, dlh, gq, wq, du, ds, dg, ks, cs, pu, ps, pg, r1, ir1, x, y, s, u;
+    float su, ss, gl, gql, gs, gt, al, dl, gf;
+    int upper;
     fm_tri_t k;
-    fm_val_t vl, vf;
-    if (!(t >= t_lo)) {
-        t = t_lo;
+    if (!(t >= r->t_lo)) {
+        t = r->t_lo;
         flags |= RW_FM_CLAMP_LO;
     }
-    if (t > t_hi) {
-        t = t_hi;
+    if (t > r->t_hi) {
+        t = r->t_hi;
         flags |= RW_FM_CLAMP_HI;
     }
     hs = r->sigma_m * t;
     ih = 1.0f / hs;
+    ih2 = ih * ih;
     dlh = (flags != 0u) ? 0.0f : ih; /* d ln hs / d h0 = d q / d h0 */
-    inv_dq = 1.0f / r->dq;
-    gq = (fm_ln(t) - r->q0) * inv_dq;
+    gq = fm_ln(t) * r->inv_dq - r->q0_dq;
     if (gq < 0.0f) {
         gq = 0.0f;
     }
@@ -149,18 +110,15 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
     if (wq > 1.0f) {
         wq = 1.0f;
     }
-    /* axis weights, geometric in q: k = k_i e^(wq d), d ln k / dq = d / dq */
+    /* axis weights, geometric in q: k = k_i e^(wq d), d ln k / dq = d / dq; weighted forcing (rw_cal.h) */
     du = r->lk_u[iq + 1u] - r->lk_u[iq];
     ds = r->lk_s[iq + 1u] - r->lk_s[iq];
     dg = r->lk_g[iq + 1u] - r->lk_g[iq];
-    ku = r->k_u[iq] * fm_expm6(wq * du);
-    ks = r->k_s[iq] * fm_expm6(wq * ds);
-    kg = r->k_g[iq] * fm_expm6(wq * dg);
-    /* weighted forcing (rw_cal.h) */
-    pu = 6.0f * mu_u * bw * (ih * ih) * ku;
-    cs = 12.0f * bw * bw * (ih * ih * ih) * ks;
+    ks = r->k_s[iq] * fm_expw(wq * ds);
+    pu = mu_u * r->c_u_m * ih2 * (r->k_u[iq] * fm_expw(wq * du));
+    cs = r->c_s_m2 * ih2 * ih * ks;
     ps = mu_sq * cs;
-    pg = dp_pa * kg;
+    pg = dp_pa * (r->k_g[iq] * fm_expw(wq * dg));
     r1 = rw_fabs_f32(pu) + rw_fabs_f32(ps) + rw_fabs_f32(pg);
     out->load_n = 0.0f;
     out->fric_n = 0.0f;
@@ -168,49 +126,88 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
     if (!(r1 > 0.0f)) {
         return flags;
     }
-    a = pu / r1;
-    b = ps / r1;
+    ir1 = 1.0f / r1;
     su = (pu >= 0.0f) ? 1.0f : -1.0f;
     ss = (ps >= 0.0f) ? 1.0f : -1.0f;
     upper = (pg >= 0.0f);
-    if (upper) {
-        x = a;
-        y = b;
-    } else {
-        x = (1.0f - rw_fabs_f32(b)) * su;
-        y = (1.0f - rw_fabs_f32(a)) * ss;
+    x = pu * ir1;
+    y = ps * ir1;
+    if (!upper) {
+        const float xa = x;
+        x = (1.0f - rw_fabs_f32(y)) * su;
+        y = (1.0f - rw_fabs_f32(xa)) * ss;
     }
-    ix = fm_cell(x, &s);
-    iy = fm_cell(y, &u);
+    {
+        /* cell and local coordinates; x, y lie in [-1, 1] */
+        const float gx = (x + 1.0f) * FM_HALF, gy = (y + 1.0f) * FM_HALF;
+        ix = (gx > 0.0f) ? (unsigned)gx : 0u;
+        iy = (gy > 0.0f) ? (unsigned)gy : 0u;
+        if (ix > RW_FM_NS - 2u) {
+            ix = RW_FM_NS - 2u;
+        }
+        if (iy > RW_FM_NS - 2u) {
+            iy = RW_FM_NS - 2u;
+        }
+        s = gx - (float)ix;
+        u = gy - (float)iy;
+    }
     /* quadrant of the cell: same signs -> anti-diagonal fold */
-    anti = ((float)ix + 0.5f < FM_HALF) == ((float)iy + 0.5f < FM_HALF);
-    fm_tri_pick(s, u, anti, &k);
-    base = iy * RW_FM_NS + ix;
-    fm_eval(&r->load[iq][0][0] + base, &r->load[iq + 1u][0][0] + base, r->load_scale[iq], r->load_scale[iq + 1u],
-            wq, &k, &vl);
-    fm_eval(&r->fric[iq][0][0] + base, &r->fric[iq + 1u][0][0] + base, r->fric_scale[iq], r->fric_scale[iq + 1u],
-            wq, &k, &vf);
-    out->load_n = r1 * bw * r->circ_m * vl.g;
-    out->fric_n = r1 * hs * r->circ_m * vf.g;
-    /* d(R1 G)/d(component), G linear in (x, y) on the triangle (docs/ESTIMATOR.md) */
-    dpu = pu * dlh * (du * inv_dq - 2.0f);
-    dps = ps * dlh * (ds * inv_dq - 3.0f) + cs * dmu_sq;
-    dpg = pg * dlh * (dg * inv_dq);
-    /* load */
-    gx = vl.gs * FM_HALF;
-    gy = vl.gt * FM_HALF;
-    al = vl.g - gx * x - gy * y;
-    cu_ = al * su + gx;
-    cs_ = al * ss + gy;
-    cg_ = upper ? al : -(al + gx * su + gy * ss);
-    dl = cu_ * dpu + cs_ * dps + cg_ * dpg + r1 * vl.gq * inv_dq * dlh;
-    out->dload_npm = bw * r->circ_m * dl;
+    fm_tri_pick(s, u, (ix < (RW_FM_NS - 1u) / 2u) == (iy < (RW_FM_NS - 1u) / 2u), &k);
+    {
+        /* the load map in slices iq, iq + 1: value, slice difference, gradient */
+        const unsigned base = iy * RW_FM_NS + ix;
+        const int16_t *m0 = &r->load[iq][0][0] + base, *m1 = &r->load[iq + 1u][0][0] + base;
+        const float sc0 = r->load_scale[iq], sc1 = r->load_scale[iq + 1u];
+        const float p0 = (float)m0[k.p], q0 = (float)m0[k.q], r0 = (float)m0[k.r];
+        const float p1 = (float)m1[k.p], q1 = (float)m1[k.q], r1_ = (float)m1[k.r];
+        const float a0 = (q0 - p0) * sc0, a1 = (q1 - p1) * sc1;                         /* first differences */
+        const float b0 = (r0 - (k.d2q ? q0 : p0)) * sc0, b1 = (r1_ - (k.d2q ? q1 : p1)) * sc1; /* second */
+        const float g0 = p0 * sc0 + k.sl * a0 + k.tl * b0, g1 = p1 * sc1 + k.sl * a1 + k.tl * b1;
+        const float d1 = a0 + wq * (a1 - a0), d2 = b0 + wq * (b1 - b0);
+        gl = g0 + wq * (g1 - g0);
+        gql = g1 - g0;
+        if (k.mode == 0) {
+            gs = d1;
+            gt = d2;
+        } else if (k.mode == 1) {
+            gs = -d1;
+            gt = -d2;
+        } else {
+            gs = d2;
+            gt = d1;
+        }
+    }
+    {
+        /* the friction map: value only */
+        const unsigned base = iy * RW_FM_NS + ix;
+        const int16_t *m0 = &r->fric[iq][0][0] + base, *m1 = &r->fric[iq + 1u][0][0] + base;
+        const float p0 = (float)m0[k.p], q0 = (float)m0[k.q], r0 = (float)m0[k.r];
+        const float p1 = (float)m1[k.p], q1 = (float)m1[k.q], r1_ = (float)m1[k.r];
+        const float g0 = (p0 + k.sl * (q0 - p0) + k.tl * (r0 - (k.d2q ? q0 : p0))) * r->fric_scale[iq];
+        const float g1 = (p1 + k.sl * (q1 - p1) + k.tl * (r1_ - (k.d2q ? q1 : p1))) * r->fric_scale[iq + 1u];
+        gf = g0 + wq * (g1 - g0);
+    }
+    out->load_n = r1 * r->bl_m2 * gl;
+    out->fric_n = r1 * hs * r->circ_m * gf;
+    /* d(R1 G)/d(component), G = al + gx x + gy y on the triangle (docs/ESTIMATOR.md):
+     * upper hemisphere R1 G = al R1 + gx pu + gy ps, lower R1 G = al R1 + gx (|pu| + |pg|) su
+     * + gy (|ps| + |pg|) ss; with the components' slopes along h0 */
+    {
+        const float gx = gs * FM_HALF, gy = gt * FM_HALF;
+        const float dpu = pu * dlh * (du * r->inv_dq - 2.0f);
+        const float dps = ps * dlh * (ds * r->inv_dq - 3.0f) + cs * dmu_sq;
+        const float dpg = pg * dlh * (dg * r->inv_dq);
+        al = gl - gx * x - gy * y;
+        dl = (al * su + gx) * dpu + (al * ss + gy) * dps + (upper ? al : -(al + gx * su + gy * ss)) * dpg +
+             r1 * gql * r->inv_dq * dlh;
+    }
+    out->dload_npm = r->bl_m2 * dl;
     return flags;
 }
 
 unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *o)
 {
-    const float isig = 1.0f / r->sigma_m;
+    const float isig = r->inv_sigma_pm;
     const float gh = (h0_m * isig - RW_ASP_H0_MIN) * (1.0f / RW_ASP_DH);
     unsigned k, flags = 0u;
     float w, d, gr;
@@ -253,40 +250,24 @@ float rw_fm_mu_pas(const rw_cal_t *c, float t_k, float p_gauge_pa)
 
 float rw_fm_mu2_pas(const rw_cal_t *c, float t_k, float p_gauge_pa, float *mu0_pas)
 {
-    float gt = (t_k - c->mu_t0_k) / c->mu_dt_k, gp = p_gauge_pa / c->mu_dp_pa, wt, wp, d;
-    unsigned it, ip;
+    const float pmax = (float)(RW_MU_NP - 1u) * c->mu_dp_pa;
+    float gt = (t_k - c->mu_t0_k) * (1.0f / c->mu_dt_k), wt, p, d, c1, c2;
+    unsigned it;
     if (!(gt > 0.0f)) {
         gt = 0.0f;
     }
-    if (gt > (float)(RW_MU_NT - 1u)) {
-        gt = (float)(RW_MU_NT - 1u);
-    }
-    if (!(gp > 0.0f)) {
-        gp = 0.0f;
-    }
-    if (gp > (float)(RW_MU_NP - 1u)) {
-        gp = (float)(RW_MU_NP - 1u);
-    }
     it = (unsigned)gt;
-    ip = (unsigned)gp;
     if (it > RW_MU_NT - 2u) {
         it = RW_MU_NT - 2u;
     }
-    if (ip > RW_MU_NP - 2u) {
-        ip = RW_MU_NP - 2u;
-    }
     wt = gt - (float)it;
-    wp = gp - (float)ip;
-    /* bilinear ln mu, as an increment over node (it, ip) */
-    {
-        const float l00 = c->lnmu_tab[it][ip], l10 = c->lnmu_tab[it + 1u][ip];
-        const float l01 = c->lnmu_tab[it][ip + 1u], l11 = c->lnmu_tab[it + 1u][ip + 1u];
-        d = wt * (l10 - l00) + wp * (l01 - l00) + wt * wp * (l11 - l10 - l01 + l00);
+    if (wt > 1.0f) {
+        wt = 1.0f;
     }
-    {
-        /* the same temperature at p = 0 (node column 0) */
-        const float l0 = c->lnmu_tab[it][0];
-        *mu0_pas = c->mu_tab[it][0] * fm_expm(wt * (c->lnmu_tab[it + 1u][0] - l0));
-    }
-    return c->mu_tab[it][ip] * fm_expm(d);
+    p = p_gauge_pa > 0.0f ? (p_gauge_pa < pmax ? p_gauge_pa : pmax) : 0.0f;
+    d = wt * (c->lnmu0_tab[it + 1u] - c->lnmu0_tab[it]); /* ln mu0 linear in T */
+    c1 = c->mu_c1[it] + wt * (c->mu_c1[it + 1u] - c->mu_c1[it]);
+    c2 = c->mu_c2[it] + wt * (c->mu_c2[it + 1u] - c->mu_c2[it]);
+    *mu0_pas = c->mu0_tab[it] * fm_expm(d);
+    return c->mu0_tab[it] * fm_expm6(d + p * (c1 + p * c2));
 }

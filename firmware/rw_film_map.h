@@ -57,7 +57,8 @@ unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *a);
 
 /**
  * Viscosity [Pa s] of the oil at t_k [K] and gauge pressure p_gauge_pa [Pa]:
- * Roelands (model/rw_lube) from the calibration's table, ln mu bilinear;
+ * Roelands (model/rw_lube) from the calibration's table: ln mu0 linear in T
+ * between 10 K nodes, ln(mu / mu0) = p (c1 + c2 p) fitted per node;
  * clamped to the table (300..500 K, 0..40 MPa).
  */
 float rw_fm_mu_pas(const rw_cal_t *c, float t_k, float p_gauge_pa);

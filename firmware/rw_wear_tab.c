@@ -83,56 +83,53 @@ float rw_wear_tab_liner_m(const rw_wear_tab_t *t, unsigned bin)
     return (float)t->liner_lsb[bin] * RW_WEAR_LSB_M;
 }
 
-/* cumulative share C(u) of distribution row c at face coordinate u [sub-strips], 0 above, 1 below */
-static float wear_c(const uint16_t *c, float u)
-{
-    unsigned j;
-    float f;
-    if (!(u > 0.0f)) {
-        return 0.0f;
-    }
-    if (u >= (float)RW_FM_NSUB) {
-        return 1.0f;
-    }
-    j = (unsigned)u;
-    f = u - (float)j;
-    return ((float)c[j] + f * (float)((int32_t)c[j + 1u] - (int32_t)c[j])) * (1.0f / 65535.0f);
-}
+/* cumulative share C(u) of a distribution row (cum, 0..65535) at face coordinate u [sub-strips]:
+ * 0 above the face, 1 below it */
+#define WEAR_C(cum, u, out)                                                                         \
+    do {                                                                                            \
+        if (!((u) > 0.0f)) {                                                                        \
+            (out) = 0.0f;                                                                           \
+        } else if ((u) >= (float)RW_FM_NSUB) {                                                      \
+            (out) = 1.0f;                                                                           \
+        } else {                                                                                    \
+            const unsigned j_ = (unsigned)(u);                                                      \
+            const float c0_ = (float)(cum)[j_], c1_ = (float)(cum)[j_ + 1u];                        \
+            (out) = (c0_ + ((u) - (float)j_) * (c1_ - c0_)) * (1.0f / 65535.0f);                    \
+        }                                                                                           \
+    } while (0)
 
-/* its integral Q(u) = int_0^u C [sub-strips] from the node values q (RW_DIST_Q_ONE units) */
-static float wear_q(const uint16_t *c, const uint16_t *q, float u)
-{
-    unsigned j;
-    float f, c0;
-    if (!(u > 0.0f)) {
-        return 0.0f;
-    }
-    if (u >= (float)RW_FM_NSUB) {
-        return (float)q[RW_FM_NSUB] * (1.0f / RW_DIST_Q_ONE) + (u - (float)RW_FM_NSUB);
-    }
-    j = (unsigned)u;
-    f = u - (float)j;
-    c0 = (float)c[j] * (1.0f / 65535.0f);
-    return (float)q[j] * (1.0f / RW_DIST_Q_ONE) +
-           f * (c0 + 0.5f * f * ((float)((int32_t)c[j + 1u] - (int32_t)c[j]) * (1.0f / 65535.0f)));
-}
+/* its integral Q(u) = int_0^u C [sub-strips] from the node values (qi, RW_DIST_Q_ONE units):
+ * piecewise quadratic, u + Q(NSUB) - NSUB below the face */
+#define WEAR_Q(cum, qi, u, out)                                                                     \
+    do {                                                                                            \
+        if (!((u) > 0.0f)) {                                                                        \
+            (out) = 0.0f;                                                                           \
+        } else if ((u) >= (float)RW_FM_NSUB) {                                                      \
+            (out) = (float)(qi)[RW_FM_NSUB] * (1.0f / RW_DIST_Q_ONE) + ((u) - (float)RW_FM_NSUB);   \
+        } else {                                                                                    \
+            const unsigned j_ = (unsigned)(u);                                                      \
+            const float f_ = (u) - (float)j_, c0_ = (float)(cum)[j_], c1_ = (float)(cum)[j_ + 1u];  \
+            (out) = (float)(qi)[j_] * (1.0f / RW_DIST_Q_ONE) +                                      \
+                    f_ * (c0_ + 0.5f * f_ * (c1_ - c0_)) * (1.0f / 65535.0f);                       \
+        }                                                                                           \
+    } while (0)
 
 void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r, float z0_m, float z1_m,
                        float vol_m2, unsigned row)
 {
-    const float inv_dz = 1.0f / cal->wear_dz_m;
-    const float ihs = (float)RW_FM_NSUB / r->width_m; /* sub-strips per metre */
+    const float inv_dz = cal->wear_inv_dz_pm;
+    const float ihs = r->inv_strip_pm; /* sub-strips per metre */
     const float d = z1_m - z0_m;
     const float zlo = d >= 0.0f ? z0_m : z1_m;
     const float g0 = (zlo - cal->wear_z0_m) * inv_dz;
     const float g1 = g0 + (rw_fabs_f32(d) + r->width_m) * inv_dz;
-    const float scale = vol_m2 * inv_dz;
+    const float scale = vol_m2 * inv_dz * RW_WEAR_INV_LSB; /* LSB per unit share */
     const float u0 = (cal->wear_z0_m - z0_m) * ihs, u1 = (cal->wear_z0_m - z1_m) * ihs; /* face coordinate of depth 0 */
     const float du = cal->wear_dz_m * ihs;                                                /* one bin in sub-strips */
     const int small = !(rw_fabs_f32(d) * ihs >= RW_WEAR_SWEEP_MIN_STRIPS);
     const float um = 0.5f * (u0 + u1), qs = small ? 0.0f : 1.0f / (d * ihs);
     const uint16_t *c, *q;
-    float s_lo = 0.0f;
+    float s_lo = 0.0f, ue;
     unsigned k, b;
     if (!(vol_m2 > 0.0f) || row >= RW_DIST_N) {
         return;
@@ -144,18 +141,32 @@ void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_
     c = r->sub_cum[row];
     q = r->sub_int[row];
     b = (unsigned)g0;
-    for (k = 0u; k < RW_WEAR_SWEEP_MAX_BINS && b < RW_WEAR_BINS; ++k, ++b) {
+    ue = (float)(b + 1u) * du;
+    for (k = 0u; k < RW_WEAR_SWEEP_MAX_BINS && b < RW_WEAR_BINS; ++k, ++b, ue += du) {
         const int last = !((float)(b + 1u) < g1);
-        float s_hi = 1.0f;
+        float s_hi = 1.0f, v;
         if (!last) {
             /* swept share above the lower edge of bin b: the mean of C over the face positions */
-            const float ue = (float)(b + 1u) * du;
-            s_hi = small ? wear_c(c, ue + um) : (wear_q(c, q, ue + u0) - wear_q(c, q, ue + u1)) * qs;
+            if (small) {
+                const float um_e = ue + um;
+                WEAR_C(c, um_e, s_hi);
+            } else {
+                const float ua = ue + u0, ub = ue + u1;
+                float qa, qb;
+                WEAR_Q(c, q, ua, qa);
+                WEAR_Q(c, q, ub, qb);
+                s_hi = (qa - qb) * qs;
+            }
         } else if (k + 1u == RW_WEAR_SWEEP_MAX_BINS) {
             rw_sat_inc_u16(&t->clamped);
         }
-        if (s_hi > s_lo) {
-            rw_wear_tab_add_liner(t, b, rw_wear_tab_lsb(t, scale * (s_hi - s_lo)), 1u);
+        v = scale * (s_hi - s_lo) + 0.5f; /* rounded to the LSB */
+        if (v >= 1.0f) {
+            if (v >= (float)RW_WEAR_INC_MAX_LSB) {
+                rw_sat_inc_u16(&t->clamped);
+                v = (float)RW_WEAR_INC_MAX_LSB;
+            }
+            t->liner_lsb[b] += (uint64_t)(uint32_t)v;
             s_lo = s_hi;
         }
         if (last) {
