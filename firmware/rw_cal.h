@@ -73,6 +73,7 @@ typedef struct {
     float inv_sigma_pm;     /**< 1 / sigma_m [1/m] */
     float inv_dq, q0_dq;    /**< 1 / dq, q0 / dq */
     float bl_m2;            /**< width_m circ_m: face area B L [m^2] */
+    float inv_bl_pm2;       /**< 1 / bl_m2 */
     float c_u_m, c_s_m2;    /**< 6 width_m, 12 width_m^2 (Reynolds forcing scales) */
     float f_elastic_n;      /**< p_elastic_pa B L: the ring's own tension [N] */
     float back_m2;          /**< back_height_m circ_m [m^2] */

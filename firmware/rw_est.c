@@ -255,90 +255,105 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
     for (g = rw_gas_est_step(&m->gas, c, p_cyl_pa, dt_s); g > 0u; --g) {
         rw_sat_inc_u16(&m->diag.gas_clamp);
     }
-    for (r = 0u; r < RW_CAL_RINGS; ++r) {
-        const rw_cal_ring_t *cr = &c->ring[r];
+    {
+        /* edge pressures of the rings: cylinder, chambers 1..4, crankcase */
+        float pn[RW_CAL_RINGS + 1u];
         rw_ring_in_t in;
-        rw_ring_out_t *o = &m->out[r];
-        rw_est_ring_cycle_t *a = &m->acc[r];
-        float z_top, f, tl;
-        unsigned fl;
+        const float t_top = c->liner_t_top_k, t_slope = (c->liner_t_bottom_k - c->liner_t_top_k) / c->liner_length_m;
+        float adv = 0.0f;
+        pn[0] = p_cyl_pa;
+        for (r = 0u; r < RW_CAL_CHAMBERS; ++r) {
+            pn[r + 1u] = m->gas.p_pa[r];
+        }
+        pn[RW_CAL_RINGS] = c->p_crankcase_pa;
         in.v_piston_mps = kin->v_mps;
         in.a_piston_mps2 = kin->a_mps2;
-        in.p_above_pa = (r == 0u) ? p_cyl_pa : m->gas.p_pa[r - 1u];
-        in.p_below_pa = (r == RW_CAL_RINGS - 1u) ? c->p_crankcase_pa : m->gas.p_pa[r];
-        /* liner temperature at the ring's depth, linear profile clamped to the liner (rs_config_liner_t_k) */
-        z_top = cr->position_m + kin->x_m;
-        f = z_top / c->liner_length_m;
-        f = f < 0.0f ? 0.0f : (f > 1.0f ? 1.0f : f);
-        tl = c->liner_t_top_k + f * (c->liner_t_bottom_k - c->liner_t_top_k);
-        in.t_liner_k = tl;
         in.dt_s = dt_s;
-        if (bridged) {
-            rw_ring_est_reset_history(&m->ring[r]);
-        }
-        {
-            /* the step's shared evaluation budget: each ring after this one keeps its minimum */
-            const unsigned rest = (RW_CAL_RINGS - 1u - r) * RW_EST_RING_MIN_EVALS;
-            const unsigned cap = budget > rest ? budget - rest : RW_EST_RING_MIN_EVALS;
-            fl = rw_ring_est_step(&m->ring[r], c, r, &in, cap, o);
-            budget = budget > o->evals ? budget - o->evals : 0u;
-        }
-        m->diag.ring_evals = (m->diag.ring_evals > UINT32_MAX - o->evals) ? UINT32_MAX : m->diag.ring_evals + o->evals;
-        if (o->evals > m->diag.ring_evals_max) {
-            m->diag.ring_evals_max = o->evals;
-        }
-        if (fl & RW_RING_F_NOCONV) {
-            rw_sat_inc_u16(&m->diag.ring_noconv);
-        }
-        if (fl & RW_RING_F_CLAMP) {
-            rw_sat_inc_u16(&m->diag.ring_clamp);
-        }
-        if (fl & RW_RING_F_COLLAPSE) {
-            rw_sat_inc_u16(&m->diag.ring_collapse);
-        }
-        /* wear: the step's mean asperity load (trapezoidal in time) times its crank degrees, into the
-         * accumulators of the degrees it covers (deposited later, est_wear_deposit); nothing over a
-         * bridged gap (its travel is unknown when the piston may have reversed inside it) */
         if (m->wear_have_prev && !bridged) {
-            const float wm = 0.5f * (m->w_prev_n[r] + o->w_asp_n);
-            if (wm > 0.0f) {
-                rw_est_wear_acc_t *wa = &m->wacc[r];
-                float adv = crank_deg - m->deg_prev, ang = m->deg_prev;
-                unsigned k;
-                if (adv < 0.0f) {
-                    adv += 720.0f;
-                }
-                for (k = 0u; k < RW_EST_WEAR_SPAN && adv > 0.0f; ++k) {
-                    unsigned j = (unsigned)ang;
-                    float seg = (float)(j + 1u) - ang, add;
-                    if (seg > adv) {
-                        seg = adv;
-                    }
-                    j = (j >= 720u) ? 0u : (j >= RW_EST_WEAR_DEG ? j - RW_EST_WEAR_DEG : j);
-                    add = wm * seg;
-                    if (add > wa->w_ndeg[j]) {
-                        wa->row[j] = o->dist_row; /* the dominant contribution's distribution */
-                    }
-                    wa->w_ndeg[j] += add;
-                    ang += seg;
-                    if (ang >= 720.0f) {
-                        ang -= 720.0f;
-                    }
-                    adv -= seg;
-                }
+            adv = crank_deg - m->deg_prev;
+            if (adv < 0.0f) {
+                adv += 720.0f;
             }
         }
-        m->w_prev_n[r] = o->w_asp_n;
-        /* cycle sums */
-        if (o->h_min_m < a->h_min_m) {
-            a->h_min_m = o->h_min_m;
+        for (r = 0u; r < RW_CAL_RINGS; ++r) {
+            const rw_cal_ring_t *cr = &c->ring[r];
+            rw_ring_out_t *o = &m->out[r];
+            rw_est_ring_cycle_t *a = &m->acc[r];
+            unsigned fl;
+            float zt, f_tot;
+            in.p_above_pa = pn[r];
+            in.p_below_pa = pn[r + 1u];
+            /* liner temperature at the ring's depth, linear profile clamped to the liner (rs_config_liner_t_k) */
+            zt = cr->position_m + kin->x_m;
+            zt = zt < 0.0f ? 0.0f : (zt > c->liner_length_m ? c->liner_length_m : zt);
+            in.t_liner_k = t_top + zt * t_slope;
+            if (bridged) {
+                rw_ring_est_reset_history(&m->ring[r]);
+            }
+            {
+                /* the step's shared evaluation budget: each ring after this one keeps its minimum */
+                const unsigned rest = (RW_CAL_RINGS - 1u - r) * RW_EST_RING_MIN_EVALS;
+                const unsigned cap = budget > rest ? budget - rest : RW_EST_RING_MIN_EVALS;
+                fl = rw_ring_est_step(&m->ring[r], c, r, &in, cap, o);
+                budget = budget > o->evals ? budget - o->evals : 0u;
+            }
+            m->diag.ring_evals = (m->diag.ring_evals > UINT32_MAX - o->evals) ? UINT32_MAX : m->diag.ring_evals + o->evals;
+            if (o->evals > m->diag.ring_evals_max) {
+                m->diag.ring_evals_max = o->evals;
+            }
+            if (fl != 0u) {
+                if (fl & RW_RING_F_NOCONV) {
+                    rw_sat_inc_u16(&m->diag.ring_noconv);
+                }
+                if (fl & RW_RING_F_CLAMP) {
+                    rw_sat_inc_u16(&m->diag.ring_clamp);
+                }
+                if (fl & RW_RING_F_COLLAPSE) {
+                    rw_sat_inc_u16(&m->diag.ring_collapse);
+                }
+            }
+            /* wear: the step's mean asperity load (trapezoidal in time) times its crank degrees, into the
+             * accumulators of the degrees it covers (deposited later, est_wear_deposit); nothing over a
+             * bridged gap (its travel is unknown when the piston may have reversed inside it) */
+            {
+                const float wm = 0.5f * (m->w_prev_n[r] + o->w_asp_n);
+                if (adv > 0.0f && wm > 0.0f) {
+                    rw_est_wear_acc_t *wa = &m->wacc[r];
+                    float rem = adv, ang = m->deg_prev;
+                    unsigned k;
+                    for (k = 0u; k < RW_EST_WEAR_SPAN && rem > 0.0f; ++k) {
+                        unsigned j = (unsigned)ang;
+                        float seg = (float)(j + 1u) - ang, add;
+                        if (seg > rem) {
+                            seg = rem;
+                        }
+                        j = (j >= 720u) ? 0u : (j >= RW_EST_WEAR_DEG ? j - RW_EST_WEAR_DEG : j);
+                        add = wm * seg;
+                        if (add > wa->w_ndeg[j]) {
+                            wa->row[j] = o->dist_row; /* the dominant contribution's distribution */
+                        }
+                        wa->w_ndeg[j] += add;
+                        ang += seg;
+                        if (ang >= 720.0f) {
+                            ang -= 720.0f;
+                        }
+                        rem -= seg;
+                    }
+                }
+            }
+            m->w_prev_n[r] = o->w_asp_n;
+            /* cycle sums */
+            if (o->h_min_m < a->h_min_m) {
+                a->h_min_m = o->h_min_m;
+            }
+            if (o->w_asp_n > a->w_asp_max_n) {
+                a->w_asp_max_n = o->w_asp_n;
+            }
+            f_tot = rw_fabs_f32(o->f_hydro_n + o->f_asp_n) * dt_s;
+            a->w_asp_int_ns += o->w_asp_n * dt_s;
+            a->f_abs_mean_n += f_tot;
+            a->p_fric_mean_w += f_tot * rw_fabs_f32(kin->v_mps);
         }
-        if (o->w_asp_n > a->w_asp_max_n) {
-            a->w_asp_max_n = o->w_asp_n;
-        }
-        a->w_asp_int_ns += o->w_asp_n * dt_s;
-        a->f_abs_mean_n += rw_fabs_f32(o->f_hydro_n + o->f_asp_n) * dt_s;
-        a->p_fric_mean_w += rw_fabs_f32((o->f_hydro_n + o->f_asp_n) * kin->v_mps) * dt_s;
     }
     m->deg_prev = crank_deg;
     m->wear_have_prev = 1u;

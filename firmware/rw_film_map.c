@@ -214,6 +214,7 @@ unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *o)
     if (!(gh < (float)(RW_ASP_N - 1u))) {
         o->w_n = 0.0f;
         o->dw_npm = 0.0f;
+        o->dlnw_pm = 0.0f;
         o->a_c_m2 = 0.0f;
         o->dlnac_pm = 0.0f;
         o->row = (uint8_t)(RW_DIST_N - 1u);
@@ -223,7 +224,8 @@ unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *o)
         /* below the table (rare): exact exponential of the continued logarithm */
         d = r->ln_wasp[1] - r->ln_wasp[0];
         o->w_n = rw_exp_f32(r->ln_wasp[0] + gh * d) * r->circ_m;
-        o->dw_npm = o->w_n * d * (isig * (1.0f / RW_ASP_DH));
+        o->dlnw_pm = d * (isig * (1.0f / RW_ASP_DH));
+        o->dw_npm = o->w_n * o->dlnw_pm;
         o->a_c_m2 = rw_exp_f32(r->ln_ac[0] + gh * (r->ln_ac[1] - r->ln_ac[0])) * r->circ_m;
         o->dlnac_pm = (r->ln_ac[1] - r->ln_ac[0]) * (isig * (1.0f / RW_ASP_DH));
         o->row = 0u;
@@ -233,7 +235,8 @@ unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *o)
     w = gh - (float)k;
     d = r->ln_wasp[k + 1u] - r->ln_wasp[k];
     o->w_n = r->wasp[k] * fm_expm(w * d) * r->circ_m;
-    o->dw_npm = o->w_n * d * (isig * (1.0f / RW_ASP_DH));
+    o->dlnw_pm = d * (isig * (1.0f / RW_ASP_DH));
+    o->dw_npm = o->w_n * o->dlnw_pm;
     d = r->ln_ac[k + 1u] - r->ln_ac[k];
     o->a_c_m2 = r->ac[k] * fm_expm(w * d) * r->circ_m;
     o->dlnac_pm = d * (isig * (1.0f / RW_ASP_DH));

@@ -42,6 +42,7 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
 typedef struct {
     float w_n;       /**< Greenwood-Tripp asperity load, whole ring [N] */
     float dw_npm;    /**< d w_n / d h0 [N/m] (<= 0) */
+    float dlnw_pm;   /**< d ln w_n / d h0 [1/m] (0 above the table) */
     float a_c_m2;    /**< real contact area [m^2] */
     float dlnac_pm;  /**< d ln a_c_m2 / d h0 [1/m] */
     uint8_t row;     /**< nearest row of the face distribution (rw_cal_ring_t.sub_cum / sub_int) */

@@ -36,66 +36,60 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
                           unsigned max_evals, rw_ring_out_t *out)
 {
     const rw_cal_ring_t *r = &cal->ring[ring];
-    const float u = -in->v_piston_mps;
+    const float u = -in->v_piston_mps, pa = in->p_above_pa, pb = in->p_below_pa, dp = pa - pb;
     const float h_lo = RW_RING_H0_MIN_SIGMA * r->sigma_m;
-    const float dx_acc = RW_RING_DX_ACC * r->sigma_m;
-    float p_back, p_cav, t_film, mu, mu0, f_load, f_net, mu_u, dp, sq_c0, sq_hist;
-    float x, xn = 0.0f, dx = 0.0f, res, jac, lo = h_lo, hi = RW_RING_H0_MAX_M;
-    int have_lo = 0, have_hi = 0;
+    const float p_cav = pa < pb ? pa : pb;
+    const float idt = 1.0f / in->dt_s;
+    float t_film, mu, mu0, f_net, mu_u, sq_c0, sq_hist;
+    float x, xn = 0.0f, dx = 0.0f, res = 0.0f, jac = 0.0f, lo = h_lo, hi = RW_RING_H0_MAX_M;
+    int have_lo = 0, have_hi = 0, conv = 0;
     rw_fm_out_t fo;
     rw_fm_asp_t as;
     unsigned it, evals = 0u, flags = 0u;
-    int conv = 0;
 
-    /* axial flank from the previous step's friction (rs_ringdyn) */
-    {
-        const float down = (in->p_above_pa - in->p_below_pa) * r->radial_width_m * r->circ_m + s->f_prev_down_n -
-                           r->mass_kg * in->a_piston_mps2 + r->mass_kg * 9.81f;
-        s->flank = (int8_t)(down >= 0.0f ? 1 : -1);
-    }
-    p_back = s->flank > 0 ? in->p_above_pa : in->p_below_pa;
-    p_cav = in->p_above_pa < in->p_below_pa ? in->p_above_pa : in->p_below_pa;
+    /* axial flank from the previous step's friction (rs_ringdyn), back pressure, viscosity at the
+     * film temperature and the effective pressure (docs/ESTIMATOR.md) */
+    s->flank = (int8_t)((dp * r->flank_m2 + s->f_prev_down_n - r->mass_kg * in->a_piston_mps2 + r->weight_n >= 0.0f)
+                            ? 1
+                            : -1);
     t_film = in->t_liner_k + s->mu_prev_pas * u * u * (1.0f / (12.0f * RW_RING_K_OIL_WPMK));
 #ifdef RING_NO_PIEZO /* measurement of the pressure effect only (docs/ESTIMATOR.md) */
     mu = rw_fm_mu2_pas(cal, t_film, 0.0f, &mu0);
 #else
     mu = rw_fm_mu2_pas(cal, t_film, p_cav - RW_RING_P_ATM_PA + RING_P_EFF_FRAC * s->p_film_pa, &mu0);
 #endif
-    f_load = (p_back * r->back_height_m + r->p_elastic_pa * r->width_m) * r->circ_m;
     mu_u = mu * u;
-    dp = in->p_above_pa - in->p_below_pa;
     /* the cavity pressure acts on the whole face: F_z = p_cav B L + F' */
-    f_net = f_load - p_cav * r->width_m * r->circ_m;
+    f_net = (s->flank > 0 ? pa : pb) * r->back_m2 + r->f_elastic_n - p_cav * r->bl_m2;
     if (max_evals < 1u) {
         max_evals = 1u;
     }
     if (max_evals > RW_RING_MAX_EVALS) {
         max_evals = RW_RING_MAX_EVALS;
     }
-    /* mu dh0/dt = sq_c0 h0 - sq_hist */
-    {
-        const float idt = 1.0f / in->dt_s;
-        if (s->levels >= 2u && s->dt_1 > 0.0f) {
-            const float om = in->dt_s / s->dt_1, i1 = 1.0f / (1.0f + om); /* variable-step BDF2 (levels 2 and 3) */
-            sq_c0 = mu * (1.0f + 2.0f * om) * i1 * idt;
-            sq_hist = mu * ((1.0f + om) * s->h0_1 - om * om * i1 * s->h0_2) * idt;
-        } else if (s->levels == 1u) {
-            sq_c0 = mu * idt;
-            sq_hist = mu * s->h0_1 * idt;
-        } else {
-            sq_c0 = 0.0f; /* first step: no storage term, as the reference */
-            sq_hist = 0.0f;
-        }
-    }
-
-    /* predictor: the quadratic through the last three steps (equal steps), else linear */
+    /* mu dh0/dt = sq_c0 h0 - sq_hist (variable-step BDF2 from the third level, backward Euler at the
+     * second, none at the first step as the reference); predictor: the quadratic through the last
+     * three steps (equal steps), else linear, none after an unconverged step */
     x = s->h0_1;
-    if (s->last_noconv) {
-        /* after an unconverged step: restart from it, no extrapolation of a jump */
-    } else if (s->levels >= 3u && in->dt_s == s->dt_1) {
-        x = 3.0f * (s->h0_1 - s->h0_2) + s->h0_3;
+    if (s->levels >= 2u && in->dt_s == s->dt_1) {
+        sq_c0 = mu * 1.5f * idt;
+        sq_hist = mu * (2.0f * s->h0_1 - 0.5f * s->h0_2) * idt;
+        if (!s->last_noconv) {
+            x = (s->levels >= 3u) ? 3.0f * (s->h0_1 - s->h0_2) + s->h0_3 : 2.0f * s->h0_1 - s->h0_2;
+        }
     } else if (s->levels >= 2u && s->dt_1 > 0.0f) {
-        x = s->h0_1 + (s->h0_1 - s->h0_2) * (in->dt_s / s->dt_1);
+        const float om = in->dt_s / s->dt_1, i1 = 1.0f / (1.0f + om);
+        sq_c0 = mu * (1.0f + 2.0f * om) * i1 * idt;
+        sq_hist = mu * ((1.0f + om) * s->h0_1 - om * om * i1 * s->h0_2) * idt;
+        if (!s->last_noconv) {
+            x = s->h0_1 + (s->h0_1 - s->h0_2) * om;
+        }
+    } else if (s->levels == 1u) {
+        sq_c0 = mu * idt;
+        sq_hist = mu * s->h0_1 * idt;
+    } else {
+        sq_c0 = 0.0f;
+        sq_hist = 0.0f;
     }
     if (x < h_lo) {
         x = h_lo;
@@ -103,19 +97,21 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
     if (x > RW_RING_H0_MAX_M) {
         x = RW_RING_H0_MAX_M;
     }
-    res = 0.0f;
-    jac = 0.0f;
     for (it = 0u; it < max_evals; ++it) {
         /* residual g(h0) = F' + W_A - f_net (decreasing in h0) and its slope */
-        if (rw_fm_film(r, x, mu_u, sq_c0 * x - sq_hist, sq_c0, dp, &fo) != 0u) {
-            flags |= RW_RING_F_CLAMP;
-        }
+        flags |= (rw_fm_film(r, x, mu_u, sq_c0 * x - sq_hist, sq_c0, dp, &fo) != 0u) ? RW_RING_F_CLAMP : 0u;
         (void)rw_fm_asp(r, x, &as);
         ++evals;
         res = fo.load_n + as.w_n - f_net;
         jac = fo.dload_npm + as.dw_npm;
         if (!(jac < 0.0f)) {
-            jac = (s->slope < 0.0f) ? s->slope : -f_load / r->sigma_m; /* no usable slope: the last one */
+            jac = (s->slope < 0.0f) ? s->slope : -f_net / r->sigma_m; /* no usable slope: the last one */
+        }
+        dx = -res / jac;
+        if (it == 0u && rw_fabs_f32(dx) <= RW_RING_DX_ACC * r->sigma_m) {
+            xn = x + dx; /* the common case: the predictor's Newton step is already small */
+            conv = 1;
+            break;
         }
         if (res > 0.0f) {
             if (!have_lo || x > lo) {
@@ -131,7 +127,6 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         /* Newton, the step bounded by half a sigma plus a quarter of the film (thick films move fast) */
         {
             const float dxm = 0.5f * r->sigma_m + 0.25f * rw_fabs_f32(x + RW_FM_H_SHIFT * r->sigma_m);
-            dx = -res / jac;
             if (dx > dxm) {
                 dx = dxm;
             }
@@ -145,7 +140,7 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
                 dx = xn - x;
             }
         }
-        if (rw_fabs_f32(dx) <= dx_acc) {
+        if (rw_fabs_f32(dx) <= RW_RING_DX_ACC * r->sigma_m) {
             conv = 1;
             break;
         }
@@ -162,7 +157,7 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
     if (!conv) {
         flags |= RW_RING_F_NOCONV;
     }
-    if (xn >= RW_RING_H0_MAX_M) {
+    if (!(xn < RW_RING_H0_MAX_M)) {
         xn = RW_RING_H0_MAX_M;
         if (res > 0.0f) {
             flags |= RW_RING_F_COLLAPSE; /* the groove closes the balance */
@@ -179,44 +174,41 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
      * continued along its logarithmic slope (exact for the table's geometric interpolation inside
      * a node interval; evaluated again after a long step) */
     {
-        const float zw = (as.w_n > 0.0f) ? as.dw_npm / as.w_n * dx : 0.0f;
-        float w_asp, a_c;
-        if (rw_fabs_f32(zw) <= 0.5f && rw_fabs_f32(as.dlnac_pm * dx) <= 0.5f) {
+        const float zw = as.dlnw_pm * dx, za = as.dlnac_pm * dx;
+        float w_asp, a_c, w_h;
+        if (rw_fabs_f32(zw) <= 0.5f && rw_fabs_f32(za) <= 0.5f) {
             w_asp = as.w_n * (1.0f + zw * (1.0f + zw * (0.5f + zw * (1.0f / 6.0f))));
-            a_c = as.a_c_m2 * (1.0f + as.dlnac_pm * dx);
+            a_c = as.a_c_m2 * (1.0f + za);
         } else {
             (void)rw_fm_asp(r, xn, &as);
             w_asp = as.w_n;
             a_c = as.a_c_m2;
         }
+        w_h = fo.load_n + fo.dload_npm * dx; /* above the cavity pressure */
         out->h0_m = xn;
         out->h_min_m = xn + r->h_min_off_m;
-        out->w_hydro_n = fo.load_n + fo.dload_npm * dx + p_cav * r->width_m * r->circ_m;
+        out->w_hydro_n = w_h + p_cav * r->bl_m2;
         out->w_asp_n = w_asp;
         out->a_c_m2 = a_c;
         out->dist_row = as.row;
         out->f_hydro_n = fo.fric_n;
         out->f_asp_n = (u > 0.0f ? 1.0f : (u < 0.0f ? -1.0f : 0.0f)) * (r->tau0_pa * a_c + r->alpha0 * w_asp);
+        out->t_film_k = t_film;
+        out->mu_pas = mu;
+        out->evals = (uint8_t)evals;
+        out->flags = (uint8_t)flags;
+        /* commit the time level */
+        s->h0_3 = s->h0_2;
+        s->h0_2 = s->h0_1;
+        s->h0_1 = xn;
+        s->dt_1 = in->dt_s;
+        if (s->levels < 3u) {
+            s->levels = (uint8_t)(s->levels + 1u);
+        }
+        s->last_noconv = (uint8_t)((flags & RW_RING_F_NOCONV) != 0u);
+        s->f_prev_down_n = out->f_hydro_n + out->f_asp_n;
+        s->mu_prev_pas = mu0;
+        s->p_film_pa = w_h > 0.0f ? w_h * r->inv_bl_pm2 : 0.0f;
     }
-    out->t_film_k = t_film;
-    out->mu_pas = mu;
-    out->evals = (uint8_t)evals;
-    out->flags = (uint8_t)flags;
-
-    /* commit the time level */
-    s->h0_3 = s->h0_2;
-    s->h0_2 = s->h0_1;
-    s->h0_1 = xn;
-    s->dt_1 = in->dt_s;
-    if (s->levels < 3u) {
-        s->levels = (uint8_t)(s->levels + 1u);
-    }
-    s->last_noconv = (uint8_t)((flags & RW_RING_F_NOCONV) != 0u);
-    s->f_prev_down_n = out->f_hydro_n + out->f_asp_n;
-    s->mu_prev_pas = mu0;
-    s->p_film_pa = (out->w_hydro_n - p_cav * r->width_m * r->circ_m) / (r->width_m * r->circ_m);
-    if (s->p_film_pa < 0.0f) {
-        s->p_film_pa = 0.0f;
-    }
-    return out->flags;
+    return flags;
 }

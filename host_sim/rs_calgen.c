@@ -168,6 +168,7 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
     rt->inv_dq = (float)(1.0 / (double)rt->dq);
     rt->q0_dq = (float)((double)rt->q0 / (double)rt->dq);
     rt->bl_m2 = (float)((double)rt->width_m * (double)rt->circ_m);
+    rt->inv_bl_pm2 = (float)(1.0 / ((double)rt->width_m * (double)rt->circ_m));
     rt->c_u_m = (float)(6.0 * (double)rt->width_m);
     rt->c_s_m2 = (float)(12.0 * (double)rt->width_m * (double)rt->width_m);
     rt->f_elastic_n = (float)((double)rt->p_elastic_pa * (double)rt->width_m * (double)rt->circ_m);
@@ -555,6 +556,7 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
         wf(f, "inv_dq", g->inv_dq);
         wf(f, "q0_dq", g->q0_dq);
         wf(f, "bl_m2", g->bl_m2);
+        wf(f, "inv_bl_pm2", g->inv_bl_pm2);
         wf(f, "c_u_m", g->c_u_m);
         wf(f, "c_s_m2", g->c_s_m2);
         wf(f, "f_elastic_n", g->f_elastic_n);

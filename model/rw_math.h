@@ -45,9 +45,9 @@ double rw_sqrt_f64(double x);
 void rw_sincos_deg_f32(float deg, float *s, float *c);
 void rw_sincos_deg_f64(double deg, double *s, double *c);
 
-/** |x| */
-static inline float rw_fabs_f32(float x) { return x < 0.0f ? -x : x; }
-static inline double rw_fabs_f64(double x) { return x < 0.0 ? -x : x; }
+/** |x| (clears the sign bit: one vabs.f32 / andps, no libm call under GCC and clang; -0 -> +0) */
+static inline float rw_fabs_f32(float x) { return __builtin_fabsf(x); }
+static inline double rw_fabs_f64(double x) { return __builtin_fabs(x); }
 
 /** Quiet NaN and +infinity, built from bits (no libm). */
 float rw_nan_f32(void);
