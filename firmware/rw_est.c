@@ -80,7 +80,9 @@ rw_status_t rw_est_push_sample(rw_est_t *est, float crank_deg, float p_cyl_pa, f
             return RW_E_ORDER;
         }
     }
-    if (rw_kin_eval_f32(c->stroke_m, c->rod_m, speed_rpm, crank_deg, &k) != RW_OK) {
+    if (est->model != NULL) {
+        rw_est_model_kin(est->model, crank_deg, speed_rpm, &k);
+    } else if (rw_kin_eval_f32(c->stroke_m, c->rod_m, speed_rpm, crank_deg, &k) != RW_OK) {
         rw_sat_inc_u16(&est->diag.rej_range); /* unreachable with a checked calibration */
         return RW_E_RANGE;
     }
@@ -178,11 +180,20 @@ rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
         unsigned j;
         for (j = 0u; j <= RW_EST_WEAR_DEG; ++j) {
             rw_kin_f32_t k;
-            m->wx_m[j] = (rw_kin_eval_f32(cal->stroke_m, cal->rod_m, 1000.0f, (float)j, &k) == RW_OK) ? k.x_m : 0.0f;
+            /* at 60 / (2 pi) rpm: omega = 1 rad/s, v = dx/dtheta, a = d2x/dtheta2 */
+            if (rw_kin_eval_f32(cal->stroke_m, cal->rod_m, 9.54929659f, (float)j, &k) != RW_OK) {
+                k.x_m = 0.0f;
+                k.v_mps = 0.0f;
+                k.a_mps2 = 0.0f;
+            }
+            m->wx_m[j] = k.x_m;
+            m->kxp_m[j] = k.v_mps;
+            m->kxpp_m[j] = k.a_mps2;
         }
     }
     m->deg_prev = 0.0f;
     m->wear_next = 0u;
+    m->sweep.active = 0u;
     m->wear_have_prev = 0u;
     m->pad2_ = 0u;
     rw_wear_tab_init(&m->wear);
@@ -211,10 +222,10 @@ rw_status_t rw_est_attach(rw_est_t *est, rw_est_model_t *m)
     return RW_OK;
 }
 
-/* deposit accumulator e (ring e / RW_EST_WEAR_DEG, crank degree e % RW_EST_WEAR_DEG) into the
- * liner table and the ring's total, and clear it: Eq. 19 per unit area, dh = kappa p_asp ds /
- * (3 sigma_s), the face swept over the degree's travel (rw_wear_tab_sweep) */
-static void est_wear_deposit(rw_est_model_t *m, unsigned e)
+/* start the deposit of accumulator e (ring e / RW_EST_WEAR_DEG, crank degree e % RW_EST_WEAR_DEG)
+ * into the liner table (m->sweep) and the ring's total, and clear it: Eq. 19 per unit area,
+ * dh = kappa p_asp ds / (3 sigma_s), the face swept over the degree's travel */
+static int est_wear_begin(rw_est_model_t *m, unsigned e)
 {
     const rw_cal_t *c = m->cal;
     const unsigned r = e / RW_EST_WEAR_DEG, j = e - r * RW_EST_WEAR_DEG;
@@ -223,18 +234,49 @@ static void est_wear_deposit(rw_est_model_t *m, unsigned e)
     if (wd > 0.0f) {
         const float z0 = cr->position_m + m->wx_m[j], z1 = cr->position_m + m->wx_m[j + 1u];
         const float sw = rw_fabs_f32(z1 - z0) * wd; /* load x travel [N m] */
+        m->wacc[r].w_ndeg[j] = 0.0f;
         rw_wear_tab_add_ring(&m->wear, r, rw_wear_tab_lsb(&m->wear, sw * cr->wear_ring_k));
         /* the liner bins hold the bore's circumferential mean (the gap arc is not worn) */
-        rw_wear_tab_sweep(&m->wear, c, cr, z0, z1, sw * cr->wear_liner_k, m->wacc[r].row[j]);
-        m->wacc[r].w_ndeg[j] = 0.0f;
+        return rw_wear_sweep_begin(&m->sweep, &m->wear, c, cr, z0, z1, sw * cr->wear_liner_k, m->wacc[r].row[j]);
     }
+    return 0;
+}
+
+/* the deferred deposit's share of one sample: start the next accumulator when none is in
+ * progress (examining at most two), then at most RW_EST_WEAR_BINS_PER_STEP bins */
+static void est_wear_work(rw_est_model_t *m)
+{
+    unsigned i;
+    for (i = 0u; i < 2u && !m->sweep.active; ++i) {
+        (void)est_wear_begin(m, m->wear_next);
+        m->wear_next = (uint16_t)((m->wear_next + 1u < RW_CAL_RINGS * RW_EST_WEAR_DEG) ? m->wear_next + 1u : 0u);
+    }
+    (void)rw_wear_sweep_run(&m->sweep, &m->wear, RW_EST_WEAR_BINS_PER_STEP);
+}
+
+void rw_est_model_kin(const rw_est_model_t *m, float crank_deg, float speed_rpm, rw_kin_f32_t *k)
+{
+    const float th = crank_deg >= 360.0f ? crank_deg - 360.0f : crank_deg;
+    const float w = speed_rpm * 0.104719755f; /* 2 pi / 60 */
+    unsigned j = (th > 0.0f) ? (unsigned)th : 0u;
+    float f;
+    if (j > RW_EST_WEAR_DEG - 1u) {
+        j = RW_EST_WEAR_DEG - 1u;
+    }
+    f = th - (float)j;
+    k->x_m = m->wx_m[j] + f * (m->wx_m[j + 1u] - m->wx_m[j]);
+    k->v_mps = w * (m->kxp_m[j] + f * (m->kxp_m[j + 1u] - m->kxp_m[j]));
+    k->a_mps2 = w * w * (m->kxpp_m[j] + f * (m->kxpp_m[j + 1u] - m->kxpp_m[j]));
 }
 
 void rw_est_wear_flush(rw_est_model_t *m)
 {
     unsigned e;
+    (void)rw_wear_sweep_run(&m->sweep, &m->wear, RW_WEAR_SWEEP_MAX_BINS);
     for (e = 0u; e < RW_CAL_RINGS * RW_EST_WEAR_DEG; ++e) {
-        est_wear_deposit(m, e);
+        if (est_wear_begin(m, e)) {
+            (void)rw_wear_sweep_run(&m->sweep, &m->wear, RW_WEAR_SWEEP_MAX_BINS);
+        }
     }
 }
 
@@ -357,9 +399,8 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
     }
     m->deg_prev = crank_deg;
     m->wear_have_prev = 1u;
-    /* one wear accumulator deposited per sample: bounded, the same cost every sample */
-    est_wear_deposit(m, m->wear_next);
-    m->wear_next = (uint16_t)((m->wear_next + 1u < RW_CAL_RINGS * RW_EST_WEAR_DEG) ? m->wear_next + 1u : 0u);
+    /* the deferred wear deposit, bounded per sample */
+    est_wear_work(m);
     m->acc_t_s += dt_s;
 }
 

@@ -64,7 +64,7 @@ typedef struct {
 } rw_est_diag_t;
 
 /** Film-map evaluations one sample may spend on all rings together (bounded work per step). */
-#define RW_EST_STEP_EVALS 7u
+#define RW_EST_STEP_EVALS 5u
 /** Evaluations each ring is guaranteed within that budget. */
 #define RW_EST_RING_MIN_EVALS 1u
 
@@ -94,6 +94,8 @@ typedef struct {
 /** Wear accumulators: one per ring and crank degree of a revolution (both strokes of the cycle
  * sweep the same face positions), deposited into the liner table round-robin, one a sample. */
 #define RW_EST_WEAR_DEG 360u
+/** Liner bins the deferred wear deposit writes per sample (bounded work; a deposit spans ~4). */
+#define RW_EST_WEAR_BINS_PER_STEP 3u
 /** Most crank-degree bins one sample's step is split over (steps up to max_step_deg + 1). */
 #define RW_EST_WEAR_SPAN 8u
 
@@ -113,9 +115,12 @@ typedef struct {
     float acc_t_s;           /**< time covered by the cycle in progress */
     rw_est_wear_acc_t wacc[RW_CAL_RINGS];
     float wx_m[RW_EST_WEAR_DEG + 1u]; /**< piston position below TDC at each crank degree 0..360 [m] */
+    float kxp_m[RW_EST_WEAR_DEG + 1u];  /**< its derivative dx/dtheta [m/rad] (velocity at 1 rad/s) */
+    float kxpp_m[RW_EST_WEAR_DEG + 1u]; /**< d2x/dtheta2 [m/rad^2] (acceleration at 1 rad/s) */
     float w_prev_n[RW_CAL_RINGS];     /**< asperity load of the previous sample [N] */
     float deg_prev;                   /**< crank angle of the previous sample [deg] */
     uint16_t wear_next;               /**< next accumulator to deposit (ring * RW_EST_WEAR_DEG + degree) */
+    rw_wear_sweep_t sweep;            /**< the deposit in progress (RW_EST_WEAR_BINS_PER_STEP bins a sample) */
     uint8_t wear_have_prev;           /**< deg_prev / w_prev_n valid */
     uint8_t pad2_;
     rw_wear_tab_t wear;
@@ -124,7 +129,7 @@ typedef struct {
     uint8_t pad_[3];
 } rw_est_model_t;
 
-RW_STATIC_ASSERT(sizeof(rw_est_model_t) <= 14336u, rw_est_model_t_fits_budget);
+RW_STATIC_ASSERT(sizeof(rw_est_model_t) <= 17408u, rw_est_model_t_fits_budget);
 
 /** Estimator instance: caller-owned, initialise with rw_est_init(). */
 typedef struct {
@@ -178,13 +183,21 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
                  float dt_s, int bridged);
 
 /**
- * Deposit every wear accumulator into the liner table now (normally one is
- * deposited per sample, so the table lags the model by at most
- * RW_CAL_RINGS * RW_EST_WEAR_DEG samples, 2.5 cycles at one sample per degree).
+ * Deposit every wear accumulator into the liner table now (normally
+ * RW_EST_WEAR_BINS_PER_STEP liner bins of the deposit in progress are written
+ * per sample, about 0.6 accumulators, so the table lags the model by about
+ * four cycles at one sample per degree).
  * For shutdown, tests and comparisons; bounded (RW_CAL_RINGS * RW_EST_WEAR_DEG
  * deposits), not for the sample loop.
  */
 void rw_est_wear_flush(rw_est_model_t *m);
+
+/**
+ * Piston kinematics at crank_deg [0, 720) and speed_rpm from the model's
+ * per-degree tables (model/rw_kin at the nodes, linear between them: exact at
+ * whole degrees, relative error ~4e-5 in v and a between them).
+ */
+void rw_est_model_kin(const rw_est_model_t *m, float crank_deg, float speed_rpm, rw_kin_f32_t *k);
 
 /** Close the cycle in progress (called at each 720 -> 0 wrap): publishes m->cycle. */
 void rw_est_cycle_done(rw_est_model_t *m);

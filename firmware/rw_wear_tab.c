@@ -114,40 +114,55 @@ float rw_wear_tab_liner_m(const rw_wear_tab_t *t, unsigned bin)
         }                                                                                           \
     } while (0)
 
-void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r, float z0_m, float z1_m,
-                       float vol_m2, unsigned row)
+int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r,
+                        float z0_m, float z1_m, float vol_m2, unsigned row)
 {
     const float inv_dz = cal->wear_inv_dz_pm;
     const float ihs = r->inv_strip_pm; /* sub-strips per metre */
     const float d = z1_m - z0_m;
     const float zlo = d >= 0.0f ? z0_m : z1_m;
     const float g0 = (zlo - cal->wear_z0_m) * inv_dz;
-    const float g1 = g0 + (rw_fabs_f32(d) + r->width_m) * inv_dz;
-    const float scale = vol_m2 * inv_dz * RW_WEAR_INV_LSB; /* LSB per unit share */
-    const float u0 = (cal->wear_z0_m - z0_m) * ihs, u1 = (cal->wear_z0_m - z1_m) * ihs; /* face coordinate of depth 0 */
-    const float du = cal->wear_dz_m * ihs;                                                /* one bin in sub-strips */
-    const int small = !(rw_fabs_f32(d) * ihs >= RW_WEAR_SWEEP_MIN_STRIPS);
-    const float um = 0.5f * (u0 + u1), qs = small ? 0.0f : 1.0f / (d * ihs);
-    const uint16_t *c, *q;
-    float s_lo = 0.0f, ue;
-    unsigned k, b;
+    w->active = 0u;
     if (!(vol_m2 > 0.0f) || row >= RW_DIST_N) {
-        return;
+        return 0;
     }
-    if (!(g0 >= 0.0f) || !(g1 <= (float)RW_WEAR_BINS)) {
+    w->g1 = g0 + (rw_fabs_f32(d) + r->width_m) * inv_dz;
+    if (!(g0 >= 0.0f) || !(w->g1 <= (float)RW_WEAR_BINS)) {
         rw_sat_inc_u16(&t->outside);
-        return;
+        return 0;
     }
-    c = r->sub_cum[row];
-    q = r->sub_int[row];
-    b = (unsigned)g0;
-    ue = (float)(b + 1u) * du;
-    for (k = 0u; k < RW_WEAR_SWEEP_MAX_BINS && b < RW_WEAR_BINS; ++k, ++b, ue += du) {
-        const int last = !((float)(b + 1u) < g1);
+    w->scale = vol_m2 * inv_dz * RW_WEAR_INV_LSB; /* LSB per unit share */
+    w->u0 = (cal->wear_z0_m - z0_m) * ihs;       /* face coordinates of depth 0 at the two ends */
+    w->u1 = (cal->wear_z0_m - z1_m) * ihs;
+    w->du = cal->wear_dz_m * ihs; /* one bin in sub-strips */
+    w->small = (uint8_t)(!(rw_fabs_f32(d) * ihs >= RW_WEAR_SWEEP_MIN_STRIPS));
+    w->qs = w->small ? 0.0f : 1.0f / (d * ihs);
+    w->c = r->sub_cum[row];
+    w->q = r->sub_int[row];
+    w->b = (uint16_t)g0;
+    w->k = 0u;
+    w->ue = (float)(w->b + 1u) * w->du;
+    w->s_lo = 0.0f;
+    w->active = 1u;
+    return 1;
+}
+
+int rw_wear_sweep_run(rw_wear_sweep_t *w, rw_wear_tab_t *t, unsigned max_bins)
+{
+    const uint16_t *c = w->c, *q = w->q;
+    const float du = w->du, u0 = w->u0, u1 = w->u1, qs = w->qs, um = 0.5f * (w->u0 + w->u1), g1 = w->g1;
+    const float scale = w->scale;
+    float s_lo = w->s_lo, ue = w->ue;
+    unsigned n, b = w->b, k = w->k;
+    if (!w->active) {
+        return 1;
+    }
+    for (n = 0u; n < max_bins; ++n, ++k, ++b, ue += du) {
+        const int last = !((float)(b + 1u) < g1) || k + 1u >= RW_WEAR_SWEEP_MAX_BINS || b + 1u >= RW_WEAR_BINS;
         float s_hi = 1.0f, v;
         if (!last) {
             /* swept share above the lower edge of bin b: the mean of C over the face positions */
-            if (small) {
+            if (w->small) {
                 const float um_e = ue + um;
                 WEAR_C(c, um_e, s_hi);
             } else {
@@ -157,8 +172,8 @@ void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_
                 WEAR_Q(c, q, ub, qb);
                 s_hi = (qa - qb) * qs;
             }
-        } else if (k + 1u == RW_WEAR_SWEEP_MAX_BINS) {
-            rw_sat_inc_u16(&t->clamped);
+        } else if ((float)(b + 1u) < g1) {
+            rw_sat_inc_u16(&t->clamped); /* longer than RW_WEAR_SWEEP_MAX_BINS: the rest in this bin */
         }
         v = scale * (s_hi - s_lo) + 0.5f; /* rounded to the LSB */
         if (v >= 1.0f) {
@@ -170,7 +185,22 @@ void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_
             s_lo = s_hi;
         }
         if (last) {
-            break;
+            w->active = 0u;
+            return 1;
         }
+    }
+    w->b = (uint16_t)b;
+    w->k = (uint8_t)k;
+    w->ue = ue;
+    w->s_lo = s_lo;
+    return 0;
+}
+
+void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r, float z0_m, float z1_m,
+                       float vol_m2, unsigned row)
+{
+    rw_wear_sweep_t w;
+    if (rw_wear_sweep_begin(&w, t, cal, r, z0_m, z1_m, vol_m2, row)) {
+        (void)rw_wear_sweep_run(&w, t, RW_WEAR_SWEEP_MAX_BINS);
     }
 }

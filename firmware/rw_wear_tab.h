@@ -81,6 +81,21 @@ void rw_wear_tab_strip(rw_wear_tab_t *t, const rw_cal_t *cal, float z_top_m, flo
 void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r, float z0_m, float z1_m,
                        float vol_m2, unsigned row);
 
+/** A sweep in progress (rw_wear_tab_sweep split over calls: bounded work per call). */
+typedef struct {
+    float g1, scale, u0, u1, du, qs, ue, s_lo;
+    const uint16_t *c, *q;
+    uint16_t b;
+    uint8_t k, small, active, pad_[3];
+} rw_wear_sweep_t;
+
+/** Start the sweep of rw_wear_tab_sweep into *w; 0 (and w inactive) when there is nothing to deposit. */
+int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r,
+                        float z0_m, float z1_m, float vol_m2, unsigned row);
+
+/** Deposit at most max_bins more bins of the sweep; 1 when it is complete (or inactive). */
+int rw_wear_sweep_run(rw_wear_sweep_t *w, rw_wear_tab_t *t, unsigned max_bins);
+
 /** Liner bin depth [m] as float (for reports; the exact value is liner_lsb). */
 float rw_wear_tab_liner_m(const rw_wear_tab_t *t, unsigned bin);
 
