@@ -113,6 +113,11 @@ $(CAL_H) $(TRACE_H) &: $(GEN_CAL) $(STUDY_INI)
 	@mkdir -p $(@D)
 	$(GEN_CAL) $(STUDY_INI) $(CAL_H) rw_cal_study $(TRACE_H)
 
+# offline analysis of the face deformation's effect on the asperity load (not part of the build)
+$(BUILD)/host/defl_probe: host_sim/tools/defl_probe.c $(HOSTSIM_OBJ) $(HOST_FW_OBJ) $(HOST_HAL_OBJ)
+	@mkdir -p $(@D)
+	$(CC) $(WARN_HOST) $(OMP) $(HOST_OPT) $(INC) -Ihost_sim $^ -o $@ -lm
+
 $(BUILD)/host/fit_gt: host_sim/tools/fit_gt.c
 	@mkdir -p $(@D)
 	$(CC) -std=c99 -Wall -Wextra -O2 $< -o $@ -lm

@@ -197,6 +197,7 @@ void rs_ringdyn_free(rs_ringdyn_t *r)
 
 const rs_film_t *rs_ringdyn_film(const rs_ringdyn_t *r) { return r->film; }
 const double *rs_ringdyn_p_asp(const rs_ringdyn_t *r) { return r->p_asp; }
+const double *rs_ringdyn_amat(const rs_ringdyn_t *r) { return r->amat; }
 
 typedef struct {
     rs_ringdyn_t *r;
@@ -415,6 +416,10 @@ int rs_ringdyn_step(rs_ringdyn_t *r, const rs_ringdyn_in_t *in, rs_ringdyn_out_t
     out->film_restarts = e.restarts;
     out->film_converged = e.res.converged;
     out->bdf1 = (attempt > 1);
+    out->u_mps = u;
+    out->p_above_pa = in->p_above_pa;
+    out->p_below_pa = in->p_below_pa;
+    out->p_cav_pa = e.op.p_cav_pa;
     r->f_prev_down = out->f_hydro_n + out->f_asp_n;
     r->mu_prev = rw_roelands_mu_pas_f64(&m->roelands, 0.0, t_film);
     return ok ? 0 : -1;

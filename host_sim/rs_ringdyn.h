@@ -117,6 +117,9 @@ typedef struct {
     int film_restarts;           /**< film solves redone damped after a diverged EHL iteration */
     int bdf1;                    /**< 1: redone with backward Euler after BDF2 failed */
     int collapsed;               /**< 1: radial collapse, h0 at RS_RINGDYN_H0_MAX_M (residual_rel 0) */
+    /* the step's film forcing (for offline analysis of the reference) */
+    double u_mps;                /**< liner velocity relative to the ring, +x [m/s] */
+    double p_above_pa, p_below_pa, p_cav_pa;
 } rs_ringdyn_out_t;
 
 typedef struct rs_ringdyn rs_ringdyn_t;
@@ -131,5 +134,8 @@ void rs_ringdyn_commit(rs_ringdyn_t *r);
 const rs_film_t *rs_ringdyn_film(const rs_ringdyn_t *r);
 /** Asperity pressure field of the last step [Pa] (nx*ny, x fastest). */
 const double *rs_ringdyn_p_asp(const rs_ringdyn_t *r);
+/** ny == 1 with deformation: the row's nx x nx influence matrix [m/Pa] (v_i = sum_k a[i nx + k] p_k,
+ * before the crown reference is taken); NULL otherwise. */
+const double *rs_ringdyn_amat(const rs_ringdyn_t *r);
 
 #endif
