@@ -48,6 +48,14 @@
 #define RW_MU_NT 21u          /**< viscosity table: temperature nodes */
 #define RW_MU_NP 9u           /**< viscosity table: pressure nodes */
 #define RW_ASP_N 81u          /**< asperity-table nodes */
+/* deformation correction maps (docs/ESTIMATOR.md "Face deformation") on a run of film nodes:
+ * dload on nodes RW_FM_DQ0 .. RW_FM_DQ0 + RW_FM_NQD - 1 (H0 -0.48 .. 4.15), dwasp on
+ * RW_FM_WQ0 .. RW_FM_WQ0 + RW_FM_NQW - 1 (H0 -0.85 .. 1.16); below its first node a map
+ * holds that node's value, above its last node it tapers to zero over one film interval */
+#define RW_FM_DQ0 7u
+#define RW_FM_NQD 7u
+#define RW_FM_WQ0 6u
+#define RW_FM_NQW 5u
 #define RW_ASP_H0_MIN (-2.0f) /**< first node H0 = h0 / sigma */
 #define RW_ASP_DH 0.1f        /**< node spacing in H0 (last node H0 = 6) */
 
@@ -73,6 +81,15 @@ typedef struct {
     float fric_scale[RW_FM_NQ];
     int16_t load[RW_FM_NQ][RW_FM_NS][RW_FM_NS]; /**< [q][y][x] */
     int16_t fric[RW_FM_NQ][RW_FM_NS][RW_FM_NS];
+    /* face deformation, first order in the compliance (the crown-relative deflection
+     * v = A p' of the rigid solution's gauge pressure, A the ring's elastic row matrix):
+     *   dF_z = R1^2 B L  G_dload(q, x, y)   (p' and v both linear in R1)
+     *   dW_A = R1 B L    G_dwasp(q, x, y)   (dGT/dh on the rigid gap times v)
+     * same direction nodes and triangles as load, int8 with a float scale per q node */
+    float dload_scale[RW_FM_NQD]; /**< G_dload = dload[i] * dload_scale[i] [1/Pa] */
+    float dwasp_scale[RW_FM_NQW]; /**< G_dwasp = dwasp[i] * dwasp_scale[i] */
+    int8_t dload[RW_FM_NQD][RW_FM_NS][RW_FM_NS]; /**< [q - RW_FM_DQ0][y][x] */
+    int8_t dwasp[RW_FM_NQW][RW_FM_NS][RW_FM_NS]; /**< [q - RW_FM_WQ0][y][x] */
     /* asperity tables on a uniform H0 axis RW_ASP_H0_MIN + i RW_ASP_DH (beyond its end W_A = 0) */
     float wasp[RW_ASP_N];    /**< W_A / L [N/m] */
     float ln_wasp[RW_ASP_N]; /**< its logarithm (geometric interpolation) */
@@ -113,8 +130,9 @@ typedef struct {
     rw_cal_ring_t ring[RW_CAL_RINGS];
 } rw_cal_t;
 
-/* 5 rings x ~17 KiB of maps: the calibration takes at most 106 KiB of the 128 KiB flash */
-RW_STATIC_ASSERT(sizeof(rw_cal_ring_t) <= (size_t)21u * 1024u, rw_cal_ring_fits);
-RW_STATIC_ASSERT(sizeof(rw_cal_t) <= (size_t)106u * 1024u, rw_cal_fits_flash_share);
+/* 5 rings x ~22.6 KiB of maps (film 15.8, asperity 4.0, deformation correction 2.0): the
+ * calibration takes at most 116 KiB of the 128 KiB flash */
+RW_STATIC_ASSERT(sizeof(rw_cal_ring_t) <= (size_t)23u * 1024u, rw_cal_ring_fits);
+RW_STATIC_ASSERT(sizeof(rw_cal_t) <= (size_t)116u * 1024u, rw_cal_fits_flash_share);
 
 #endif /* RW_CAL_H */

@@ -25,6 +25,40 @@ static float fm_tri(const int16_t (*g)[RW_FM_NS], unsigned ix, unsigned iy, floa
     return f00 + t * (f01 - f00) + s * (f11 - f01);
 }
 
+/* the same on an int8 correction map */
+static float fm_tri8(const int8_t (*g)[RW_FM_NS], unsigned ix, unsigned iy, float s, float t, int anti)
+{
+    const float f00 = (float)g[iy][ix], f10 = (float)g[iy][ix + 1u];
+    const float f01 = (float)g[iy + 1u][ix], f11 = (float)g[iy + 1u][ix + 1u];
+    if (anti) {
+        if (s + t <= 1.0f) {
+            return f00 + s * (f10 - f00) + t * (f01 - f00);
+        }
+        return f11 + (1.0f - s) * (f01 - f11) + (1.0f - t) * (f10 - f11);
+    }
+    if (s >= t) {
+        return f00 + s * (f10 - f00) + t * (f11 - f10);
+    }
+    return f00 + t * (f01 - f00) + s * (f11 - f01);
+}
+
+/* deformation correction map value at film interval iq, weight wq (rw_cal.h): n slices from film
+ * node q0, the first slice's value below, tapered to zero over the interval above the last */
+static float fm_defl(const int8_t (*m)[RW_FM_NS][RW_FM_NS], const float *scale, unsigned q0, unsigned n, unsigned iq,
+                     float wq, unsigned ix, unsigned iy, float s, float u, int anti)
+{
+    float g0, g1;
+    if (iq < q0) {
+        return fm_tri8(m[0], ix, iy, s, u, anti) * scale[0];
+    }
+    if (iq >= q0 + n) {
+        return 0.0f;
+    }
+    g0 = fm_tri8(m[iq - q0], ix, iy, s, u, anti) * scale[iq - q0];
+    g1 = (iq + 1u < q0 + n) ? fm_tri8(m[iq + 1u - q0], ix, iy, s, u, anti) * scale[iq + 1u - q0] : 0.0f;
+    return g0 + wq * (g1 - g0);
+}
+
 /* geometric interpolation k[i] (k[i+1]/k[i])^w between q nodes, the power
  * e^(w d), d = l[i+1] - l[i] (l = ln k), by its Taylor polynomial of degree
  * 5 (|w d| <= ~1 between nodes: relative error < 2e-4); no exp call */
@@ -115,6 +149,7 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
     r1 = rw_fabs_f32(pu) + rw_fabs_f32(ps) + rw_fabs_f32(pg);
     out->load_n = 0.0f;
     out->fric_n = 0.0f;
+    out->dwasp_n = 0.0f;
     if (!(r1 > 0.0f)) {
         return flags;
     }
@@ -134,6 +169,22 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
     g0 = fm_tri(r->load[iq], ix, iy, s, u, anti) * r->load_scale[iq];
     g1 = fm_tri(r->load[iq + 1u], ix, iy, s, u, anti) * r->load_scale[iq + 1u];
     out->load_n = r1 * r->width_m * r->circ_m * (g0 + wq * (g1 - g0));
+    {
+        /* face deformation, first order in the compliance (rw_cal.h): dF = R1^2 B L G_dload,
+         * dW_A = R1 B L G_dwasp; the load correction bounded by half the rigid load (safeguard
+         * of the linearisation, outside what the cycle visits) */
+        const float bl = r->width_m * r->circ_m;
+        float dl = r1 * r1 * bl * fm_defl(r->dload, r->dload_scale, RW_FM_DQ0, RW_FM_NQD, iq, wq, ix, iy, s, u, anti);
+        const float lim = 0.5f * rw_fabs_f32(out->load_n);
+        if (dl > lim) {
+            dl = lim;
+        }
+        if (dl < -lim) {
+            dl = -lim;
+        }
+        out->load_n += dl;
+        out->dwasp_n = r1 * bl * fm_defl(r->dwasp, r->dwasp_scale, RW_FM_WQ0, RW_FM_NQW, iq, wq, ix, iy, s, u, anti);
+    }
     if (want_fric) {
         g0 = fm_tri(r->fric[iq], ix, iy, s, u, anti) * r->fric_scale[iq];
         g1 = fm_tri(r->fric[iq + 1u], ix, iy, s, u, anti) * r->fric_scale[iq + 1u];

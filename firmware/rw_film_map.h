@@ -22,6 +22,7 @@
 typedef struct {
     float load_n; /**< film force above the cavity pressure, whole ring [N] */
     float fric_n; /**< film friction, whole ring [N] (only when asked for) */
+    float dwasp_n; /**< deformation correction of the asperity load at this forcing [N] (add to rw_fm_asp's W_A, clamp >= 0); load_n includes its own */
 } rw_fm_out_t;
 
 /**

@@ -42,6 +42,13 @@ typedef struct {
     float last_w, last_ac;
 } ring_ctx_t;
 
+/* rigid W_A plus the deformation correction of the film evaluation, >= 0 */
+static float rw_ring_wasp_defl(float w_rigid, const rw_fm_out_t *fo)
+{
+    const float w = w_rigid + fo->dwasp_n;
+    return w > 0.0f ? w : 0.0f;
+}
+
 /* F' + W_A - f_net at h0; keeps friction and contact area of the evaluation */
 static float ring_g(ring_ctx_t *c, float h0)
 {
@@ -49,6 +56,7 @@ static float ring_g(ring_ctx_t *c, float h0)
         c->flags |= RW_RING_F_CLAMP;
     }
     (void)rw_fm_asp(c->r, h0, &c->last_w, &c->last_ac, NULL);
+    c->last_w = rw_ring_wasp_defl(c->last_w, &c->last_fo);
     c->last_h0 = h0;
     ++c->evals;
     return c->last_fo.load_n + c->last_w - c->f_net;
@@ -246,12 +254,14 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         w_asp = c.last_w;
         a_c = c.last_ac;
         (void)rw_fm_asp(r, x, &w_asp, NULL, &out->dist);
+        w_asp = rw_ring_wasp_defl(w_asp, &fo);
     } else {
         (void)ring_g(&c, x);
         fo = c.last_fo;
         w_asp = c.last_w;
         a_c = c.last_ac;
         (void)rw_fm_asp(r, x, &w_asp, NULL, &out->dist);
+        w_asp = rw_ring_wasp_defl(w_asp, &fo);
     }
     out->h0_m = x;
     out->h_min_m = x + r->h_min_off_m;

@@ -17,6 +17,8 @@
 #define CG_MU_PAS 0.01   /* isoviscous generating viscosity (scales out) */
 #define CG_KINK_NODE 9   /* film node at H0 = 0.5 (the last node is then H0 ~ 46) */
 #define CG_H0_MIN (-2.0) /* first film node H0 */
+#define CG_NY_ELASTIC 16 /* deformation grid of the reference (ringsim cycle and compare defaults) */
+#define CG_DEFL_LAM 0.05 /* the deflection's share in the first-order (secant) load difference */
 
 /* octahedral square (x, y) in [-1,1]^2 -> unit L1 direction (a, b, c) */
 static void cg_oct_inv(double x, double y, double *a, double *b, double *c)
@@ -47,8 +49,34 @@ static void cg_ring_model(const rs_config_t *cfg, int ring, cg_ring_t *g)
     g->gamma = cfg->pc_gamma;
 }
 
-/* film force above p_cav and friction, per metre, for one forcing (isoviscous, instant, rigid) */
+/* a fixed deflection lam * v (crown-relative already) as the film's "elastic" hook */
+typedef struct {
+    const double *v;
+    double lam;
+    int nx;
+} cg_vfix_t;
+
+static void cg_vfix_fn(const double *p, double *v, void *ctx)
+{
+    const cg_vfix_t *c = ctx;
+    int i;
+    (void)p;
+    for (i = 0; i < c->nx; ++i) {
+        v[i] = c->lam * c->v[i];
+    }
+}
+
+/* film force above p_cav and friction, per metre, for one forcing (isoviscous, instant, rigid;
+ * vfix != NULL: on the gap deflected by the fixed vfix) */
+static int cg_solve_v(cg_ring_t *g, double h0, double mu_u, double mu_sq, double dp, cg_vfix_t *vfix, double *load,
+                      double *fric);
 static int cg_solve(cg_ring_t *g, double h0, double mu_u, double mu_sq, double dp, double *load, double *fric)
+{
+    return cg_solve_v(g, h0, mu_u, mu_sq, dp, NULL, load, fric);
+}
+
+static int cg_solve_v(cg_ring_t *g, double h0, double mu_u, double mu_sq, double dp, cg_vfix_t *vfix, double *load,
+                      double *fric)
 {
     rs_film_op_t op;
     rs_film_res_t res;
@@ -68,6 +96,11 @@ static int cg_solve(cg_ring_t *g, double h0, double mu_u, double mu_sq, double d
     op.gamma = g->gamma;
     op.vr_diff = g->vr_diff;
     op.max_iter = 400;
+    if (vfix != NULL) {
+        op.elastic = cg_vfix_fn;
+        op.elastic_ctx = vfix;
+        op.relax = 1.0;
+    }
     rs_film_reset(g->film);
     if (rs_film_solve(g->film, &op, &res) != 0 || !res.converged) {
         return -1;
@@ -124,11 +157,91 @@ static int16_t cg_q16(double v, double scale)
     return (int16_t)r;
 }
 
-static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_shapes_t *sh, rw_cal_ring_t *rt,
-                                  rs_err_t *err)
+static int8_t cg_q8(double v, double scale)
+{
+    const double s = (scale > 0.0) ? v / scale : 0.0;
+    long r = lround(s);
+    if (r > 127) {
+        r = 127;
+    }
+    if (r < -127) {
+        r = -127;
+    }
+    return (int8_t)r;
+}
+
+/* d p_asp / dh [Pa/m] */
+static double cg_dgt(const rs_config_t *cfg, double e_star, double sigma, double h)
+{
+    const double d = 1e-4;
+    return (rw_gt_p_asp_pa_f64(RW_GT_FIT, h / sigma + d, cfg->eta_beta_sigma, cfg->sigma_over_beta, e_star) -
+            rw_gt_p_asp_pa_f64(RW_GT_FIT, h / sigma - d, cfg->eta_beta_sigma, cfg->sigma_over_beta, e_star)) /
+           (2.0 * d * sigma);
+}
+
+/* Deformation correction at one map node, from the rigid solution now in g->film (forcing R1 = CG_RG_PA):
+ * v = A p' relative to the crown cell (as rs_film), dW_A = sum dGT/dh(h_rigid) v (Simpson per cell, as
+ * rs_ringdyn), dF_z = (F_z(h + lam v) - F_z(h)) / lam; both per metre. */
+static int cg_defl_node(const rs_config_t *cfg, cg_ring_t *g, const double *amat, double e_star, double h0,
+                        double mu_u, double mu_sq, double dp, double load0, double *dload, double *dwasp)
+{
+    enum { NX = RS_CALGEN_NX };
+    double pg[NX], v[NX], vf[NX + 1], hc[NX], hf[NX + 1], w = 0.0, l1, f1;
+    const double *p = rs_film_p(g->film), *h = rs_film_h(g->film), dx = g->width_m / NX;
+    cg_vfix_t vx;
+    int i, k, refc = 0;
+    for (i = 0; i < NX; ++i) {
+        pg[i] = fmax(p[i] - CG_P_BASE_PA, 0.0);
+        hc[i] = h[i];
+        if (h[i] < h[refc]) {
+            refc = i;
+        }
+    }
+    for (i = 0; i <= NX; ++i) {
+        hf[i] = rs_film_h_xface(g->film, i, 0);
+    }
+    for (i = 0; i < NX; ++i) {
+        double a = 0.0;
+        for (k = 0; k < NX; ++k) {
+            a += amat[(size_t)i * NX + (size_t)k] * pg[k];
+        }
+        v[i] = a;
+    }
+    {
+        const double vref = v[refc];
+        for (i = 0; i < NX; ++i) {
+            v[i] -= vref;
+        }
+    }
+    vf[0] = v[0];
+    vf[NX] = v[NX - 1];
+    for (i = 1; i < NX; ++i) {
+        vf[i] = 0.5 * (v[i - 1] + v[i]);
+    }
+    for (i = 0; i < NX; ++i) {
+        w += (cg_dgt(cfg, e_star, g->sigma_m, hf[i]) * vf[i] + 4.0 * cg_dgt(cfg, e_star, g->sigma_m, hc[i]) * v[i] +
+              cg_dgt(cfg, e_star, g->sigma_m, hf[i + 1]) * vf[i + 1]) /
+             6.0 * dx;
+    }
+    *dwasp = w;
+    vx.v = v;
+    vx.lam = CG_DEFL_LAM;
+    vx.nx = NX;
+    if (cg_solve_v(g, h0, mu_u, mu_sq, dp, &vx, &l1, &f1) != 0) {
+        return -1;
+    }
+    *dload = (l1 - load0) / CG_DEFL_LAM;
+    return 0;
+}
+
+static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_shapes_t *sh, int elastic,
+                                  rw_cal_ring_t *rt, rs_err_t *err)
 {
     const rs_ring_t *rc = &cfg->ring[ring];
     static double load[RW_FM_NS][RW_FM_NS], fric[RW_FM_NS][RW_FM_NS];
+    static double dload[RW_FM_NS][RW_FM_NS], dwasp[RW_FM_NS][RW_FM_NS];
+    rs_ringdyn_t *rd;
+    const double *amat;
     cg_ring_t g;
     rs_status_t st;
     const int nx = RS_CALGEN_NX;
@@ -142,7 +255,26 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
     double hg_min = INFINITY;
     unsigned iq, ix, iy, k;
     int i;
+    {
+        /* the reference's elastic row matrix of this ring (rs_ringdyn, nx RS_CALGEN_NX, one row) */
+        rs_cycle_opt_t eo;
+        rs_ringdyn_model_t m;
+        rs_cycle_opt_default(&eo);
+        eo.nx = nx;
+        eo.ny = 1;
+        eo.ny_elastic = CG_NY_ELASTIC;
+        rs_cycle_ring_model(cfg, ring, &eo, &m);
+        m.geo = sh->cg.fn[ring];
+        m.geo_ctx = sh->cg.ctx[ring];
+        rd = elastic ? rs_ringdyn_create(&m) : NULL;
+        amat = (rd != NULL) ? rs_ringdyn_amat(rd) : NULL;
+        if (elastic && amat == NULL) {
+            rs_ringdyn_free(rd);
+            return rs_fail(err, RS_E_MEM, "calgen: ring %d: no elastic matrix", ring + 1);
+        }
+    }
     if ((st = cg_ring_open(cfg, ring, sh, &g, err)) != RS_OK) {
+        rs_ringdyn_free(rd);
         return st;
     }
     rt->width_m = (float)rc->axial_height_m;
@@ -171,20 +303,26 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
         const double q = q0 + dq * (double)iq;
         const double hs = g.sigma_m * exp(q);
         const double h0 = hs - (double)RW_FM_H_SHIFT * g.sigma_m;
-        double lmax = 0.0, fmaxv = 0.0, ku, ks, kg, l0, f0;
+        double lmax = 0.0, fmaxv = 0.0, dlmax = 0.0, dwmax = 0.0, ku, ks, kg, l0, f0;
+        const int defl_l = elastic && iq >= RW_FM_DQ0 && iq < RW_FM_DQ0 + RW_FM_NQD;
+        const int defl_w = elastic && iq >= RW_FM_WQ0 && iq < RW_FM_WQ0 + RW_FM_NQW;
+        const int defl = defl_l || defl_w;
         /* axis weights: the map on each axis (pure sliding, approaching squeeze, gas from above) */
         if (cg_solve(&g, h0, CG_RG_PA * hs * hs / (6.0 * g.width_m), 0.0, 0.0, &l0, &f0) != 0) {
             rs_film_free(g.film);
+            rs_ringdyn_free(rd);
             return rs_fail(err, RS_E_SOLVER, "calgen: ring %d: axis solve failed", ring + 1);
         }
         ku = fabs(l0) / (CG_RG_PA * g.width_m);
         if (cg_solve(&g, h0, 0.0, -CG_RG_PA * hs * hs * hs / (12.0 * g.width_m * g.width_m), 0.0, &l0, &f0) != 0) {
             rs_film_free(g.film);
+            rs_ringdyn_free(rd);
             return rs_fail(err, RS_E_SOLVER, "calgen: ring %d: axis solve failed", ring + 1);
         }
         ks = fabs(l0) / (CG_RG_PA * g.width_m);
         if (cg_solve(&g, h0, 0.0, 0.0, CG_RG_PA, &l0, &f0) != 0) {
             rs_film_free(g.film);
+            rs_ringdyn_free(rd);
             return rs_fail(err, RS_E_SOLVER, "calgen: ring %d: axis solve failed", ring + 1);
         }
         kg = fabs(l0) / (CG_RG_PA * g.width_m);
@@ -212,8 +350,24 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
                              b / (double)rt->k_s[iq] * CG_RG_PA * hs * hs * hs / (12.0 * g.width_m * g.width_m),
                              c / (double)rt->k_g[iq] * CG_RG_PA, &l, &fr) != 0) {
                     rs_film_free(g.film);
+                    rs_ringdyn_free(rd);
                     return rs_fail(err, RS_E_SOLVER, "calgen: ring %d: film solve did not converge at H0 %.3g", ring + 1,
                                    h0 / g.sigma_m);
+                }
+                if (defl) {
+                    double dl, dw;
+                    if (cg_defl_node(cfg, &g, amat, e_star, h0, a / (double)rt->k_u[iq] * CG_RG_PA * hs * hs / (6.0 * g.width_m),
+                                     b / (double)rt->k_s[iq] * CG_RG_PA * hs * hs * hs / (12.0 * g.width_m * g.width_m),
+                                     c / (double)rt->k_g[iq] * CG_RG_PA, l, &dl, &dw) != 0) {
+                        rs_film_free(g.film);
+                        rs_ringdyn_free(rd);
+                        return rs_fail(err, RS_E_SOLVER, "calgen: ring %d: deflected film solve did not converge at H0 %.3g",
+                                       ring + 1, h0 / g.sigma_m);
+                    }
+                    dload[iy][ix] = dl / (CG_RG_PA * CG_RG_PA * g.width_m);
+                    dwasp[iy][ix] = dw / (CG_RG_PA * g.width_m);
+                    dlmax = fmax(dlmax, fabs(dload[iy][ix]));
+                    dwmax = fmax(dwmax, fabs(dwasp[iy][ix]));
                 }
                 load[iy][ix] = l / (CG_RG_PA * g.width_m);
                 fric[iy][ix] = fr / (CG_RG_PA * hs);
@@ -227,6 +381,24 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
             for (ix = 0; ix < RW_FM_NS; ++ix) {
                 rt->load[iq][iy][ix] = cg_q16(load[iy][ix], (double)rt->load_scale[iq]);
                 rt->fric[iq][iy][ix] = cg_q16(fric[iy][ix], (double)rt->fric_scale[iq]);
+            }
+        }
+        if (defl_l) {
+            const unsigned d = iq - RW_FM_DQ0;
+            rt->dload_scale[d] = (float)(dlmax / 127.0);
+            for (iy = 0; iy < RW_FM_NS; ++iy) {
+                for (ix = 0; ix < RW_FM_NS; ++ix) {
+                    rt->dload[d][iy][ix] = cg_q8(dload[iy][ix], (double)rt->dload_scale[d]);
+                }
+            }
+        }
+        if (defl_w) {
+            const unsigned d = iq - RW_FM_WQ0;
+            rt->dwasp_scale[d] = (float)(dwmax / 127.0);
+            for (iy = 0; iy < RW_FM_NS; ++iy) {
+                for (ix = 0; ix < RW_FM_NS; ++ix) {
+                    rt->dwasp[d][iy][ix] = cg_q8(dwasp[iy][ix], (double)rt->dwasp_scale[d]);
+                }
             }
         }
     }
@@ -273,10 +445,16 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
         }
     }
     rs_film_free(g.film);
+    rs_ringdyn_free(rd);
     return RS_OK;
 }
 
 rs_status_t rs_calgen_build(const rs_config_t *cfg, rw_cal_t *cal, rs_err_t *err)
+{
+    return rs_calgen_build_face(cfg, 1, cal, err);
+}
+
+rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rw_cal_t *cal, rs_err_t *err)
 {
     rs_cycle_shapes_t sh;
     rs_status_t st;
@@ -374,7 +552,7 @@ rs_status_t rs_calgen_build(const rs_config_t *cfg, rw_cal_t *cal, rs_err_t *err
         return st;
     }
     for (r = 0; r < cfg->rings; ++r) {
-        if ((st = cg_ring_tables(cfg, r, &sh, &cal->ring[r], err)) != RS_OK) {
+        if ((st = cg_ring_tables(cfg, r, &sh, elastic, &cal->ring[r], err)) != RS_OK) {
             rs_cycle_shapes_free(&sh);
             return st;
         }
@@ -404,6 +582,23 @@ static void w_map(FILE *f, const int16_t m[RW_FM_NQ][RW_FM_NS][RW_FM_NS])
             fputs(j + 1u < RW_FM_NS ? "}," : "}", f);
         }
         fputs(i + 1u < RW_FM_NQ ? "},\n" : "}", f);
+    }
+}
+
+/* one int8 correction map [q][y][x] */
+static void w_map8(FILE *f, const int8_t (*m)[RW_FM_NS][RW_FM_NS], unsigned nq)
+{
+    unsigned i, j, k;
+    for (i = 0; i < nq; ++i) {
+        fputs("{", f);
+        for (j = 0; j < RW_FM_NS; ++j) {
+            fputs("{", f);
+            for (k = 0; k < RW_FM_NS; ++k) {
+                fprintf(f, "%s%d", k ? "," : "", (int)m[i][j][k]);
+            }
+            fputs(j + 1u < RW_FM_NS ? "}," : "}", f);
+        }
+        fputs(i + 1u < nq ? "},\n" : "}", f);
     }
 }
 
@@ -522,6 +717,14 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
         w_map(f, g->load);
         fputs("},\n    .fric = {", f);
         w_map(f, g->fric);
+        fputs("},\n    .dload_scale = ", f);
+        wfa(f, g->dload_scale, RW_FM_NQD);
+        fputs(",\n    .dwasp_scale = ", f);
+        wfa(f, g->dwasp_scale, RW_FM_NQW);
+        fputs(",\n    .dload = {", f);
+        w_map8(f, g->dload, RW_FM_NQD);
+        fputs("},\n    .dwasp = {", f);
+        w_map8(f, g->dwasp, RW_FM_NQW);
         fputs("},\n    .wasp = ", f);
         wfa(f, g->wasp, RW_ASP_N);
         fputs(",\n    .ln_wasp = ", f);

@@ -27,6 +27,14 @@
 rs_status_t rs_calgen_build(const rs_config_t *cfg, rw_cal_t *cal, rs_err_t *err);
 
 /**
+ * The same for a chosen face model: elastic = 1 (what rs_calgen_build does, the reference
+ * cycle's default physics) adds the deformation correction maps dload / dwasp (first order in
+ * the compliance, the reference's elastic row matrix); elastic = 0 leaves them zero (the rigid
+ * reference, `ringsim cycle --rigid`).
+ */
+rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rw_cal_t *cal, rs_err_t *err);
+
+/**
  * Direct evaluation of what the map of ring `ring` tabulates, at one point
  * (for tests and accuracy figures): film force above the cavity pressure
  * per metre [N/m] and friction per metre [N/m] for h0 [m], mu U [Pa m],

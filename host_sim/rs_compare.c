@@ -139,8 +139,8 @@ int rs_compare_main(int argc, char **argv)
         fprintf(stderr, "ringsim: %s\n", err.msg);
         return 1;
     }
-    /* the estimator's calibration: from the configuration only */
-    if (rs_calgen_build(&pl.cfg, &cal, &err) != RS_OK) {
+    /* the estimator's calibration: from the configuration only, for the reference's face model */
+    if (rs_calgen_build_face(&pl.cfg, !rigid, &cal, &err) != RS_OK) {
         fprintf(stderr, "ringsim: %s\n", err.msg);
         rs_pipeline_free(&pl);
         return 1;
