@@ -6,10 +6,10 @@
 # configuration): full load 1050 rpm, part load 0.5 at 1050 rpm, full load at
 # 750 rpm.  Enforces the issue-6 targets per ring: h_min_rel_err <= 5 %,
 # h_rms_rel_err <= 5 %, friction_rel_err <= 10 %, w_asp_rel_err <= 15 %, and
-# wear_max_rel_err <= 10 % for the liner.  The reference is the rigid-face
-# cycle (--rigid: the estimator's film maps are rigid; the deformation's
-# effect is reported by the full-load elastic run below, not enforced, see
-# docs/ESTIMATOR.md).  Also: usage errors exit 2 with one stderr line, a bad
+# wear_max_rel_err <= 10 % for the liner, against both references: the
+# elastic-face cycle (the default; the calibration carries the deformation
+# correction maps) and the rigid-face cycle (--rigid; compare then builds the
+# calibration without them), see docs/ESTIMATOR.md.  Also: usage errors exit 2 with one stderr line, a bad
 # trace exits 1, the JSON is well formed with every key.
 # Usage: BUILD=build bash tests/sh/test_ringsim_compare.sh
 set -u
@@ -35,14 +35,14 @@ printf 'crank_deg,p_cyl_pa\n0,1e5\nabc,2\n' > "$T/bad.csv"
 [ $rc -eq 1 ] && grep -q "bad.csv" "$T/e" && ok "bad trace: exit 1 naming the file" || bad "bad trace (rc $rc)"
 "$RS" compare --help | grep -q "wear_max_rel_err" && ok "help" || bad "help"
 
-check_point() { # name load rpm
-    local name=$1 load=$2 rpm=$3
-    "$RS" trace --engine "$ENGINE" --load "$load" --rpm "$rpm" > "$T/$name.csv" 2>/dev/null
-    if ! "$RS" compare --engine "$ENGINE" --trace "$T/$name.csv" --rigid --quiet > "$T/$name.json" 2>"$T/$name.err"; then
+check_point() { # name load rpm [--rigid]
+    local name=$1 load=$2 rpm=$3 face=${4:-}
+    [ -f "$T/$name.csv" ] || "$RS" trace --engine "$ENGINE" --load "$load" --rpm "$rpm" > "$T/$name.csv" 2>/dev/null
+    if ! "$RS" compare --engine "$ENGINE" --trace "$T/$name.csv" $face --quiet > "$T/$name$face.json" 2>"$T/$name.err"; then
         bad "$name: compare failed: $(tail -1 "$T/$name.err")"
         return
     fi
-    if python3 - "$T/$name.json" "$name" <<'PY'
+    if python3 - "$T/$name$face.json" "$name${face:+ rigid}" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 name = sys.argv[2]
@@ -60,23 +60,13 @@ okk &= w <= 0.10 and d["liner"]["bins_compared"] > 20
 print("   %s estimator: %s" % (name, d["estimator_diag"]))
 sys.exit(0 if okk else 1)
 PY
-    then ok "$name: all targets met"; else bad "$name: a target missed"; fi
+    then ok "$name${face:+ rigid}: all targets met"; else bad "$name${face:+ rigid}: a target missed"; fi
 }
-check_point full_1050 1.0 1050
-check_point part_0.5_1050 0.5 1050
-check_point full_750 1.0 750
+for face in "" --rigid; do
+    check_point full_1050 1.0 1050 $face
+    check_point part_0.5_1050 0.5 1050 $face
+    check_point full_750 1.0 750 $face
+done
 
-# informational: against the reference with elastic deformation (its default), not enforced
-if "$RS" compare --engine "$ENGINE" --trace "$T/full_1050.csv" --quiet > "$T/el.json" 2>/dev/null; then
-    python3 -c '
-import json, sys
-d = json.load(open(sys.argv[1]))
-for r in d["rings"]:
-    print("   info elastic reference ring %d: h_min %.4f h_rms %.4f w_asp %.4f friction %.4f" % (r["ring"], r["h_min_rel_err"], r["h_rms_rel_err"], r["w_asp_rel_err"], r["friction_rel_err"]))
-print("   info elastic reference liner wear_max_rel_err %.4f" % d["liner"]["wear_max_rel_err"])' "$T/el.json"
-    ok "elastic reference run (informational)"
-else
-    bad "elastic reference run"
-fi
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]
