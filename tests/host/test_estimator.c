@@ -37,8 +37,16 @@ static void test_map_vs_direct_solves(void)
 {
     unsigned seed = 12345u;
     int ring, k;
+    static rw_cal_t rigid;
+    /* the rigid maps (the direct solves are rigid): the calibration without its deformation
+     * correction, which is what rs_calgen_build_face(cfg, 0) gives */
+    rigid = g_cal;
     for (ring = 0; ring < 5; ++ring) {
-        const rw_cal_ring_t *r = &g_cal.ring[ring];
+        memset(rigid.ring[ring].dload_scale, 0, sizeof rigid.ring[ring].dload_scale);
+        memset(rigid.ring[ring].dwasp_scale, 0, sizeof rigid.ring[ring].dwasp_scale);
+    }
+    for (ring = 0; ring < 5; ++ring) {
+        const rw_cal_ring_t *r = &rigid.ring[ring];
         double max_load = 0.0, max_fric = 0.0, sum_load = 0.0;
         int n = 0;
         for (k = 0; k < 25; ++k) {
