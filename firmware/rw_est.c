@@ -242,16 +242,19 @@ static int est_wear_begin(rw_est_model_t *m, unsigned e)
     return 0;
 }
 
-/* the deferred deposit's share of one sample: start the next accumulator when none is in
- * progress (examining at most two), then at most RW_EST_WEAR_BINS_PER_STEP bins */
+/* the deferred deposit's share of one sample, one unit of work: start the next accumulator's deposit
+ * when none is in progress (examining at most two), else RW_EST_WEAR_BINS_PER_STEP bins of it */
 static void est_wear_work(rw_est_model_t *m)
 {
     unsigned i;
+    if (m->sweep.active) {
+        (void)rw_wear_sweep_run(&m->sweep, &m->wear, RW_EST_WEAR_BINS_PER_STEP);
+        return;
+    }
     for (i = 0u; i < 2u && !m->sweep.active; ++i) {
         (void)est_wear_begin(m, m->wear_next);
         m->wear_next = (uint16_t)((m->wear_next + 1u < RW_CAL_RINGS * RW_EST_WEAR_DEG) ? m->wear_next + 1u : 0u);
     }
-    (void)rw_wear_sweep_run(&m->sweep, &m->wear, RW_EST_WEAR_BINS_PER_STEP);
 }
 
 void rw_est_model_kin(const rw_est_model_t *m, float crank_deg, float speed_rpm, rw_kin_f32_t *k)

@@ -94,8 +94,9 @@ typedef struct {
 /** Wear accumulators: one per ring and crank degree of a revolution (both strokes of the cycle
  * sweep the same face positions), deposited into the liner table round-robin, one a sample. */
 #define RW_EST_WEAR_DEG 360u
-/** Liner bins the deferred wear deposit writes per sample (bounded work; a deposit spans ~4). */
-#define RW_EST_WEAR_BINS_PER_STEP 3u
+/** Liner bins the deferred wear deposit writes in one sample (a deposit spans ~4; a sample either
+ * starts a deposit or writes these bins: bounded work, ~14 cycles from accumulation to table). */
+#define RW_EST_WEAR_BINS_PER_STEP 1u
 /** Most crank-degree bins one sample's step is split over (steps up to max_step_deg + 1). */
 #define RW_EST_WEAR_SPAN 8u
 
@@ -183,10 +184,10 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
                  float dt_s, int bridged);
 
 /**
- * Deposit every wear accumulator into the liner table now (normally
- * RW_EST_WEAR_BINS_PER_STEP liner bins of the deposit in progress are written
- * per sample, about 0.6 accumulators, so the table lags the model by about
- * four cycles at one sample per degree).
+ * Deposit every wear accumulator into the liner table now (normally a
+ * sample either starts one accumulator's deposit or writes
+ * RW_EST_WEAR_BINS_PER_STEP liner bins of it, so the table lags the model by
+ * about 14 cycles at one sample per degree, 1.6 s at 1050 rpm).
  * For shutdown, tests and comparisons; bounded (RW_CAL_RINGS * RW_EST_WEAR_DEG
  * deposits), not for the sample loop.
  */

@@ -77,6 +77,85 @@ static void fm_tri_pick(float s, float t, int anti, fm_tri_t *k)
     }
 }
 
+/* a deformation correction map (int8, n slices from film node q0) on the triangle k at film interval
+ * iq, weight wq: the first slice's value below, tapered to zero over the interval above the last */
+static float fm_defl(const int8_t (*m)[RW_FM_NS][RW_FM_NS], const float *scale, unsigned q0, unsigned n, unsigned iq,
+                     float wq, unsigned base, const fm_tri_t *k)
+{
+    float g0, g1 = 0.0f;
+    unsigned i;
+    if (iq >= q0 + n) {
+        return 0.0f;
+    }
+    i = (iq < q0) ? 0u : iq - q0;
+    {
+        const int8_t *m0 = &m[i][0][0] + base;
+        const float p0 = (float)m0[k->p], q0v = (float)m0[k->q];
+        g0 = (p0 + k->sl * (q0v - p0) + k->tl * ((float)m0[k->r] - (k->d2q ? q0v : p0))) * scale[i];
+    }
+    if (iq < q0) {
+        return g0;
+    }
+    if (i + 1u < n) {
+        const int8_t *m1 = &m[i + 1u][0][0] + base;
+        const float p1 = (float)m1[k->p], q1v = (float)m1[k->q];
+        g1 = (p1 + k->sl * (q1v - p1) + k->tl * ((float)m1[k->r] - (k->d2q ? q1v : p1))) * scale[i + 1u];
+    }
+    return g0 + wq * (g1 - g0);
+}
+
+/* the same with its slice difference (d value / d wq) and gradient (gs, gt) in cell coordinates */
+typedef struct {
+    float g, gq, gs, gt;
+} fm_dval_t;
+
+static void fm_defl_d(const int8_t (*m)[RW_FM_NS][RW_FM_NS], const float *scale, unsigned q0, unsigned n, unsigned iq,
+                      float wq, unsigned base, const fm_tri_t *k, fm_dval_t *v)
+{
+    float a0, b0, g0, a1 = 0.0f, b1 = 0.0f, g1 = 0.0f, d1, d2;
+    unsigned i;
+    v->g = 0.0f;
+    v->gq = 0.0f;
+    v->gs = 0.0f;
+    v->gt = 0.0f;
+    if (iq >= q0 + n) {
+        return;
+    }
+    i = (iq < q0) ? 0u : iq - q0;
+    {
+        const int8_t *m0 = &m[i][0][0] + base;
+        const float p0 = (float)m0[k->p], q0v = (float)m0[k->q];
+        a0 = (q0v - p0) * scale[i];
+        b0 = ((float)m0[k->r] - (k->d2q ? q0v : p0)) * scale[i];
+        g0 = p0 * scale[i] + k->sl * a0 + k->tl * b0;
+    }
+    if (iq < q0) {
+        a1 = a0;
+        b1 = b0;
+        g1 = g0;
+    } else if (i + 1u < n) {
+        const int8_t *m1 = &m[i + 1u][0][0] + base;
+        const float p1 = (float)m1[k->p], q1v = (float)m1[k->q];
+        a1 = (q1v - p1) * scale[i + 1u];
+        b1 = ((float)m1[k->r] - (k->d2q ? q1v : p1)) * scale[i + 1u];
+        g1 = p1 * scale[i + 1u] + k->sl * a1 + k->tl * b1;
+    }
+    v->g = g0 + wq * (g1 - g0);
+    v->gq = g1 - g0;
+    d1 = a0 + wq * (a1 - a0);
+    d2 = b0 + wq * (b1 - b0);
+    if (k->mode == 0) {
+        v->gs = d1;
+        v->gt = d2;
+    } else if (k->mode == 1) {
+        v->gs = -d1;
+        v->gt = -d2;
+    } else {
+        v->gs = d2;
+        v->gt = d1;
+    }
+}
+
 unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq, float dmu_sq, float dp_pa,
                     rw_fm_out_t *out)
 {
@@ -123,6 +202,8 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
     out->load_n = 0.0f;
     out->fric_n = 0.0f;
     out->dload_npm = 0.0f;
+    out->dwasp_n = 0.0f;
+    out->ddwasp_npm = 0.0f;
     if (!(r1 > 0.0f)) {
         return flags;
     }
@@ -200,8 +281,34 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
         al = gl - gx * x - gy * y;
         dl = (al * su + gx) * dpu + (al * ss + gy) * dps + (upper ? al : -(al + gx * su + gy * ss)) * dpg +
              r1 * gql * r->inv_dq * dlh;
+        out->dload_npm = r->bl_m2 * dl;
+        {
+            /* face deformation, first order in the compliance: dF = R1^2 B L G_dload (bounded by half
+             * the rigid load, a safeguard of the linearisation outside what the cycle visits),
+             * dW_A = R1 B L G_dwasp; slopes from the scaling in R1 */
+            const unsigned base = iy * RW_FM_NS + ix;
+            const float dlr1 = (su * dpu + ss * dps + (upper ? dpg : -dpg)) * (1.0f / r1); /* d ln R1 / d h0 */
+            const float lim = 0.5f * rw_fabs_f32(out->load_n);
+            fm_dval_t dv;
+            float df;
+            fm_defl_d(r->dload, r->dload_scale, RW_FM_DQ0, RW_FM_NQD, iq, wq, base, &k, &dv);
+            df = r1 * r1 * r->bl_m2 * dv.g;
+            if (df > lim || df < -lim) {
+                df = df > lim ? lim : -lim; /* bounded: its slope that of the bound */
+                out->load_n += df;
+                out->dload_npm *= 1.0f + (df / (out->load_n - df));
+            } else {
+                /* dF = R1 K with K = R1 G_dload homogeneous of degree 1: dK as the rigid map's */
+                const float dgx = dv.gs * FM_HALF, dgy = dv.gt * FM_HALF, dal = dv.g - dgx * x - dgy * y;
+                const float dk = (dal * su + dgx) * dpu + (dal * ss + dgy) * dps +
+                                 (upper ? dal : -(dal + dgx * su + dgy * ss)) * dpg + r1 * dv.gq * r->inv_dq * dlh;
+                out->load_n += df;
+                out->dload_npm += df * dlr1 + r1 * r->bl_m2 * dk;
+            }
+            out->dwasp_n = r1 * r->bl_m2 * fm_defl(r->dwasp, r->dwasp_scale, RW_FM_WQ0, RW_FM_NQW, iq, wq, base, &k);
+            out->ddwasp_npm = out->dwasp_n * dlr1;
+        }
     }
-    out->dload_npm = r->bl_m2 * dl;
     return flags;
 }
 

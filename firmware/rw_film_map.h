@@ -23,6 +23,9 @@ typedef struct {
     float load_n;    /**< film force above the cavity pressure, whole ring [N] */
     float fric_n;    /**< film friction, whole ring [N] */
     float dload_npm; /**< d load_n / d h0 [N/m] (the squeeze term through dmu_sq) */
+    float dwasp_n;   /**< face-deformation correction of the asperity load at this forcing [N]
+                      *   (add to rw_fm_asp's W_A, clamp >= 0); load_n includes its own */
+    float ddwasp_npm; /**< its slope along h0 (degree-1 scaling in R1) [N/m] */
 } rw_fm_out_t;
 
 /**
@@ -32,7 +35,11 @@ typedef struct {
  * and dp_pa = p_above - p_below [Pa].  The derivatives are exact for the
  * interpolated map (piecewise linear in the direction, linear in q; at a
  * triangle edge one side's).  Friction has no derivative (the balance
- * does not need it; its output is taken at the last evaluation).  Cost: fixed, one triangle in two q slices.
+ * does not need it; its output is taken at the last evaluation).
+ * Face deformation (rw_cal.h dload / dwasp, first order in the compliance):
+ * load_n includes dF = R1^2 B L G_dload (bounded by half the rigid load),
+ * dwasp_n = R1 B L G_dwasp; their slopes along h0 are taken from the
+ * scaling in R1 alone (the maps' own q and direction slopes neglected).  Cost: fixed, one triangle in two q slices.
  * @return 0 or RW_FM_CLAMP_* flags (clamped: the film-axis derivative is 0)
  */
 unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq, float dmu_sq, float dp_pa,
