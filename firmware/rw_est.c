@@ -191,11 +191,18 @@ rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
             m->kxpp_m[j] = k.a_mps2;
         }
     }
-    m->deg_prev = 0.0f;
+    for (r = 0u; r < RW_CAL_RINGS; ++r) {
+        m->deg_prev_r[r] = 0.0f;
+        m->dt_acc_s[r] = 0.0f;
+    }
+    m->phase = 0u;
+    m->gap_rings = 0u;
+    m->pad3_[0] = 0u;
+    m->pad3_[1] = 0u;
+    m->pad3_[2] = 0u;
     m->wear_next = 0u;
     m->sweep.active = 0u;
     m->wear_have_prev = 0u;
-    m->pad2_ = 0u;
     rw_wear_tab_init(&m->wear);
     m->diag.steps = 0u;
     m->diag.ring_evals = 0u;
@@ -313,28 +320,40 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
         pn[RW_CAL_RINGS] = c->p_crankcase_pa;
         in.v_piston_mps = kin->v_mps;
         in.a_piston_mps2 = kin->a_mps2;
-        in.dt_s = dt_s;
-        if (m->wear_have_prev && !bridged) {
-            adv = crank_deg - m->deg_prev;
-            if (adv < 0.0f) {
-                adv += 720.0f;
-            }
-        }
+        m->phase = (uint8_t)(m->phase ^ 1u);
         for (r = 0u; r < RW_CAL_RINGS; ++r) {
             const rw_cal_ring_t *cr = &c->ring[r];
             rw_ring_out_t *o = &m->out[r];
             rw_est_ring_cycle_t *a = &m->acc[r];
             unsigned fl;
-            float zt, f_tot;
+            float zt, f_tot, ang0;
+            m->dt_acc_s[r] += dt_s;
+            if (bridged) {
+                rw_ring_est_reset_history(&m->ring[r]);
+                m->gap_rings = (uint8_t)(m->gap_rings | (1u << r)); /* no wear credit over its next step */
+            }
+            /* the half-rate rings step on alternate samples (ring index parity) */
+            if (((RW_EST_HALF_RATE_RINGS >> r) & 1u) != 0u && (r & 1u) != m->phase) {
+                continue;
+            }
+            in.dt_s = m->dt_acc_s[r];
+            m->dt_acc_s[r] = 0.0f;
+            adv = 0.0f;
+            ang0 = m->deg_prev_r[r];
+            if (m->wear_have_prev && (m->gap_rings & (1u << r)) == 0u) {
+                adv = crank_deg - m->deg_prev_r[r];
+                if (adv < 0.0f) {
+                    adv += 720.0f;
+                }
+            }
+            m->deg_prev_r[r] = crank_deg;
+            m->gap_rings = (uint8_t)(m->gap_rings & ~(1u << r));
             in.p_above_pa = pn[r];
             in.p_below_pa = pn[r + 1u];
             /* liner temperature at the ring's depth, linear profile clamped to the liner (rs_config_liner_t_k) */
             zt = cr->position_m + kin->x_m;
             zt = zt < 0.0f ? 0.0f : (zt > c->liner_length_m ? c->liner_length_m : zt);
             in.t_liner_k = t_top + zt * t_slope;
-            if (bridged) {
-                rw_ring_est_reset_history(&m->ring[r]);
-            }
             {
                 /* the step's shared evaluation budget: each ring after this one keeps its minimum */
                 const unsigned rest = (RW_CAL_RINGS - 1u - r) * RW_EST_RING_MIN_EVALS;
@@ -364,7 +383,7 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
                 const float wm = 0.5f * (m->w_prev_n[r] + o->w_asp_n);
                 if (adv > 0.0f && wm > 0.0f) {
                     rw_est_wear_acc_t *wa = &m->wacc[r];
-                    float rem = adv, ang = m->deg_prev;
+                    float rem = adv, ang = ang0;
                     unsigned k;
                     for (k = 0u; k < RW_EST_WEAR_SPAN && rem > 0.0f; ++k) {
                         unsigned j = (unsigned)ang;
@@ -394,13 +413,12 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
             if (o->w_asp_n > a->w_asp_max_n) {
                 a->w_asp_max_n = o->w_asp_n;
             }
-            f_tot = rw_fabs_f32(o->f_hydro_n + o->f_asp_n) * dt_s;
-            a->w_asp_int_ns += o->w_asp_n * dt_s;
+            f_tot = rw_fabs_f32(o->f_hydro_n + o->f_asp_n) * in.dt_s;
+            a->w_asp_int_ns += o->w_asp_n * in.dt_s;
             a->f_abs_mean_n += f_tot;
             a->p_fric_mean_w += f_tot * rw_fabs_f32(kin->v_mps);
         }
     }
-    m->deg_prev = crank_deg;
     m->wear_have_prev = 1u;
     /* the deferred wear deposit, bounded per sample */
     est_wear_work(m);

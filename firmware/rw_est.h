@@ -63,8 +63,10 @@ typedef struct {
     uint16_t cycles_incomplete; /**< completed cycles that contained a gap */
 } rw_est_diag_t;
 
-/** Film-map evaluations one sample may spend on all rings together (bounded work per step). */
-#define RW_EST_STEP_EVALS 5u
+/** Film-map evaluations one sample may spend on all rings together (bounded work per step): four
+ * ring steps a sample (rings 3 and 4 alternate), one evaluation each, no spare (the Newton step of
+ * the single evaluation is accepted, docs/ESTIMATOR.md); a ring never gets fewer than the minimum. */
+#define RW_EST_STEP_EVALS 4u
 /** Evaluations each ring is guaranteed within that budget. */
 #define RW_EST_RING_MIN_EVALS 1u
 
@@ -97,8 +99,11 @@ typedef struct {
 /** Liner bins the deferred wear deposit writes in one sample (a deposit spans ~4; a sample either
  * starts a deposit or writes these bins: bounded work, ~14 cycles from accumulation to table). */
 #define RW_EST_WEAR_BINS_PER_STEP 1u
-/** Most crank-degree bins one sample's step is split over (steps up to max_step_deg + 1). */
-#define RW_EST_WEAR_SPAN 8u
+/** Rings stepped on alternate samples only (bit r = ring r + 1): the two mid-pack rings 3 and 4,
+ * whose edges see nearly constant low gas pressure (docs/ESTIMATOR.md: cost and accuracy). */
+#define RW_EST_HALF_RATE_RINGS 0x0Cu
+/** Most crank-degree bins one ring step is split over (half-rate steps up to 2 max_step_deg + 1). */
+#define RW_EST_WEAR_SPAN 14u
 
 typedef struct {
     float w_ndeg[RW_EST_WEAR_DEG]; /**< sum of (mean asperity load x crank degrees) since its deposit [N deg] */
@@ -119,11 +124,14 @@ typedef struct {
     float kxp_m[RW_EST_WEAR_DEG + 1u];  /**< its derivative dx/dtheta [m/rad] (velocity at 1 rad/s) */
     float kxpp_m[RW_EST_WEAR_DEG + 1u]; /**< d2x/dtheta2 [m/rad^2] (acceleration at 1 rad/s) */
     float w_prev_n[RW_CAL_RINGS];     /**< asperity load of the previous sample [N] */
-    float deg_prev;                   /**< crank angle of the previous sample [deg] */
+    float deg_prev_r[RW_CAL_RINGS];   /**< crank angle of each ring's previous step [deg] */
+    float dt_acc_s[RW_CAL_RINGS];     /**< time since each ring's previous step [s] */
     uint16_t wear_next;               /**< next accumulator to deposit (ring * RW_EST_WEAR_DEG + degree) */
     rw_wear_sweep_t sweep;            /**< the deposit in progress (RW_EST_WEAR_BINS_PER_STEP bins a sample) */
-    uint8_t wear_have_prev;           /**< deg_prev / w_prev_n valid */
-    uint8_t pad2_;
+    uint8_t wear_have_prev;           /**< deg_prev_r / w_prev_n valid */
+    uint8_t phase;                    /**< sample parity (the half-rate rings' schedule) */
+    uint8_t gap_rings;                /**< rings whose next step spans a bridged gap (bit r) */
+    uint8_t pad3_[3];
     rw_wear_tab_t wear;
     rw_est_model_diag_t diag;
     uint8_t have_cycle;      /**< 1 once a cycle completed */
