@@ -89,35 +89,104 @@ static void test_estim_wear_increment_rules(void)
     RW_CHECK(t.clamped == 1u);
 }
 
-static void test_estim_wear_face_conserves_volume(void)
+/* a distribution row: all of W_A uniform on the top half of the face (C linear to 1 at NSUB/2) */
+static rw_cal_ring_t g_ring_dist;
+
+static void dist_ring_top_half(void)
 {
-    rw_wear_tab_t t;
-    uint16_t cum[RW_FM_NSUB + 1u];
-    rw_fm_dist_t dist;
-    unsigned k, b;
-    double sum = 0.0;
-    const float vol = 2.0e-15f; /* m^2: depth times height */
-    for (k = 0u; k <= RW_FM_NSUB; ++k) { /* all of it on the top half */
-        cum[k] = (uint16_t)(k >= RW_FM_NSUB / 2u ? 65535u : 65535u * k / (RW_FM_NSUB / 2u));
+    unsigned k;
+    double q = 0.0, cprev = 0.0;
+    g_ring_dist = rw_cal_study.ring[0];
+    for (k = 0u; k <= RW_FM_NSUB; ++k) {
+        const double c = k >= RW_FM_NSUB / 2u ? 1.0 : (double)k / (double)(RW_FM_NSUB / 2u);
+        g_ring_dist.sub_cum[0][k] = (uint16_t)(65535.0 * c + 0.5);
+        if (k > 0u) {
+            q += 0.5 * (cprev + c);
+        }
+        cprev = c;
+        g_ring_dist.sub_int[0][k] = (uint16_t)((double)RW_DIST_Q_ONE * q + 0.5);
     }
-    dist.cum0 = cum;
-    dist.cum1 = cum;
-    dist.w = 0.3f;
+}
+
+/* the share of one sweep in a bin, independently: W_A uniform on [zt, zt + h] (the face's top half)
+ * with zt uniform on [z0, z1], so the density at depth z is |[z0, z1] ^ [z - h, z]| / ((z1 - z0) h),
+ * integrated over the bin by the midpoint rule (the integrand is piecewise linear) */
+static double sweep_bin_share(const rw_cal_ring_t *r, double z0, double z1, unsigned bin)
+{
+    const double dz = (double)rw_cal_study.wear_dz_m, e0 = (double)rw_cal_study.wear_z0_m + dz * bin;
+    const double h = 0.5 * (double)r->width_m;
+    double sum = 0.0;
+    unsigned i;
+    for (i = 0u; i < 4000u; ++i) {
+        const double z = e0 + dz * ((double)i + 0.5) / 4000.0;
+        const double lo = z0 > z - h ? z0 : z - h, hi = z1 < z ? z1 : z;
+        sum += hi > lo ? hi - lo : 0.0;
+    }
+    return sum * (dz / 4000.0) / ((z1 - z0) * h);
+}
+
+static double max_d(double a, double b) { return a > b ? a : b; }
+
+static void test_estim_wear_sweep_exact(void)
+{
+    rw_wear_tab_t t, u;
+    rw_wear_sweep_t w;
+    unsigned b, n;
+    double sum, err = 0.0, vmax = 0.0;
+    const float vol = 2.0e-15f; /* m^2: depth times height */
+    const float z0 = 0.1003f, z1 = 0.1003f + 3.1e-3f; /* 1.5 bins of travel: the integral (Q) path */
+    const double lsb_per_share = (double)vol / (double)rw_cal_study.wear_dz_m * 1e18;
+    dist_ring_top_half();
     rw_wear_tab_init(&t);
-    rw_wear_tab_face(&t, &rw_cal_study, 0.1003f, 4.4e-3f, vol, &dist);
-    for (b = 0u; b < RW_WEAR_BINS; ++b) {
+    rw_wear_tab_sweep(&t, &rw_cal_study, &g_ring_dist, z0, z1, vol, 0u);
+    for (sum = 0.0, b = 0u; b < RW_WEAR_BINS; ++b) {
         sum += (double)t.liner_lsb[b] * 1e-18 * (double)rw_cal_study.wear_dz_m;
     }
-    RW_CHECK_NEAR(sum, vol, 0.0, 1e-5);
-    /* nothing below the face's top half */
+    RW_CHECK_NEAR(sum, vol, 0.0, 1e-5); /* the volume, whole */
+    /* each bin against the independent integral (bins away from the sweep must be empty) */
     {
-        const float z_mid = 0.1003f + 2.2e-3f;
+        const unsigned b0 = (unsigned)((z0 - rw_cal_study.wear_z0_m) / rw_cal_study.wear_dz_m);
+        for (b = 0u; b < RW_WEAR_BINS; ++b) {
+            const double want =
+                (b + 1u >= b0 && b <= b0 + 6u) ? sweep_bin_share(&g_ring_dist, (double)z0, (double)z1, b) * lsb_per_share
+                                               : 0.0;
+            err = max_d(err, rw_fabs_f64((double)t.liner_lsb[b] - want));
+            vmax = max_d(vmax, want);
+        }
+    }
+    rw_test_note("estim wear sweep max bin error / max bin", err / vmax);
+    RW_CHECK(err <= 2e-3 * vmax);
+    /* upward travel: the same deposit */
+    rw_wear_tab_init(&u);
+    rw_wear_tab_sweep(&u, &rw_cal_study, &g_ring_dist, z1, z0, vol, 0u);
+    for (b = 0u; b < RW_WEAR_BINS; ++b) {
+        const double d = (double)u.liner_lsb[b] - (double)t.liner_lsb[b];
+        RW_CHECK(rw_fabs_f64(d) <= 1e-4 * lsb_per_share + 1.0);
+    }
+    /* split over calls, one bin each: identical to the sweep in one go */
+    rw_wear_tab_init(&u);
+    RW_CHECK(rw_wear_sweep_begin(&w, &u, &rw_cal_study, &g_ring_dist, z0, z1, vol, 0u) == 1);
+    for (n = 0u; n < RW_WEAR_SWEEP_MAX_BINS && !rw_wear_sweep_run(&w, &u, 1u); ++n) {
+    }
+    for (b = 0u; b < RW_WEAR_BINS; ++b) {
+        RW_CHECK(u.liner_lsb[b] == t.liner_lsb[b]);
+    }
+    /* a stationary face (travel below a quarter strip: the midpoint path) deposits its own distribution:
+     * nothing below the face's top half */
+    rw_wear_tab_init(&u);
+    rw_wear_tab_sweep(&u, &rw_cal_study, &g_ring_dist, z0, z0 + 1e-6f, vol, 0u);
+    {
+        const float z_mid = z0 + 0.5f * g_ring_dist.width_m;
         const unsigned b_low = (unsigned)((z_mid - rw_cal_study.wear_z0_m) / rw_cal_study.wear_dz_m) + 1u;
-        RW_CHECK(t.liner_lsb[b_low] == 0u);
+        RW_CHECK(u.liner_lsb[b_low] == 0u);
+        for (sum = 0.0, b = 0u; b < RW_WEAR_BINS; ++b) {
+            sum += (double)u.liner_lsb[b] * 1e-18 * (double)rw_cal_study.wear_dz_m;
+        }
+        RW_CHECK_NEAR(sum, vol, 0.0, 1e-5);
     }
     /* a face outside the table is counted, not deposited */
-    rw_wear_tab_face(&t, &rw_cal_study, -1.0f, 4.4e-3f, vol, &dist);
-    RW_CHECK(t.outside == 1u);
+    rw_wear_tab_sweep(&u, &rw_cal_study, &g_ring_dist, -1.0f, -1.0f + 1e-3f, vol, 0u);
+    RW_CHECK(u.outside == 1u);
 }
 
 /* ---- robust input: rejected samples never reach the model */
@@ -215,7 +284,7 @@ static void test_estim_ring_step_bounded_and_flagged(void)
     /* a 25 MPa jump behind the ring cannot be balanced in two evaluations: flagged, finite, clamped */
     in.p_above_pa = 25.0e6f;
     fl = rw_ring_est_step(&s, &rw_cal_study, 0u, &in, 2u, &o);
-    RW_CHECK(o.evals <= 3u); /* two in the iteration, at most one for the results */
+    RW_CHECK(o.evals <= 2u);
     RW_CHECK((fl & RW_RING_F_NOCONV) != 0u);
     RW_CHECK(rw_isfinite_f32(o.h0_m) && rw_isfinite_f32(o.w_asp_n) && rw_isfinite_f32(o.f_hydro_n));
     RW_CHECK(o.h0_m >= RW_RING_H0_MIN_SIGMA * r->sigma_m && o.h0_m <= RW_RING_H0_MAX_M);
@@ -224,7 +293,7 @@ static void test_estim_ring_step_bounded_and_flagged(void)
         unsigned k, ok = 0u;
         for (k = 0u; k < 40u; ++k) {
             fl = rw_ring_est_step(&s, &rw_cal_study, 0u, &in, RW_RING_MAX_EVALS, &o);
-            RW_CHECK(o.evals <= RW_RING_MAX_EVALS + 1u);
+            RW_CHECK(o.evals <= RW_RING_MAX_EVALS);
             ok = ((fl & RW_RING_F_NOCONV) == 0u);
         }
         RW_CHECK(ok);
@@ -252,68 +321,132 @@ static void test_estim_step_budget_is_shared(void)
         for (tot = 0u, r = 0u; r < RW_CAL_RINGS; ++r) {
             tot += g_m.out[r].evals;
         }
-        RW_CHECK(tot <= RW_EST_STEP_EVALS + RW_CAL_RINGS); /* + at most one result evaluation per ring */
+        RW_CHECK(tot <= RW_CAL_RINGS); /* one evaluation per ring step (rings 3 and 4 alternate) */
     }
-    RW_CHECK(g_m.diag.ring_evals_max <= RW_RING_MAX_EVALS + 1u);
+    RW_CHECK(g_m.diag.ring_evals_max == 1u);
+    RW_CHECK(g_m.diag.ring_evals <= (uint32_t)RW_EST_STEP_EVALS * g_m.diag.steps);
 }
 
 /* ---- tables */
 
+/* the rigid part of a ring's maps: the deformation correction scales zeroed */
+static rw_cal_ring_t g_ring_rigid;
+
 static void test_estim_film_map_at_nodes(void)
 {
     /* at a q node and a direction node the map returns the tabulated value exactly (to rounding) */
-    const rw_cal_ring_t *r = &rw_cal_study.ring[2];
+    const rw_cal_ring_t *full = &rw_cal_study.ring[2], *r = &g_ring_rigid;
     const unsigned iq = 9u;
-    const float t = rw_exp_f32(r->q0 + r->dq * (float)iq);
-    const float h0 = (t - RW_FM_H_SHIFT) * r->sigma_m, hs = r->sigma_m * t;
-    rw_fm_out_t o;
+    const float t = rw_exp_f32(full->q0 + full->dq * (float)iq);
+    const float h0 = (t - RW_FM_H_SHIFT) * full->sigma_m, hs = full->sigma_m * t;
+    rw_fm_out_t o, o2, of, of2;
+    unsigned i;
     /* pure sliding U > 0: direction (x, y) = (1, 0) -> node [iy = (NS-1)/2][ix = NS-1] */
     const float mu_u = 0.01f * 10.0f;
-    const float pu = 6.0f * mu_u * r->width_m / (hs * hs) * r->k_u[iq];
-    const float want = pu * r->width_m * r->circ_m * (float)r->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] *
-                       r->load_scale[iq];
-    (void)rw_fm_film(r, h0, mu_u, 0.0f, 0.0f, 1, &o);
+    const float pu = 6.0f * mu_u * full->width_m / (hs * hs) * full->k_u[iq];
+    const float want = pu * full->width_m * full->circ_m * (float)full->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] *
+                       full->load_scale[iq];
+    g_ring_rigid = *full;
+    for (i = 0u; i < RW_FM_NQD; ++i) {
+        g_ring_rigid.dload_scale[i] = 0.0f;
+    }
+    for (i = 0u; i < RW_FM_NQW; ++i) {
+        g_ring_rigid.dwasp_scale[i] = 0.0f;
+    }
+    (void)rw_fm_film(r, h0, mu_u, 0.0f, 0.0f, 0.0f, &o);
     RW_CHECK_NEAR(o.load_n, want, 0.0, 2e-3);
     /* on an axis the weighted map is 1 by construction */
-    RW_CHECK_NEAR((float)r->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] * r->load_scale[iq], 1.0, 0.0, 2e-3);
-    /* homogeneous of degree 1 in the forcing */
-    {
-        rw_fm_out_t o2;
-        (void)rw_fm_film(r, h0, 2.0f * mu_u, -2.0f * 1e-6f, 2.0f * 3e4f, 1, &o2);
-        (void)rw_fm_film(r, h0, mu_u, -1e-6f, 3e4f, 1, &o);
-        RW_CHECK_NEAR(o2.load_n, 2.0f * o.load_n, 0.0, 1e-5);
-        RW_CHECK_NEAR(o2.fric_n, 2.0f * o.fric_n, 0.0, 1e-5);
-    }
+    RW_CHECK_NEAR((float)full->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] * full->load_scale[iq], 1.0, 0.0, 2e-3);
+    /* the rigid part is homogeneous of degree 1 in the forcing, the deformation correction of degree 2
+     * (a forcing whose correction stays below its bound, half the rigid load) */
+    (void)rw_fm_film(r, h0, 0.01f * mu_u, -0.02f * 1e-6f, 0.0f, 0.02f * 3e4f, &o2);
+    (void)rw_fm_film(r, h0, 0.005f * mu_u, -0.01f * 1e-6f, 0.0f, 0.01f * 3e4f, &o);
+    RW_CHECK_NEAR(o2.load_n, 2.0f * o.load_n, 0.0, 1e-5);
+    RW_CHECK_NEAR(o2.fric_n, 2.0f * o.fric_n, 0.0, 1e-5);
+    RW_CHECK(o.dwasp_n == 0.0f);
+    (void)rw_fm_film(full, h0, 0.01f * mu_u, -0.02f * 1e-6f, 0.0f, 0.02f * 3e4f, &of2);
+    (void)rw_fm_film(full, h0, 0.005f * mu_u, -0.01f * 1e-6f, 0.0f, 0.01f * 3e4f, &of);
+    RW_CHECK(rw_fabs_f32(of2.load_n - o2.load_n) < 0.5f * o2.load_n); /* not at the bound */
+    RW_CHECK(of.load_n != o.load_n); /* the correction is there */
+    RW_CHECK_NEAR(of2.load_n - o2.load_n, 4.0f * (of.load_n - o.load_n), 0.0, 2e-3);
     /* clamps are flagged, never NaN */
-    RW_CHECK(rw_fm_film(r, -1.0f, mu_u, 0.0f, 0.0f, 1, &o) == RW_FM_CLAMP_LO && rw_isfinite_f32(o.load_n));
-    RW_CHECK(rw_fm_film(r, 1.0f, mu_u, 0.0f, 0.0f, 1, &o) == RW_FM_CLAMP_HI && rw_isfinite_f32(o.load_n));
+    RW_CHECK(rw_fm_film(full, -1.0f, mu_u, 0.0f, 0.0f, 0.0f, &o) == RW_FM_CLAMP_LO && rw_isfinite_f32(o.load_n));
+    RW_CHECK(rw_fm_film(full, 1.0f, mu_u, 0.0f, 0.0f, 0.0f, &o) == RW_FM_CLAMP_HI && rw_isfinite_f32(o.load_n));
+}
+
+static void test_estim_film_map_slope(void)
+{
+    /* d load / d h0 (the implicit squeeze included) against one-sided differences (the map is
+     * piecewise linear in the direction and in q: at a kink the slope is one side's, so the
+     * nearer of the two differences is compared) */
+    const float mu = 0.01f, dsq = mu * 6300.0f * 3.0f;
+    const float states[4][3] = {{5.0f, 0.0f, 0.0f}, {5.0f, 1e-4f, 2e5f}, {-3.0f, -2e-4f, 1e6f}, {8.0f, 3e-4f, -1e5f}};
+    rw_maxerr_t e = {0.0, 0.0};
+    unsigned ring, c, i;
+    for (ring = 0u; ring < RW_CAL_RINGS; ++ring) {
+        const rw_cal_ring_t *r = &rw_cal_study.ring[ring];
+        for (c = 0u; c < 4u; ++c) {
+            for (i = 0u; i < 6u; ++i) {
+                const float h = (-1.3f + 1.37f * (float)i) * r->sigma_m, d = 1e-4f * r->sigma_m;
+                const float mu_u = mu * states[c][0], sq = mu * states[c][1], dp = states[c][2];
+                rw_fm_out_t o, op, om;
+                rw_fm_asp_t a, ap, am;
+                double fd;
+                (void)rw_fm_film(r, h, mu_u, sq, dsq, dp, &o);
+                (void)rw_fm_film(r, h + d, mu_u, sq + dsq * d, dsq, dp, &op);
+                (void)rw_fm_film(r, h - d, mu_u, sq - dsq * d, dsq, dp, &om);
+                {
+                    const double fp = ((double)op.load_n - (double)o.load_n) / (double)d;
+                    const double fm = ((double)o.load_n - (double)om.load_n) / (double)d;
+                    const double ep = rw_fabs_f64((double)o.dload_npm - fp), em = rw_fabs_f64((double)o.dload_npm - fm);
+                    fd = ep < em ? fp : fm;
+                    rw_maxerr_add(&e, (ep < em ? ep : em) / (rw_fabs_f64(fd) + 1e3 / (double)r->sigma_m), (double)h);
+                }
+                (void)rw_fm_asp(r, h, &a);
+                (void)rw_fm_asp(r, h + d, &ap);
+                (void)rw_fm_asp(r, h - d, &am);
+                fd = ((double)ap.w_n - (double)am.w_n) / (2.0 * (double)d);
+                rw_maxerr_add(&e, rw_fabs_f64((double)a.dw_npm - fd) / (rw_fabs_f64(fd) + 1.0 / (double)r->sigma_m),
+                              (double)h);
+            }
+        }
+    }
+    rw_test_note("estim map slope vs one-sided difference, max rel err", e.max_err);
+    RW_CHECK(e.max_err < 0.08); /* measured 4.4 %: float differences over 1e-4 sigma near kinks */
 }
 
 static void test_estim_asperity_and_viscosity_tables(void)
 {
     const rw_cal_ring_t *r = &rw_cal_study.ring[1];
-    float w, ac, w_prev = 1e30f;
-    rw_fm_dist_t dist;
+    float w_prev = 1e30f;
+    rw_fm_asp_t a;
     unsigned k, i;
     rw_maxerr_t e = {0.0, 0.0};
-    /* W_A falls monotonically with the film; the cumulative shares rise from 0 to 1 */
+    /* W_A falls monotonically with the film, with a slope <= 0 */
     for (i = 0u; i <= 160u; ++i) {
         const float h0 = (-2.5f + 0.05f * (float)i) * r->sigma_m;
-        (void)rw_fm_asp(r, h0, &w, &ac, &dist);
-        RW_CHECK(w <= w_prev && w >= 0.0f && ac >= 0.0f);
-        RW_CHECK(dist.cum0[0] == 0u && dist.cum1[RW_FM_NSUB] == 65535u && dist.w >= 0.0f && dist.w <= 1.0f);
+        (void)rw_fm_asp(r, h0, &a);
+        RW_CHECK(a.w_n <= w_prev && a.w_n >= 0.0f && a.a_c_m2 >= 0.0f && a.dw_npm <= 0.0f);
+        RW_CHECK(a.row < RW_DIST_N);
+        w_prev = a.w_n;
+    }
+    /* every distribution row: C rises from 0 to 1, Q is its integral (to the rounding of C) */
+    for (i = 0u; i < RW_DIST_N; ++i) {
+        RW_CHECK(r->sub_cum[i][0] == 0u && r->sub_cum[i][RW_FM_NSUB] == 65535u && r->sub_int[i][0] == 0u);
         for (k = 0u; k < RW_FM_NSUB; ++k) {
-            RW_CHECK(dist.cum0[k] <= dist.cum0[k + 1u]);
+            const double dq = ((double)r->sub_int[i][k + 1u] - (double)r->sub_int[i][k]) / (double)RW_DIST_Q_ONE;
+            const double cm = 0.5 * ((double)r->sub_cum[i][k] + (double)r->sub_cum[i][k + 1u]) / 65535.0;
+            RW_CHECK(r->sub_cum[i][k] <= r->sub_cum[i][k + 1u]);
+            RW_CHECK(rw_fabs_f64(dq - cm) <= 1.5 / (double)RW_DIST_Q_ONE);
         }
-        w_prev = w;
     }
     /* between nodes, within the interpolation error of the geometric rule */
     {
-        float w0, w1;
-        (void)rw_fm_asp(r, 1.0f * r->sigma_m, &w0, NULL, NULL);
-        (void)rw_fm_asp(r, 1.1f * r->sigma_m, &w1, NULL, NULL);
-        (void)rw_fm_asp(r, 1.05f * r->sigma_m, &w, NULL, NULL);
-        RW_CHECK_NEAR(w, rw_sqrt_f32(w0 * w1), 0.0, 2e-3);
+        rw_fm_asp_t a0, a1;
+        (void)rw_fm_asp(r, 1.0f * r->sigma_m, &a0);
+        (void)rw_fm_asp(r, 1.1f * r->sigma_m, &a1);
+        (void)rw_fm_asp(r, 1.05f * r->sigma_m, &a);
+        RW_CHECK_NEAR(a.w_n, rw_sqrt_f32(a0.w_n * a1.w_n), 0.0, 2e-3);
     }
     /* viscosity table against Roelands of model/rw_lube */
     for (i = 0u; i < 50u; ++i) {
@@ -326,7 +459,7 @@ static void test_estim_asperity_and_viscosity_tables(void)
                       (double)t_k);
     }
     rw_test_note("estim viscosity table max rel err", e.max_err);
-    RW_CHECK(e.max_err < 1e-2); /* measured 5.8e-3: bilinear ln mu on 10 K x 5 MPa nodes */
+    RW_CHECK(e.max_err < 1e-2); /* ln mu0 linear over 10 K, ln(mu/mu0) quadratic in p */
 }
 
 static void test_estim_gas_steady_state(void)
@@ -354,12 +487,13 @@ void rw_tests_estim(void)
 {
     RW_RUN(test_estim_wear_1e9_increments_exact);
     RW_RUN(test_estim_wear_increment_rules);
-    RW_RUN(test_estim_wear_face_conserves_volume);
+    RW_RUN(test_estim_wear_sweep_exact);
     RW_RUN(test_estim_bad_samples_never_reach_wear);
     RW_RUN(test_estim_cycle_outputs);
     RW_RUN(test_estim_ring_step_bounded_and_flagged);
     RW_RUN(test_estim_step_budget_is_shared);
     RW_RUN(test_estim_film_map_at_nodes);
+    RW_RUN(test_estim_film_map_slope);
     RW_RUN(test_estim_asperity_and_viscosity_tables);
     RW_RUN(test_estim_gas_steady_state);
 }
