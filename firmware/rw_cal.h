@@ -62,6 +62,36 @@
 #define RW_DIST_DH 0.2f       /**< their spacing in H0 (the nearest row is used) */
 #define RW_DIST_Q_ONE 4096.0f /**< sub_int: 1 sub-strip = 4096 */
 
+/** The tables of one ring face (film maps, deformation correction, asperity tables): they depend
+ * only on the face (profile, width, roughness, elastic constants), so rings with the same face share
+ * one copy (the generator merges identical faces). */
+typedef struct rw_cal_face_s {
+    float k_u[RW_FM_NQ], k_s[RW_FM_NQ], k_g[RW_FM_NQ];    /**< axis weights of P_U, P_S, P_G per q node */
+    float lk_u[RW_FM_NQ], lk_s[RW_FM_NQ], lk_g[RW_FM_NQ]; /**< their logarithms */
+    float load_scale[RW_FM_NQ]; /**< G_load = load[i] * load_scale[q] */
+    float fric_scale[RW_FM_NQ];
+    int16_t load[RW_FM_NQ][RW_FM_NS][RW_FM_NS]; /**< [q][y][x] */
+    int16_t fric[RW_FM_NQ][RW_FM_NS][RW_FM_NS];
+    /* face deformation, first order in the compliance (the crown-relative deflection
+     * v = A p' of the rigid solution's gauge pressure, A the ring's elastic row matrix):
+     *   dF_z = R1^2 B L  G_dload(q, x, y)   (p' and v both linear in R1)
+     *   dW_A = R1 B L    G_dwasp(q, x, y)   (dGT/dh on the rigid gap times v)
+     * same direction nodes and triangles as load, int8 with a float scale per q node */
+    float dload_scale[RW_FM_NQD]; /**< G_dload = dload[i] * dload_scale[i] [1/Pa] */
+    float dwasp_scale[RW_FM_NQW]; /**< G_dwasp = dwasp[i] * dwasp_scale[i] */
+    int8_t dload[RW_FM_NQD][RW_FM_NS][RW_FM_NS]; /**< [q - RW_FM_DQ0][y][x] */
+    int8_t dwasp[RW_FM_NQW][RW_FM_NS][RW_FM_NS]; /**< [q - RW_FM_WQ0][y][x] */
+    /* asperity tables on a uniform H0 axis RW_ASP_H0_MIN + i RW_ASP_DH (beyond its end W_A = 0) */
+    float wasp[RW_ASP_N];    /**< W_A / L [N/m] */
+    float ln_wasp[RW_ASP_N]; /**< its logarithm (geometric interpolation) */
+    float ac[RW_ASP_N];      /**< A_c / L [m^2/m] */
+    float ln_ac[RW_ASP_N];
+    /* distribution of W_A over the face, RW_DIST_N rows: C(u) the cumulative share of W_A over the
+     * first u sub-strips (top first) and its integral Q(u) = int_0^u C (sub-strip units), at u = 0..NSUB */
+    uint16_t sub_cum[RW_DIST_N][RW_FM_NSUB + 1u]; /**< C: 0 .. 65535 = 1 */
+    uint16_t sub_int[RW_DIST_N][RW_FM_NSUB + 1u]; /**< Q: RW_DIST_Q_ONE = 1 sub-strip (Q < NSUB) */
+} rw_cal_face_t;
+
 /** One ring. */
 typedef struct {
     float width_m;          /**< axial face height B [m] */
@@ -91,30 +121,7 @@ typedef struct {
     float wear_ring_k;      /**< kappa / (3 B L yield_pa): ring wear depth per (N m) of load x travel [1/(N)] */
     float wear_liner_k;     /**< kappa / (3 pi D liner yield): liner worn area per (N m) [m/N] */
     float t_lo, t_hi;       /**< exp(q) at the first and last node (H0 + shift) */
-    float k_u[RW_FM_NQ], k_s[RW_FM_NQ], k_g[RW_FM_NQ];    /**< axis weights of P_U, P_S, P_G per q node */
-    float lk_u[RW_FM_NQ], lk_s[RW_FM_NQ], lk_g[RW_FM_NQ]; /**< their logarithms */
-    float load_scale[RW_FM_NQ]; /**< G_load = load[i] * load_scale[q] */
-    float fric_scale[RW_FM_NQ];
-    int16_t load[RW_FM_NQ][RW_FM_NS][RW_FM_NS]; /**< [q][y][x] */
-    int16_t fric[RW_FM_NQ][RW_FM_NS][RW_FM_NS];
-    /* face deformation, first order in the compliance (the crown-relative deflection
-     * v = A p' of the rigid solution's gauge pressure, A the ring's elastic row matrix):
-     *   dF_z = R1^2 B L  G_dload(q, x, y)   (p' and v both linear in R1)
-     *   dW_A = R1 B L    G_dwasp(q, x, y)   (dGT/dh on the rigid gap times v)
-     * same direction nodes and triangles as load, int8 with a float scale per q node */
-    float dload_scale[RW_FM_NQD]; /**< G_dload = dload[i] * dload_scale[i] [1/Pa] */
-    float dwasp_scale[RW_FM_NQW]; /**< G_dwasp = dwasp[i] * dwasp_scale[i] */
-    int8_t dload[RW_FM_NQD][RW_FM_NS][RW_FM_NS]; /**< [q - RW_FM_DQ0][y][x] */
-    int8_t dwasp[RW_FM_NQW][RW_FM_NS][RW_FM_NS]; /**< [q - RW_FM_WQ0][y][x] */
-    /* asperity tables on a uniform H0 axis RW_ASP_H0_MIN + i RW_ASP_DH (beyond its end W_A = 0) */
-    float wasp[RW_ASP_N];    /**< W_A / L [N/m] */
-    float ln_wasp[RW_ASP_N]; /**< its logarithm (geometric interpolation) */
-    float ac[RW_ASP_N];      /**< A_c / L [m^2/m] */
-    float ln_ac[RW_ASP_N];
-    /* distribution of W_A over the face, RW_DIST_N rows: C(u) the cumulative share of W_A over the
-     * first u sub-strips (top first) and its integral Q(u) = int_0^u C (sub-strip units), at u = 0..NSUB */
-    uint16_t sub_cum[RW_DIST_N][RW_FM_NSUB + 1u]; /**< C: 0 .. 65535 = 1 */
-    uint16_t sub_int[RW_DIST_N][RW_FM_NSUB + 1u]; /**< Q: RW_DIST_Q_ONE = 1 sub-strip (Q < NSUB) */
+    const struct rw_cal_face_s *face; /**< its face's tables (rings with the same face share them) */
 } rw_cal_ring_t;
 
 /** The whole estimator calibration. */
@@ -153,9 +160,9 @@ typedef struct {
     rw_cal_ring_t ring[RW_CAL_RINGS];
 } rw_cal_t;
 
-/* 5 rings x ~22.6 KiB of maps (film 15.8, asperity 4.0, deformation correction 2.0): the
- * calibration takes at most 116 KiB of the 128 KiB flash */
-RW_STATIC_ASSERT(sizeof(rw_cal_ring_t) <= (size_t)23u * 1024u, rw_cal_ring_fits);
-RW_STATIC_ASSERT(sizeof(rw_cal_t) <= (size_t)116u * 1024u, rw_cal_fits_flash_share);
+/* one face ~22.7 KiB of maps (film 15.8, asperity 4.0, deformation correction 2.0); the study's
+ * pack has three faces (barrel, rectangular x 3, rail): the calibration takes ~70 KiB of flash */
+RW_STATIC_ASSERT(sizeof(rw_cal_face_t) <= (size_t)23u * 1024u, rw_cal_face_fits);
+RW_STATIC_ASSERT(sizeof(rw_cal_t) <= (size_t)4u * 1024u, rw_cal_fits);
 
 #endif /* RW_CAL_H */

@@ -159,6 +159,7 @@ static void fm_defl_d(const int8_t (*m)[RW_FM_NS][RW_FM_NS], const float *scale,
 unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq, float dmu_sq, float dp_pa,
                     rw_fm_out_t *out)
 {
+    const rw_cal_face_t *const fc = r->face;
     unsigned flags = 0u, iq, ix, iy;
     float t = h0_m * r->inv_sigma_pm + RW_FM_H_SHIFT;
     float hs, ih, ih2, dlh, gq, wq, du, ds, dg, ks, cs, pu, ps, pg, r1, ir1, x, y, s, u;
@@ -190,14 +191,14 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
         wq = 1.0f;
     }
     /* axis weights, geometric in q: k = k_i e^(wq d), d ln k / dq = d / dq; weighted forcing (rw_cal.h) */
-    du = r->lk_u[iq + 1u] - r->lk_u[iq];
-    ds = r->lk_s[iq + 1u] - r->lk_s[iq];
-    dg = r->lk_g[iq + 1u] - r->lk_g[iq];
-    ks = r->k_s[iq] * fm_expw(wq * ds);
-    pu = mu_u * r->c_u_m * ih2 * (r->k_u[iq] * fm_expw(wq * du));
+    du = fc->lk_u[iq + 1u] - fc->lk_u[iq];
+    ds = fc->lk_s[iq + 1u] - fc->lk_s[iq];
+    dg = fc->lk_g[iq + 1u] - fc->lk_g[iq];
+    ks = fc->k_s[iq] * fm_expw(wq * ds);
+    pu = mu_u * r->c_u_m * ih2 * (fc->k_u[iq] * fm_expw(wq * du));
     cs = r->c_s_m2 * ih2 * ih * ks;
     ps = mu_sq * cs;
-    pg = dp_pa * (r->k_g[iq] * fm_expw(wq * dg));
+    pg = dp_pa * (fc->k_g[iq] * fm_expw(wq * dg));
     r1 = rw_fabs_f32(pu) + rw_fabs_f32(ps) + rw_fabs_f32(pg);
     out->load_n = 0.0f;
     out->fric_n = 0.0f;
@@ -237,8 +238,8 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
     {
         /* the load map in slices iq, iq + 1: value, slice difference, gradient */
         const unsigned base = iy * RW_FM_NS + ix;
-        const int16_t *m0 = &r->load[iq][0][0] + base, *m1 = &r->load[iq + 1u][0][0] + base;
-        const float sc0 = r->load_scale[iq], sc1 = r->load_scale[iq + 1u];
+        const int16_t *m0 = &fc->load[iq][0][0] + base, *m1 = &fc->load[iq + 1u][0][0] + base;
+        const float sc0 = fc->load_scale[iq], sc1 = fc->load_scale[iq + 1u];
         const float p0 = (float)m0[k.p], q0 = (float)m0[k.q], r0 = (float)m0[k.r];
         const float p1 = (float)m1[k.p], q1 = (float)m1[k.q], r1_ = (float)m1[k.r];
         const float a0 = (q0 - p0) * sc0, a1 = (q1 - p1) * sc1;                         /* first differences */
@@ -261,11 +262,11 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
     {
         /* the friction map: value only */
         const unsigned base = iy * RW_FM_NS + ix;
-        const int16_t *m0 = &r->fric[iq][0][0] + base, *m1 = &r->fric[iq + 1u][0][0] + base;
+        const int16_t *m0 = &fc->fric[iq][0][0] + base, *m1 = &fc->fric[iq + 1u][0][0] + base;
         const float p0 = (float)m0[k.p], q0 = (float)m0[k.q], r0 = (float)m0[k.r];
         const float p1 = (float)m1[k.p], q1 = (float)m1[k.q], r1_ = (float)m1[k.r];
-        const float g0 = (p0 + k.sl * (q0 - p0) + k.tl * (r0 - (k.d2q ? q0 : p0))) * r->fric_scale[iq];
-        const float g1 = (p1 + k.sl * (q1 - p1) + k.tl * (r1_ - (k.d2q ? q1 : p1))) * r->fric_scale[iq + 1u];
+        const float g0 = (p0 + k.sl * (q0 - p0) + k.tl * (r0 - (k.d2q ? q0 : p0))) * fc->fric_scale[iq];
+        const float g1 = (p1 + k.sl * (q1 - p1) + k.tl * (r1_ - (k.d2q ? q1 : p1))) * fc->fric_scale[iq + 1u];
         gf = g0 + wq * (g1 - g0);
     }
     out->load_n = r1 * r->bl_m2 * gl;
@@ -291,7 +292,7 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
             const float lim = 0.5f * rw_fabs_f32(out->load_n);
             fm_dval_t dv;
             float df;
-            fm_defl_d(r->dload, r->dload_scale, RW_FM_DQ0, RW_FM_NQD, iq, wq, base, &k, &dv);
+            fm_defl_d(fc->dload, fc->dload_scale, RW_FM_DQ0, RW_FM_NQD, iq, wq, base, &k, &dv);
             df = r1 * r1 * r->bl_m2 * dv.g;
             if (df > lim || df < -lim) {
                 df = df > lim ? lim : -lim; /* bounded: its slope that of the bound */
@@ -305,7 +306,7 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
                 out->load_n += df;
                 out->dload_npm += df * dlr1 + r1 * r->bl_m2 * dk;
             }
-            out->dwasp_n = r1 * r->bl_m2 * fm_defl(r->dwasp, r->dwasp_scale, RW_FM_WQ0, RW_FM_NQW, iq, wq, base, &k);
+            out->dwasp_n = r1 * r->bl_m2 * fm_defl(fc->dwasp, fc->dwasp_scale, RW_FM_WQ0, RW_FM_NQW, iq, wq, base, &k);
             out->ddwasp_npm = out->dwasp_n * dlr1;
         }
     }
@@ -314,6 +315,7 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
 
 unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *o)
 {
+    const rw_cal_face_t *const fc = r->face;
     const float isig = r->inv_sigma_pm;
     const float gh = (h0_m * isig - RW_ASP_H0_MIN) * (1.0f / RW_ASP_DH);
     unsigned k, flags = 0u;
@@ -329,23 +331,23 @@ unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *o)
     }
     if (gh < 0.0f) {
         /* below the table (rare): exact exponential of the continued logarithm */
-        d = r->ln_wasp[1] - r->ln_wasp[0];
-        o->w_n = rw_exp_f32(r->ln_wasp[0] + gh * d) * r->circ_m;
+        d = fc->ln_wasp[1] - fc->ln_wasp[0];
+        o->w_n = rw_exp_f32(fc->ln_wasp[0] + gh * d) * r->circ_m;
         o->dlnw_pm = d * (isig * (1.0f / RW_ASP_DH));
         o->dw_npm = o->w_n * o->dlnw_pm;
-        o->a_c_m2 = rw_exp_f32(r->ln_ac[0] + gh * (r->ln_ac[1] - r->ln_ac[0])) * r->circ_m;
-        o->dlnac_pm = (r->ln_ac[1] - r->ln_ac[0]) * (isig * (1.0f / RW_ASP_DH));
+        o->a_c_m2 = rw_exp_f32(fc->ln_ac[0] + gh * (fc->ln_ac[1] - fc->ln_ac[0])) * r->circ_m;
+        o->dlnac_pm = (fc->ln_ac[1] - fc->ln_ac[0]) * (isig * (1.0f / RW_ASP_DH));
         o->row = 0u;
         return RW_FM_CLAMP_LO;
     }
     k = (unsigned)gh;
     w = gh - (float)k;
-    d = r->ln_wasp[k + 1u] - r->ln_wasp[k];
-    o->w_n = r->wasp[k] * fm_expm(w * d) * r->circ_m;
+    d = fc->ln_wasp[k + 1u] - fc->ln_wasp[k];
+    o->w_n = fc->wasp[k] * fm_expm(w * d) * r->circ_m;
     o->dlnw_pm = d * (isig * (1.0f / RW_ASP_DH));
     o->dw_npm = o->w_n * o->dlnw_pm;
-    d = r->ln_ac[k + 1u] - r->ln_ac[k];
-    o->a_c_m2 = r->ac[k] * fm_expm(w * d) * r->circ_m;
+    d = fc->ln_ac[k + 1u] - fc->ln_ac[k];
+    o->a_c_m2 = fc->ac[k] * fm_expm(w * d) * r->circ_m;
     o->dlnac_pm = d * (isig * (1.0f / RW_ASP_DH));
     gr = gh * (RW_ASP_DH / RW_DIST_DH) + 0.5f;
     o->row = (uint8_t)((unsigned)gr < RW_DIST_N ? (unsigned)gr : RW_DIST_N - 1u);

@@ -137,8 +137,8 @@ int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *ca
     w->du = cal->wear_dz_m * ihs; /* one bin in sub-strips */
     w->small = (uint8_t)(!(rw_fabs_f32(d) * ihs >= RW_WEAR_SWEEP_MIN_STRIPS));
     w->qs = w->small ? 0.0f : 1.0f / (d * ihs);
-    w->c = r->sub_cum[row];
-    w->q = r->sub_int[row];
+    w->c = r->face->sub_cum[row];
+    w->q = r->face->sub_int[row];
     w->b = (uint16_t)g0;
     w->k = 0u;
     w->ue = (float)(w->b + 1u) * w->du;

@@ -235,7 +235,7 @@ static int cg_defl_node(const rs_config_t *cfg, cg_ring_t *g, const double *amat
 }
 
 static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_shapes_t *sh, int elastic,
-                                  rw_cal_ring_t *rt, rs_err_t *err)
+                                  rw_cal_ring_t *rt, rw_cal_face_t *fc, rs_err_t *err)
 {
     const rs_ring_t *rc = &cfg->ring[ring];
     static double load[RW_FM_NS][RW_FM_NS], fric[RW_FM_NS][RW_FM_NS];
@@ -343,12 +343,12 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
             ks = fmax(ks, 1e-6 * kmax);
             kg = fmax(kg, 1e-6 * kmax);
         }
-        rt->k_u[iq] = (float)ku;
-        rt->k_s[iq] = (float)ks;
-        rt->k_g[iq] = (float)kg;
-        rt->lk_u[iq] = (float)log(ku);
-        rt->lk_s[iq] = (float)log(ks);
-        rt->lk_g[iq] = (float)log(kg);
+        fc->k_u[iq] = (float)ku;
+        fc->k_s[iq] = (float)ks;
+        fc->k_g[iq] = (float)kg;
+        fc->lk_u[iq] = (float)log(ku);
+        fc->lk_s[iq] = (float)log(ks);
+        fc->lk_g[iq] = (float)log(kg);
         for (iy = 0; iy < RW_FM_NS; ++iy) {
             for (ix = 0; ix < RW_FM_NS; ++ix) {
                 const double x = -1.0 + 2.0 * (double)ix / (double)(RW_FM_NS - 1u);
@@ -357,9 +357,9 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
                 cg_oct_inv(x, y, &a, &b, &c);
                 /* P_U = 6 mu U B / hs^2 = a R, P_S = 12 mu Sq B^2 / hs^3 = b R, P_G = c R */
                 /* weighted components k P = (a, b, c) R */
-                if (cg_solve(&g, h0, a / (double)rt->k_u[iq] * CG_RG_PA * hs * hs / (6.0 * g.width_m),
-                             b / (double)rt->k_s[iq] * CG_RG_PA * hs * hs * hs / (12.0 * g.width_m * g.width_m),
-                             c / (double)rt->k_g[iq] * CG_RG_PA, &l, &fr) != 0) {
+                if (cg_solve(&g, h0, a / (double)fc->k_u[iq] * CG_RG_PA * hs * hs / (6.0 * g.width_m),
+                             b / (double)fc->k_s[iq] * CG_RG_PA * hs * hs * hs / (12.0 * g.width_m * g.width_m),
+                             c / (double)fc->k_g[iq] * CG_RG_PA, &l, &fr) != 0) {
                     rs_film_free(g.film);
                     rs_ringdyn_free(rd);
                     return rs_fail(err, RS_E_SOLVER, "calgen: ring %d: film solve did not converge at H0 %.3g", ring + 1,
@@ -367,9 +367,9 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
                 }
                 if (defl) {
                     double dl, dw;
-                    if (cg_defl_node(cfg, &g, amat, e_star, h0, a / (double)rt->k_u[iq] * CG_RG_PA * hs * hs / (6.0 * g.width_m),
-                                     b / (double)rt->k_s[iq] * CG_RG_PA * hs * hs * hs / (12.0 * g.width_m * g.width_m),
-                                     c / (double)rt->k_g[iq] * CG_RG_PA, l, &dl, &dw) != 0) {
+                    if (cg_defl_node(cfg, &g, amat, e_star, h0, a / (double)fc->k_u[iq] * CG_RG_PA * hs * hs / (6.0 * g.width_m),
+                                     b / (double)fc->k_s[iq] * CG_RG_PA * hs * hs * hs / (12.0 * g.width_m * g.width_m),
+                                     c / (double)fc->k_g[iq] * CG_RG_PA, l, &dl, &dw) != 0) {
                         rs_film_free(g.film);
                         rs_ringdyn_free(rd);
                         return rs_fail(err, RS_E_SOLVER, "calgen: ring %d: deflected film solve did not converge at H0 %.3g",
@@ -386,29 +386,29 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
                 fmaxv = fmax(fmaxv, fabs(fric[iy][ix]));
             }
         }
-        rt->load_scale[iq] = (float)(lmax / 32767.0);
-        rt->fric_scale[iq] = (float)(fmaxv / 32767.0);
+        fc->load_scale[iq] = (float)(lmax / 32767.0);
+        fc->fric_scale[iq] = (float)(fmaxv / 32767.0);
         for (iy = 0; iy < RW_FM_NS; ++iy) {
             for (ix = 0; ix < RW_FM_NS; ++ix) {
-                rt->load[iq][iy][ix] = cg_q16(load[iy][ix], (double)rt->load_scale[iq]);
-                rt->fric[iq][iy][ix] = cg_q16(fric[iy][ix], (double)rt->fric_scale[iq]);
+                fc->load[iq][iy][ix] = cg_q16(load[iy][ix], (double)fc->load_scale[iq]);
+                fc->fric[iq][iy][ix] = cg_q16(fric[iy][ix], (double)fc->fric_scale[iq]);
             }
         }
         if (defl_l) {
             const unsigned d = iq - RW_FM_DQ0;
-            rt->dload_scale[d] = (float)(dlmax / 127.0);
+            fc->dload_scale[d] = (float)(dlmax / 127.0);
             for (iy = 0; iy < RW_FM_NS; ++iy) {
                 for (ix = 0; ix < RW_FM_NS; ++ix) {
-                    rt->dload[d][iy][ix] = cg_q8(dload[iy][ix], (double)rt->dload_scale[d]);
+                    fc->dload[d][iy][ix] = cg_q8(dload[iy][ix], (double)fc->dload_scale[d]);
                 }
             }
         }
         if (defl_w) {
             const unsigned d = iq - RW_FM_WQ0;
-            rt->dwasp_scale[d] = (float)(dwmax / 127.0);
+            fc->dwasp_scale[d] = (float)(dwmax / 127.0);
             for (iy = 0; iy < RW_FM_NS; ++iy) {
                 for (ix = 0; ix < RW_FM_NS; ++ix) {
-                    rt->dwasp[d][iy][ix] = cg_q8(dwasp[iy][ix], (double)rt->dwasp_scale[d]);
+                    fc->dwasp[d][iy][ix] = cg_q8(dwasp[iy][ix], (double)fc->dwasp_scale[d]);
                 }
             }
         }
@@ -441,27 +441,27 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
             al = ar;
             xl = xr;
         }
-        rt->wasp[k] = (float)fmax(w, 1e-30);
-        rt->ln_wasp[k] = (float)log(fmax(w, 1e-30));
-        rt->ac[k] = (float)fmax(ac, 1e-30);
-        rt->ln_ac[k] = (float)log(fmax(ac, 1e-30));
+        fc->wasp[k] = (float)fmax(w, 1e-30);
+        fc->ln_wasp[k] = (float)log(fmax(w, 1e-30));
+        fc->ac[k] = (float)fmax(ac, 1e-30);
+        fc->ln_ac[k] = (float)log(fmax(ac, 1e-30));
         /* the face distribution every RW_DIST_DH / RW_ASP_DH nodes: C and its integral Q */
         if (k % (unsigned)lround((double)RW_DIST_DH / (double)RW_ASP_DH) == 0u) {
             const unsigned row = k / (unsigned)lround((double)RW_DIST_DH / (double)RW_ASP_DH);
             double cum = 0.0, cprev = 0.0, qint = 0.0;
-            rt->sub_cum[row][0] = 0u;
-            rt->sub_int[row][0] = 0u;
+            fc->sub_cum[row][0] = 0u;
+            fc->sub_int[row][0] = 0u;
             for (s = 0; s < RW_FM_NSUB; ++s) {
                 double cq;
                 cum += (w > 0.0) ? sub[s] / w : 1.0 / RW_FM_NSUB;
-                rt->sub_cum[row][s + 1u] = (uint16_t)lround(65535.0 * fmin(cum, 1.0));
+                fc->sub_cum[row][s + 1u] = (uint16_t)lround(65535.0 * fmin(cum, 1.0));
                 /* Q from the stored (rounded) C, so the firmware's C and Q agree */
-                cq = (s + 1u == RW_FM_NSUB) ? 1.0 : (double)rt->sub_cum[row][s + 1u] / 65535.0;
+                cq = (s + 1u == RW_FM_NSUB) ? 1.0 : (double)fc->sub_cum[row][s + 1u] / 65535.0;
                 qint += 0.5 * (cprev + cq);
                 cprev = cq;
-                rt->sub_int[row][s + 1u] = (uint16_t)lround((double)RW_DIST_Q_ONE * qint);
+                fc->sub_int[row][s + 1u] = (uint16_t)lround((double)RW_DIST_Q_ONE * qint);
             }
-            rt->sub_cum[row][RW_FM_NSUB] = 65535u;
+            fc->sub_cum[row][RW_FM_NSUB] = 65535u;
         }
     }
     rs_film_free(g.film);
@@ -469,18 +469,28 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
     return RS_OK;
 }
 
-rs_status_t rs_calgen_build(const rs_config_t *cfg, rw_cal_t *cal, rs_err_t *err)
+void rs_calgen_copy(rs_cal_t *dst, const rs_cal_t *src)
 {
-    return rs_calgen_build_face(cfg, 1, cal, err);
+    unsigned r;
+    memcpy(dst, src, sizeof *dst);
+    for (r = 0; r < RW_CAL_RINGS; ++r) {
+        dst->cal.ring[r].face = &dst->face[src->cal.ring[r].face - src->face];
+    }
 }
 
-rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rw_cal_t *cal, rs_err_t *err)
+rs_status_t rs_calgen_build(const rs_config_t *cfg, rs_cal_t *out, rs_err_t *err)
 {
+    return rs_calgen_build_face(cfg, 1, out, err);
+}
+
+rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rs_cal_t *out, rs_err_t *err)
+{
+    rw_cal_t *cal = &out->cal;
     rs_cycle_shapes_t sh;
     rs_status_t st;
     int r;
     double z_bot;
-    memset(cal, 0, sizeof *cal);
+    memset(out, 0, sizeof *out);
     if (cfg->rings != (int)RW_CAL_RINGS) {
         return rs_fail(err, RS_E_VALUE, "calgen: the estimator is built for %u rings, the configuration has %d",
                        RW_CAL_RINGS, cfg->rings);
@@ -584,7 +594,8 @@ rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rw_cal_t *
         return st;
     }
     for (r = 0; r < cfg->rings; ++r) {
-        if ((st = cg_ring_tables(cfg, r, &sh, elastic, &cal->ring[r], err)) != RS_OK) {
+        cal->ring[r].face = &out->face[r];
+        if ((st = cg_ring_tables(cfg, r, &sh, elastic, &cal->ring[r], &out->face[r], err)) != RS_OK) {
             rs_cycle_shapes_free(&sh);
             return st;
         }
@@ -667,11 +678,74 @@ static void wfa(FILE *f, const float *v, unsigned n)
     fputs("}", f);
 }
 
+/* one face's tables as a C initializer (the braces included) */
+static void w_face(FILE *f, const rw_cal_face_t *g)
+{
+    fputs("{\n", f);
+        fputs("    .k_u = ", f);
+        wfa(f, g->k_u, RW_FM_NQ);
+        fputs(",\n    .k_s = ", f);
+        wfa(f, g->k_s, RW_FM_NQ);
+        fputs(",\n    .k_g = ", f);
+        wfa(f, g->k_g, RW_FM_NQ);
+        fputs(",\n    .lk_u = ", f);
+        wfa(f, g->lk_u, RW_FM_NQ);
+        fputs(",\n    .lk_s = ", f);
+        wfa(f, g->lk_s, RW_FM_NQ);
+        fputs(",\n    .lk_g = ", f);
+        wfa(f, g->lk_g, RW_FM_NQ);
+        fputs(",\n    .load_scale = ", f);
+        wfa(f, g->load_scale, RW_FM_NQ);
+        fputs(",\n    .fric_scale = ", f);
+        wfa(f, g->fric_scale, RW_FM_NQ);
+        fputs(",\n    .load = {", f);
+        w_map(f, g->load);
+        fputs("},\n    .fric = {", f);
+        w_map(f, g->fric);
+        fputs("},\n    .dload_scale = ", f);
+        wfa(f, g->dload_scale, RW_FM_NQD);
+        fputs(",\n    .dwasp_scale = ", f);
+        wfa(f, g->dwasp_scale, RW_FM_NQW);
+        fputs(",\n    .dload = {", f);
+        w_map8(f, g->dload, RW_FM_NQD);
+        fputs("},\n    .dwasp = {", f);
+        w_map8(f, g->dwasp, RW_FM_NQW);
+        fputs("},\n    .wasp = ", f);
+        wfa(f, g->wasp, RW_ASP_N);
+        fputs(",\n    .ln_wasp = ", f);
+        wfa(f, g->ln_wasp, RW_ASP_N);
+        fputs(",\n    .ac = ", f);
+        wfa(f, g->ac, RW_ASP_N);
+        fputs(",\n    .ln_ac = ", f);
+        wfa(f, g->ln_ac, RW_ASP_N);
+        fputs(",\n    .sub_cum = {", f);
+        w_u16_rows(f, g->sub_cum);
+        fputs("},\n    .sub_int = {", f);
+        w_u16_rows(f, g->sub_int);
+    fputs("}\n}", f);
+}
+
 int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const char *source)
 {
-    unsigned r;
+    unsigned r, k, nf = 0u, fidx[RW_CAL_RINGS];
+    const rw_cal_face_t *uf[RW_CAL_RINGS];
     fprintf(f, "/* Generated by host_sim/tools/gen_cal from %s: do not edit. */\n", source);
     fprintf(f, "#ifndef RW_CAL_GEN_%s_H\n#define RW_CAL_GEN_%s_H\n\n#include \"rw_cal.h\"\n\n", name, name);
+    /* the faces, each distinct one once (rings of the same face share its tables) */
+    for (r = 0; r < RW_CAL_RINGS; ++r) {
+        for (k = 0; k < nf && memcmp(uf[k], c->ring[r].face, sizeof(rw_cal_face_t)) != 0; ++k) {
+        }
+        if (k == nf) {
+            uf[nf++] = c->ring[r].face;
+        }
+        fidx[r] = k;
+    }
+    fprintf(f, "/* %u distinct ring faces */\nstatic const rw_cal_face_t %s_face[%u] = {\n", nf, name, nf);
+    for (k = 0; k < nf; ++k) {
+        w_face(f, uf[k]);
+        fputs(k + 1u < nf ? ",\n" : "\n", f);
+    }
+    fputs("};\n\n", f);
     fprintf(f, "static const rw_cal_t %s = {\n", name);
     wf(f, "stroke_m", c->stroke_m);
     wf(f, "rod_m", c->rod_m);
@@ -763,47 +837,8 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
         wf(f, "wear_liner_k", g->wear_liner_k);
         wf(f, "t_lo", g->t_lo);
         wf(f, "t_hi", g->t_hi);
-        fputs("    .k_u = ", f);
-        wfa(f, g->k_u, RW_FM_NQ);
-        fputs(",\n    .k_s = ", f);
-        wfa(f, g->k_s, RW_FM_NQ);
-        fputs(",\n    .k_g = ", f);
-        wfa(f, g->k_g, RW_FM_NQ);
-        fputs(",\n    .lk_u = ", f);
-        wfa(f, g->lk_u, RW_FM_NQ);
-        fputs(",\n    .lk_s = ", f);
-        wfa(f, g->lk_s, RW_FM_NQ);
-        fputs(",\n    .lk_g = ", f);
-        wfa(f, g->lk_g, RW_FM_NQ);
-        fputs(",\n    .load_scale = ", f);
-        wfa(f, g->load_scale, RW_FM_NQ);
-        fputs(",\n    .fric_scale = ", f);
-        wfa(f, g->fric_scale, RW_FM_NQ);
-        fputs(",\n    .load = {", f);
-        w_map(f, g->load);
-        fputs("},\n    .fric = {", f);
-        w_map(f, g->fric);
-        fputs("},\n    .dload_scale = ", f);
-        wfa(f, g->dload_scale, RW_FM_NQD);
-        fputs(",\n    .dwasp_scale = ", f);
-        wfa(f, g->dwasp_scale, RW_FM_NQW);
-        fputs(",\n    .dload = {", f);
-        w_map8(f, g->dload, RW_FM_NQD);
-        fputs("},\n    .dwasp = {", f);
-        w_map8(f, g->dwasp, RW_FM_NQW);
-        fputs("},\n    .wasp = ", f);
-        wfa(f, g->wasp, RW_ASP_N);
-        fputs(",\n    .ln_wasp = ", f);
-        wfa(f, g->ln_wasp, RW_ASP_N);
-        fputs(",\n    .ac = ", f);
-        wfa(f, g->ac, RW_ASP_N);
-        fputs(",\n    .ln_ac = ", f);
-        wfa(f, g->ln_ac, RW_ASP_N);
-        fputs(",\n    .sub_cum = {", f);
-        w_u16_rows(f, g->sub_cum);
-        fputs("},\n    .sub_int = {", f);
-        w_u16_rows(f, g->sub_int);
-        fputs("}\n    }", f);
+        fprintf(f, "    .face = &%s_face[%u]\n    }", name, fidx[r]);
+
         fputs(r + 1u < RW_CAL_RINGS ? ",\n" : "\n", f);
     }
     fputs("    }\n};\n\n", f);

@@ -84,7 +84,8 @@ int rs_compare_main(int argc, char **argv)
     rs_cycle_shapes_t shapes;
     rs_cycle_res_t res;
     rs_err_t err;
-    static rw_cal_t cal;
+    static rs_cal_t calb;
+    const rw_cal_t *const calp = &calb.cal;
     static rw_est_model_t model;
     static cmp_rec_t est_rec[RW_CAL_RINGS][720];
     static float gas_est[720][RW_CAL_CHAMBERS];
@@ -140,7 +141,7 @@ int rs_compare_main(int argc, char **argv)
         return 1;
     }
     /* the estimator's calibration: from the configuration only, for the reference's face model */
-    if (rs_calgen_build_face(&pl.cfg, !rigid, &cal, &err) != RS_OK) {
+    if (rs_calgen_build_face(&pl.cfg, !rigid, &calb, &err) != RS_OK) {
         fprintf(stderr, "ringsim: %s\n", err.msg);
         rs_pipeline_free(&pl);
         return 1;
@@ -167,7 +168,7 @@ int rs_compare_main(int argc, char **argv)
         rs_pipeline_free(&pl);
         return 1;
     }
-    if (rs_compare_ref_liner(&pl.cfg, &cal, &res, wear_ref, &err) != RS_OK) {
+    if (rs_compare_ref_liner(&pl.cfg, calp, &res, wear_ref, &err) != RS_OK) {
         fprintf(stderr, "ringsim: %s\n", err.msg);
         rs_cycle_res_free(&res);
         rs_pipeline_free(&pl);
@@ -175,8 +176,8 @@ int rs_compare_main(int argc, char **argv)
     }
 
     /* estimator: the firmware on the same samples, 1 deg, from crank 0 */
-    rw_est_cal_from(&cal, &ecal);
-    if (rw_est_init(&est, &ecal) != RW_OK || rw_est_model_init(&model, &cal) != RW_OK ||
+    rw_est_cal_from(calp, &ecal);
+    if (rw_est_init(&est, &ecal) != RW_OK || rw_est_model_init(&model, calp) != RW_OK ||
         rw_est_attach(&est, &model) != RW_OK) {
         fprintf(stderr, "ringsim compare: estimator calibration rejected\n");
         rs_cycle_res_free(&res);
@@ -282,7 +283,7 @@ int rs_compare_main(int argc, char **argv)
         }
         printf("],\"liner\":{\"bins\":%u,\"bin_m\":%.5e,\"bins_compared\":%d,\"wear_cycle_max_m\":{\"est\":%.5e,\"ref\":%.5e},"
                "\"wear_max_rel_err\":%.4e},",
-               RW_WEAR_BINS, (double)cal.wear_dz_m, n_used, emax_w, wmax, emax);
+               RW_WEAR_BINS, (double)calp->wear_dz_m, n_used, emax_w, wmax, emax);
         for (i = 0; i < (int)RW_CAL_CHAMBERS; ++i) {
             double pmax = 0.0, dmax = 0.0;
             size_t s;
@@ -327,7 +328,7 @@ int rs_compare_main(int argc, char **argv)
             if (f != NULL) {
                 fprintf(f, "depth_m,wear_est_m,wear_ref_m\n");
                 for (i = 0; i < (int)RW_WEAR_BINS; ++i) {
-                    fprintf(f, "%.6e,%.6e,%.6e\n", (double)cal.wear_z0_m + (i + 0.5) * (double)cal.wear_dz_m,
+                    fprintf(f, "%.6e,%.6e,%.6e\n", (double)calp->wear_z0_m + (i + 0.5) * (double)calp->wear_dz_m,
                             wear_est[i], wear_ref[i]);
                 }
                 fclose(f);

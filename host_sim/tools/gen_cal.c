@@ -15,7 +15,7 @@
 #include "rs_trace.h"
 #include "rs_util.h"
 
-static rw_cal_t g_cal;
+static rs_cal_t g_cal;
 
 int main(int argc, char **argv)
 {
@@ -34,7 +34,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "gen_cal: %s\n", err.msg);
         return 1;
     }
-    if (rs_calgen_write_header(a.f, &g_cal, argv[3], argv[1]) != 0 || rs_atomic_commit(&a, &err) != RS_OK) {
+    if (rs_calgen_write_header(a.f, &g_cal.cal, argv[3], argv[1]) != 0 || rs_atomic_commit(&a, &err) != RS_OK) {
         fprintf(stderr, "gen_cal: cannot write '%s'\n", argv[2]);
         return 1;
     }

@@ -24,7 +24,7 @@
 
 static void out(const char *s) { fputs(s, stdout); }
 
-static rw_cal_t g_cal;
+static rs_cal_t g_cal;
 static rs_config_t g_cfg;
 
 static double urand(unsigned *s)
@@ -37,16 +37,16 @@ static void test_map_vs_direct_solves(void)
 {
     unsigned seed = 12345u;
     int ring, k;
-    static rw_cal_t rigid;
+    static rs_cal_t rigid;
     /* the rigid maps (the direct solves are rigid): the calibration without its deformation
      * correction, which is what rs_calgen_build_face(cfg, 0) gives */
-    rigid = g_cal;
+    rs_calgen_copy(&rigid, &g_cal);
     for (ring = 0; ring < 5; ++ring) {
-        memset(rigid.ring[ring].dload_scale, 0, sizeof rigid.ring[ring].dload_scale);
-        memset(rigid.ring[ring].dwasp_scale, 0, sizeof rigid.ring[ring].dwasp_scale);
+        memset(rigid.face[ring].dload_scale, 0, sizeof rigid.face[ring].dload_scale);
+        memset(rigid.face[ring].dwasp_scale, 0, sizeof rigid.face[ring].dwasp_scale);
     }
     for (ring = 0; ring < 5; ++ring) {
-        const rw_cal_ring_t *r = &rigid.ring[ring];
+        const rw_cal_ring_t *r = &rigid.cal.ring[ring];
         double max_load = 0.0, max_fric = 0.0, sum_load = 0.0;
         int n = 0;
         for (k = 0; k < 25; ++k) {
@@ -67,7 +67,7 @@ static void test_map_vs_direct_solves(void)
                 RW_CHECK(0);
                 continue;
             }
-            (void)rw_fm_film(r, (float)h0, (float)(mu * u), (float)(mu * sq), (float)dp, 1, &o);
+            (void)rw_fm_film(r, (float)h0, (float)(mu * u), (float)(mu * sq), 0.0f, (float)dp, &o);
             {
                 /* relative to the load scale of the forcing (the map's own norm: sliding, squeeze and
                  * gas loads added) and to the sliding friction */
@@ -98,26 +98,45 @@ static void test_map_vs_direct_solves(void)
     }
 }
 
+/* the calibration with its face pointers cleared (the rest compared bytewise) */
+static void cal_without_faces(const rw_cal_t *c, rw_cal_t *out)
+{
+    unsigned r;
+    memcpy(out, c, sizeof *out);
+    for (r = 0; r < RW_CAL_RINGS; ++r) {
+        out->ring[r].face = NULL;
+    }
+}
+
 static void test_flash_calibration_is_generated(void)
 {
-    RW_CHECK(sizeof rw_cal_study == sizeof g_cal);
-    RW_CHECK(memcmp(&rw_cal_study, &g_cal, sizeof g_cal) == 0);
-    /* and it depends on the configuration: another ring tension changes it */
+    static rw_cal_t a, b;
+    unsigned r;
+    cal_without_faces(&rw_cal_study, &a);
+    cal_without_faces(&g_cal.cal, &b);
+    RW_CHECK(memcmp(&a, &b, sizeof a) == 0);
+    for (r = 0; r < RW_CAL_RINGS; ++r) {
+        RW_CHECK(memcmp(rw_cal_study.ring[r].face, g_cal.cal.ring[r].face, sizeof(rw_cal_face_t)) == 0);
+    }
+    /* rings of the same face share one copy in flash: rings 2-4 (Table 1 column 2) */
+    RW_CHECK(rw_cal_study.ring[1].face == rw_cal_study.ring[2].face && rw_cal_study.ring[2].face == rw_cal_study.ring[3].face);
+    RW_CHECK(rw_cal_study.ring[0].face != rw_cal_study.ring[1].face && rw_cal_study.ring[4].face != rw_cal_study.ring[1].face);
+    /* and it depends on the configuration: another face height changes that ring's tables only */
     {
         rs_config_t c2 = g_cfg;
-        static rw_cal_t cal2;
+        static rs_cal_t cal2;
         rs_err_t err;
         c2.ring[2].axial_height_m *= 1.1;
         RW_CHECK(rs_calgen_build(&c2, &cal2, &err) == RS_OK);
-        RW_CHECK(memcmp(&cal2.ring[2], &g_cal.ring[2], sizeof cal2.ring[2]) != 0);
-        RW_CHECK(memcmp(&cal2.ring[1], &g_cal.ring[1], sizeof cal2.ring[1]) == 0);
+        RW_CHECK(memcmp(cal2.cal.ring[2].face, g_cal.cal.ring[2].face, sizeof(rw_cal_face_t)) != 0);
+        RW_CHECK(memcmp(cal2.cal.ring[1].face, g_cal.cal.ring[1].face, sizeof(rw_cal_face_t)) == 0);
     }
 }
 
 static void test_generator_refuses_other_packs(void)
 {
     rs_config_t c2 = g_cfg;
-    static rw_cal_t cal2;
+    static rs_cal_t cal2;
     rs_err_t err;
     c2.rings = 4;
     RW_CHECK(rs_calgen_build(&c2, &cal2, &err) == RS_E_VALUE);
@@ -155,9 +174,9 @@ static void test_reference_liner_wear_conserves_volume(void)
     res.x_frac = x_frac;
     res.dy_frac = dy_frac;
     res.p_asp_pa[0] = pasp;
-    RW_CHECK(rs_compare_ref_liner(&c, &g_cal, &res, wear, &err) == RS_OK);
+    RW_CHECK(rs_compare_ref_liner(&c, &g_cal.cal, &res, wear, &err) == RS_OK);
     for (b = 0; b < (int)RW_WEAR_BINS; ++b) {
-        vol += wear[b] * g_cal.wear_dz_m * pi * c.bore_m;
+        vol += wear[b] * g_cal.cal.wear_dz_m * pi * c.bore_m;
     }
     want = c.wear_kappa * p * c.ring[0].axial_height_m * (pi * c.bore_m - c.ring[0].gap_width_m) * 4.0 * c.stroke_m /
            (3.0 * c.liner_yield_pa);
