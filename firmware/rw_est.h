@@ -101,7 +101,9 @@ typedef struct {
 #define RW_EST_WEAR_BINS_PER_STEP 1u
 /** Rings stepped on alternate samples only (bit r = ring r + 1): the two mid-pack rings 3 and 4,
  * whose edges see nearly constant low gas pressure (docs/ESTIMATOR.md: cost and accuracy). */
+#ifndef RW_EST_HALF_RATE_RINGS /* 0: every ring every sample (measurement builds, docs/ESTIMATOR.md) */
 #define RW_EST_HALF_RATE_RINGS 0x0Cu
+#endif
 /** Most crank-degree bins one ring step is split over (half-rate steps up to 2 max_step_deg + 1). */
 #define RW_EST_WEAR_SPAN 14u
 

@@ -144,9 +144,10 @@ tally "$H/console.log"
 rm -rf "$H/out" && mkdir -p "$H/out"
 if [ "$mode" = host ]; then cp "$H/run/ecu_out.log" "$H/run/diag1.txt" "$H/run/svc_out.log" "$H/run/play_full.txt" "$H/out/" 2>/dev/null; else split_console "$H/console.log" "$H/out"; fi
 # the ECU's per-ring outputs over vcan (1 sample/deg, 12 cycles) against the reference solver on the
-# same synthetic engine (rigid faces, the estimator's model class; docs/ESTIMATOR.md), within the
-# estimator's tolerance for the cycle minimum film (5 %, plus the frame's 0.01 um resolution)
-if [ -s "$H/out/play_full.txt" ] && "${BUILD:-build}/ringsim" compare --engine host_sim/engines/study_5ring.ini --rigid --quiet \
+# same synthetic engine (the reference's default physics, face deformation included, as the ECU's
+# calibration), within the estimator's tolerance for the cycle minimum film (5 %, plus the frame's
+# 0.01 um resolution)
+if [ -s "$H/out/play_full.txt" ] && "${BUILD:-build}/ringsim" compare --engine host_sim/engines/study_5ring.ini --quiet \
         >"$H/compare.json" 2>"$H/compare.err"; then
     python3 - "$H/out/play_full.txt" "$H/compare.json" >"$H/ref_check.log" 2>&1 <<'PYEOF'
 import json, sys
