@@ -294,8 +294,13 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
                  float dt_s, int bridged)
 {
     const rw_cal_t *c = m->cal;
-    unsigned r, g, budget = RW_EST_STEP_EVALS;
-    (void)speed_rpm;
+    /* the sample's crank advance: dense sampling (about 1 deg) runs rings 3-4 at half rate with one
+     * evaluation per ring step; sparser samples leave time for more (the budget is per degree) */
+    const float adv_deg = 6.0f * speed_rpm * dt_s;
+    const int dense = adv_deg < 1.5f;
+    const unsigned per_ring = dense ? 1u : (adv_deg >= (float)RW_RING_MAX_EVALS ? RW_RING_MAX_EVALS
+                                                                             : (unsigned)(adv_deg + 0.5f));
+    unsigned r, g, budget = dense ? RW_EST_STEP_EVALS : per_ring * RW_CAL_RINGS;
     if (!(dt_s > 0.0f)) {
         (void)rw_gas_est_step(&m->gas, c, p_cyl_pa, 0.0f); /* first sample: boundary only */
         return;
@@ -333,7 +338,7 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
                 m->gap_rings = (uint8_t)(m->gap_rings | (1u << r)); /* no wear credit over its next step */
             }
             /* the half-rate rings step on alternate samples (ring index parity) */
-            if (((RW_EST_HALF_RATE_RINGS >> r) & 1u) != 0u && (r & 1u) != m->phase) {
+            if (dense && ((RW_EST_HALF_RATE_RINGS >> r) & 1u) != 0u && (r & 1u) != m->phase) {
                 continue;
             }
             in.dt_s = m->dt_acc_s[r];
@@ -356,7 +361,7 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
             in.t_liner_k = t_top + zt * t_slope;
             {
                 /* the step's shared evaluation budget: each ring after this one keeps its minimum */
-                const unsigned rest = (RW_CAL_RINGS - 1u - r) * RW_EST_RING_MIN_EVALS;
+                const unsigned rest = (RW_CAL_RINGS - 1u - r) * (dense ? RW_EST_RING_MIN_EVALS : per_ring);
                 const unsigned cap = budget > rest ? budget - rest : RW_EST_RING_MIN_EVALS;
                 fl = rw_ring_est_step(&m->ring[r], c, r, &in, cap, o);
                 budget = budget > o->evals ? budget - o->evals : 0u;
@@ -420,8 +425,17 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
         }
     }
     m->wear_have_prev = 1u;
-    /* the deferred wear deposit, bounded per sample */
-    est_wear_work(m);
+    /* the deferred wear deposit, bounded per sample: one unit of work per crank degree of advance
+     * (at most RW_EST_WEAR_UNITS_MAX), so the table's lag in cycles does not grow with sparse samples */
+    {
+        unsigned u, units = dense ? 1u : (unsigned)(adv_deg + 0.5f);
+        if (units > RW_EST_WEAR_UNITS_MAX) {
+            units = RW_EST_WEAR_UNITS_MAX;
+        }
+        for (u = 0u; u < units; ++u) {
+            est_wear_work(m);
+        }
+    }
     m->acc_t_s += dt_s;
 }
 

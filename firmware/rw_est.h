@@ -63,9 +63,12 @@ typedef struct {
     uint16_t cycles_incomplete; /**< completed cycles that contained a gap */
 } rw_est_diag_t;
 
-/** Film-map evaluations one sample may spend on all rings together (bounded work per step): four
- * ring steps a sample (rings 3 and 4 alternate), one evaluation each, no spare (the Newton step of
- * the single evaluation is accepted, docs/ESTIMATOR.md); a ring never gets fewer than the minimum. */
+/** Film-map evaluations one densely sampled sample (crank advance below 1.5 deg) may spend on all
+ * rings together (bounded work per step): four ring steps a sample (rings 3 and 4 alternate), one
+ * evaluation each, no spare (the Newton step of the single evaluation is accepted,
+ * docs/ESTIMATOR.md); a ring never gets fewer than the minimum.  A sparser sample steps every ring
+ * with up to round(advance) evaluations each (at most RW_RING_MAX_EVALS): the time per sample
+ * grows with the advance. */
 #define RW_EST_STEP_EVALS 4u
 /** Evaluations each ring is guaranteed within that budget. */
 #define RW_EST_RING_MIN_EVALS 1u
@@ -104,6 +107,8 @@ typedef struct {
 #ifndef RW_EST_HALF_RATE_RINGS /* 0: every ring every sample (measurement builds, docs/ESTIMATOR.md) */
 #define RW_EST_HALF_RATE_RINGS 0x0Cu
 #endif
+/** Most units of deferred wear work one sample does (one per degree of advance). */
+#define RW_EST_WEAR_UNITS_MAX 8u
 /** Most crank-degree bins one ring step is split over (half-rate steps up to 2 max_step_deg + 1). */
 #define RW_EST_WEAR_SPAN 14u
 

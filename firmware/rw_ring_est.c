@@ -17,6 +17,7 @@ void rw_ring_est_init(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring)
     s->h0_2 = s->h0_1;
     s->h0_3 = s->h0_1;
     s->dt_1 = 0.0f;
+    s->dt_2 = 0.0f;
     s->slope = 0.0f;
     s->f_prev_down_n = 0.0f;
     s->mu_prev_pas = cal->roelands.mu0_pas;
@@ -75,7 +76,9 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         sq_c0 = mu * 1.5f * idt;
         sq_hist = mu * (2.0f * s->h0_1 - 0.5f * s->h0_2) * idt;
         if (!s->last_noconv) {
-            x = (s->levels >= 3u) ? 3.0f * (s->h0_1 - s->h0_2) + s->h0_3 : 2.0f * s->h0_1 - s->h0_2;
+            /* the quadratic only over three equal steps (after a change of step, the line) */
+            x = (s->levels >= 3u && s->dt_2 == s->dt_1) ? 3.0f * (s->h0_1 - s->h0_2) + s->h0_3
+                                                       : 2.0f * s->h0_1 - s->h0_2;
         }
     } else if (s->levels >= 2u && s->dt_1 > 0.0f) {
         const float om = in->dt_s / s->dt_1, i1 = 1.0f / (1.0f + om);
@@ -97,7 +100,8 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
     if (x > RW_RING_H0_MAX_M) {
         x = RW_RING_H0_MAX_M;
     }
-    for (it = 0u; it < max_evals; ++it) {
+    it = 0u;
+    do { /* at least one evaluation (max_evals >= 1), at most max_evals */
         /* residual g(h0) = F' + W_A - f_net (decreasing in h0) and its slope */
         flags |= (rw_fm_film(r, x, mu_u, sq_c0 * x - sq_hist, sq_c0, dp, &fo) != 0u) ? RW_RING_F_CLAMP : 0u;
         (void)rw_fm_asp(r, x, &as);
@@ -161,7 +165,7 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
                 x = RW_RING_H0_MAX_M;
             }
         }
-    }
+    } while (++it < max_evals);
     if (!conv) {
         flags |= RW_RING_F_NOCONV;
     }
@@ -215,6 +219,7 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         s->h0_3 = s->h0_2;
         s->h0_2 = s->h0_1;
         s->h0_1 = xn;
+        s->dt_2 = s->dt_1;
         s->dt_1 = in->dt_s;
         if (s->levels < 3u) {
             s->levels = (uint8_t)(s->levels + 1u);

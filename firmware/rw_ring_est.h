@@ -69,7 +69,7 @@ typedef struct {
 /** Per-ring state. */
 typedef struct {
     float h0_1, h0_2, h0_3; /**< h0 of the previous three steps [m] */
-    float dt_1;             /**< previous step [s] */
+    float dt_1, dt_2;       /**< the previous two steps [s] */
     float slope;            /**< d residual / d h0 of the last step [N/m] (< 0; fallback slope) */
     float f_prev_down_n;    /**< previous friction (flank rule) */
     float mu_prev_pas;      /**< viscosity at p = 0 and the previous film temperature */

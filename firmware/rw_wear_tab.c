@@ -157,7 +157,7 @@ int rw_wear_sweep_run(rw_wear_sweep_t *w, rw_wear_tab_t *t, unsigned max_bins)
     if (!w->active) {
         return 1;
     }
-    for (n = 0u; n < max_bins; ++n, ++k, ++b, ue += du) {
+    for (n = 0u; n < max_bins; ++n, ++k, ++b) {
         const int last = !((float)(b + 1u) < g1) || k + 1u >= RW_WEAR_SWEEP_MAX_BINS || b + 1u >= RW_WEAR_BINS;
         float s_hi = 1.0f, v;
         if (!last) {
@@ -188,6 +188,7 @@ int rw_wear_sweep_run(rw_wear_sweep_t *w, rw_wear_tab_t *t, unsigned max_bins)
             w->active = 0u;
             return 1;
         }
+        ue += du;
     }
     w->b = (uint16_t)b;
     w->k = (uint8_t)k;

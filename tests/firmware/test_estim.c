@@ -91,20 +91,23 @@ static void test_estim_wear_increment_rules(void)
 
 /* a distribution row: all of W_A uniform on the top half of the face (C linear to 1 at NSUB/2) */
 static rw_cal_ring_t g_ring_dist;
+static rw_cal_face_t g_face_dist;
 
 static void dist_ring_top_half(void)
 {
     unsigned k;
     double q = 0.0, cprev = 0.0;
     g_ring_dist = rw_cal_study.ring[0];
+    g_face_dist = *rw_cal_study.ring[0].face;
+    g_ring_dist.face = &g_face_dist;
     for (k = 0u; k <= RW_FM_NSUB; ++k) {
         const double c = k >= RW_FM_NSUB / 2u ? 1.0 : (double)k / (double)(RW_FM_NSUB / 2u);
-        g_ring_dist.sub_cum[0][k] = (uint16_t)(65535.0 * c + 0.5);
+        g_face_dist.sub_cum[0][k] = (uint16_t)(65535.0 * c + 0.5);
         if (k > 0u) {
             q += 0.5 * (cprev + c);
         }
         cprev = c;
-        g_ring_dist.sub_int[0][k] = (uint16_t)((double)RW_DIST_Q_ONE * q + 0.5);
+        g_face_dist.sub_int[0][k] = (uint16_t)((double)RW_DIST_Q_ONE * q + 0.5);
     }
 }
 
@@ -331,6 +334,7 @@ static void test_estim_step_budget_is_shared(void)
 
 /* the rigid part of a ring's maps: the deformation correction scales zeroed */
 static rw_cal_ring_t g_ring_rigid;
+static rw_cal_face_t g_face_rigid;
 
 static void test_estim_film_map_at_nodes(void)
 {
@@ -343,20 +347,22 @@ static void test_estim_film_map_at_nodes(void)
     unsigned i;
     /* pure sliding U > 0: direction (x, y) = (1, 0) -> node [iy = (NS-1)/2][ix = NS-1] */
     const float mu_u = 0.01f * 10.0f;
-    const float pu = 6.0f * mu_u * full->width_m / (hs * hs) * full->k_u[iq];
-    const float want = pu * full->width_m * full->circ_m * (float)full->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] *
-                       full->load_scale[iq];
+    const float pu = 6.0f * mu_u * full->width_m / (hs * hs) * full->face->k_u[iq];
+    const float want = pu * full->width_m * full->circ_m * (float)full->face->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] *
+                       full->face->load_scale[iq];
     g_ring_rigid = *full;
+    g_face_rigid = *full->face;
+    g_ring_rigid.face = &g_face_rigid;
     for (i = 0u; i < RW_FM_NQD; ++i) {
-        g_ring_rigid.dload_scale[i] = 0.0f;
+        g_face_rigid.dload_scale[i] = 0.0f;
     }
     for (i = 0u; i < RW_FM_NQW; ++i) {
-        g_ring_rigid.dwasp_scale[i] = 0.0f;
+        g_face_rigid.dwasp_scale[i] = 0.0f;
     }
     (void)rw_fm_film(r, h0, mu_u, 0.0f, 0.0f, 0.0f, &o);
     RW_CHECK_NEAR(o.load_n, want, 0.0, 2e-3);
     /* on an axis the weighted map is 1 by construction */
-    RW_CHECK_NEAR((float)full->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] * full->load_scale[iq], 1.0, 0.0, 2e-3);
+    RW_CHECK_NEAR((float)full->face->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] * full->face->load_scale[iq], 1.0, 0.0, 2e-3);
     /* the rigid part is homogeneous of degree 1 in the forcing, the deformation correction of degree 2
      * (a forcing whose correction stays below its bound, half the rigid load) */
     (void)rw_fm_film(r, h0, 0.01f * mu_u, -0.02f * 1e-6f, 0.0f, 0.02f * 3e4f, &o2);
@@ -432,11 +438,11 @@ static void test_estim_asperity_and_viscosity_tables(void)
     }
     /* every distribution row: C rises from 0 to 1, Q is its integral (to the rounding of C) */
     for (i = 0u; i < RW_DIST_N; ++i) {
-        RW_CHECK(r->sub_cum[i][0] == 0u && r->sub_cum[i][RW_FM_NSUB] == 65535u && r->sub_int[i][0] == 0u);
+        RW_CHECK(r->face->sub_cum[i][0] == 0u && r->face->sub_cum[i][RW_FM_NSUB] == 65535u && r->face->sub_int[i][0] == 0u);
         for (k = 0u; k < RW_FM_NSUB; ++k) {
-            const double dq = ((double)r->sub_int[i][k + 1u] - (double)r->sub_int[i][k]) / (double)RW_DIST_Q_ONE;
-            const double cm = 0.5 * ((double)r->sub_cum[i][k] + (double)r->sub_cum[i][k + 1u]) / 65535.0;
-            RW_CHECK(r->sub_cum[i][k] <= r->sub_cum[i][k + 1u]);
+            const double dq = ((double)r->face->sub_int[i][k + 1u] - (double)r->face->sub_int[i][k]) / (double)RW_DIST_Q_ONE;
+            const double cm = 0.5 * ((double)r->face->sub_cum[i][k] + (double)r->face->sub_cum[i][k + 1u]) / 65535.0;
+            RW_CHECK(r->face->sub_cum[i][k] <= r->face->sub_cum[i][k + 1u]);
             RW_CHECK(rw_fabs_f64(dq - cm) <= 1.5 / (double)RW_DIST_Q_ONE);
         }
     }
