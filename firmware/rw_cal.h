@@ -117,7 +117,6 @@ typedef struct {
     float back_m2;          /**< back_height_m circ_m [m^2] */
     float flank_m2;         /**< radial_width_m circ_m: axial gas area [m^2] */
     float weight_n;         /**< mass_kg 9.81 [N] */
-    float inv_strip_pm;     /**< RW_FM_NSUB / width_m: face sub-strips per metre */
     float wear_ring_k;      /**< kappa / (3 B L yield_pa): ring wear depth per (N m) of load x travel [1/(N)] */
     float wear_liner_k;     /**< kappa / (3 pi D liner yield): liner worn area per (N m) [m/N] */
     float t_lo, t_hi;       /**< exp(q) at the first and last node (H0 + shift) */

@@ -244,7 +244,14 @@ static int est_wear_begin(rw_est_model_t *m, unsigned e)
         m->wacc[r].w_ndeg[j] = 0.0f;
         rw_wear_tab_add_ring(&m->wear, r, rw_wear_tab_lsb(&m->wear, sw * cr->wear_ring_k));
         /* the liner bins hold the bore's circumferential mean (the gap arc is not worn) */
-        return rw_wear_sweep_begin(&m->sweep, &m->wear, c, cr, z0, z1, sw * cr->wear_liner_k, m->wacc[r].row[j]);
+        {
+            const unsigned row = m->wacc[r].row[j] < RW_DIST_N ? m->wacc[r].row[j] : RW_DIST_N - 1u;
+            rw_wear_dist_t d;
+            d.cum = cr->face->sub_cum[row];
+            d.qint = cr->face->sub_int[row];
+            d.width_m = cr->width_m;
+            return rw_wear_sweep_begin(&m->sweep, &m->wear, c, &d, z0, z1, sw * cr->wear_liner_k);
+        }
     }
     return 0;
 }

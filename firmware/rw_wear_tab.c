@@ -114,19 +114,19 @@ float rw_wear_tab_liner_m(const rw_wear_tab_t *t, unsigned bin)
         }                                                                                           \
     } while (0)
 
-int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r,
-                        float z0_m, float z1_m, float vol_m2, unsigned row)
+int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *cal, const rw_wear_dist_t *d,
+                        float z0_m, float z1_m, float vol_m2)
 {
     const float inv_dz = cal->wear_inv_dz_pm;
-    const float ihs = r->inv_strip_pm; /* sub-strips per metre */
-    const float d = z1_m - z0_m;
-    const float zlo = d >= 0.0f ? z0_m : z1_m;
+    const float ihs = (float)RW_FM_NSUB / d->width_m; /* sub-strips per metre */
+    const float tr = z1_m - z0_m;
+    const float zlo = tr >= 0.0f ? z0_m : z1_m;
     const float g0 = (zlo - cal->wear_z0_m) * inv_dz;
     w->active = 0u;
-    if (!(vol_m2 > 0.0f) || row >= RW_DIST_N) {
+    if (!(vol_m2 > 0.0f) || !(d->width_m > 0.0f)) {
         return 0;
     }
-    w->g1 = g0 + (rw_fabs_f32(d) + r->width_m) * inv_dz;
+    w->g1 = g0 + (rw_fabs_f32(tr) + d->width_m) * inv_dz;
     if (!(g0 >= 0.0f) || !(w->g1 <= (float)RW_WEAR_BINS)) {
         rw_sat_inc_u16(&t->outside);
         return 0;
@@ -135,10 +135,10 @@ int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *ca
     w->u0 = (cal->wear_z0_m - z0_m) * ihs;       /* face coordinates of depth 0 at the two ends */
     w->u1 = (cal->wear_z0_m - z1_m) * ihs;
     w->du = cal->wear_dz_m * ihs; /* one bin in sub-strips */
-    w->small = (uint8_t)(!(rw_fabs_f32(d) * ihs >= RW_WEAR_SWEEP_MIN_STRIPS));
-    w->qs = w->small ? 0.0f : 1.0f / (d * ihs);
-    w->c = r->face->sub_cum[row];
-    w->q = r->face->sub_int[row];
+    w->small = (uint8_t)(!(rw_fabs_f32(tr) * ihs >= RW_WEAR_SWEEP_MIN_STRIPS));
+    w->qs = w->small ? 0.0f : 1.0f / (tr * ihs);
+    w->c = d->cum;
+    w->q = d->qint;
     w->b = (uint16_t)g0;
     w->k = 0u;
     w->ue = (float)(w->b + 1u) * w->du;
@@ -197,11 +197,11 @@ int rw_wear_sweep_run(rw_wear_sweep_t *w, rw_wear_tab_t *t, unsigned max_bins)
     return 0;
 }
 
-void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r, float z0_m, float z1_m,
-                       float vol_m2, unsigned row)
+void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_wear_dist_t *d, float z0_m, float z1_m,
+                       float vol_m2)
 {
     rw_wear_sweep_t w;
-    if (rw_wear_sweep_begin(&w, t, cal, r, z0_m, z1_m, vol_m2, row)) {
+    if (rw_wear_sweep_begin(&w, t, cal, d, z0_m, z1_m, vol_m2)) {
         (void)rw_wear_sweep_run(&w, t, RW_WEAR_SWEEP_MAX_BINS);
     }
 }

@@ -59,6 +59,14 @@ void rw_wear_tab_add_ring(rw_wear_tab_t *t, unsigned ring, uint32_t inc_lsb);
  */
 void rw_wear_tab_strip(rw_wear_tab_t *t, const rw_cal_t *cal, float z_top_m, float height_m, float depth_m);
 
+/** A face distribution of the asperity load: C and Q at the RW_FM_NSUB + 1 strip edges (one row of
+ * rw_cal_face_t sub_cum / sub_int; borrowed) and the face height. */
+typedef struct {
+    const uint16_t *cum;  /**< C, 0 .. 65535 = 1 */
+    const uint16_t *qint; /**< Q, RW_DIST_Q_ONE = 1 strip */
+    float width_m;        /**< face height B [m] */
+} rw_wear_dist_t;
+
 /** Most bins one sweep deposits into (face height plus travel <= RW_WEAR_SWEEP_MAX_BINS - 1 bins;
  * a longer sweep loses the rest, counted in `clamped`). */
 #define RW_WEAR_SWEEP_MAX_BINS 16u
@@ -69,8 +77,7 @@ void rw_wear_tab_strip(rw_wear_tab_t *t, const rw_cal_t *cal, float z_top_m, flo
  * Deposit the liner wear of one ring face over one sample: the face top
  * moves uniformly from depth z0_m to z1_m (below the liner top), wearing
  * vol_m2 per unit circumference spread evenly over the travel, distributed
- * over the face by row `row` of the ring's distribution (rw_cal_ring_t
- * sub_cum / sub_int).  Bin b gains vol / dz times the swept share between
+ * over the face by d (a row of rw_cal_face_t sub_cum / sub_int).  Bin b gains vol / dz times the swept share between
  * its edges, S(e) = [Q((e - z0)/hs) - Q((e - z1)/hs)] hs / (z1 - z0) with hs
  * the sub-strip height and Q the integral of the cumulative share C: exact
  * for the piecewise-linear C, two table lookups per bin edge.  For a travel
@@ -78,8 +85,8 @@ void rw_wear_tab_strip(rw_wear_tab_t *t, const rw_cal_t *cal, float z_top_m, flo
  * unless a node of C lies inside the travel).  A sweep outside the table is
  * counted in `outside`; nothing is deposited then.
  */
-void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r, float z0_m, float z1_m,
-                       float vol_m2, unsigned row);
+void rw_wear_tab_sweep(rw_wear_tab_t *t, const rw_cal_t *cal, const rw_wear_dist_t *d, float z0_m, float z1_m,
+                       float vol_m2);
 
 /** A sweep in progress (rw_wear_tab_sweep split over calls: bounded work per call). */
 typedef struct {
@@ -90,8 +97,8 @@ typedef struct {
 } rw_wear_sweep_t;
 
 /** Start the sweep of rw_wear_tab_sweep into *w; 0 (and w inactive) when there is nothing to deposit. */
-int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *cal, const rw_cal_ring_t *r,
-                        float z0_m, float z1_m, float vol_m2, unsigned row);
+int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *cal, const rw_wear_dist_t *d,
+                        float z0_m, float z1_m, float vol_m2);
 
 /** Deposit at most max_bins more bins of the sweep; 1 when it is complete (or inactive). */
 int rw_wear_sweep_run(rw_wear_sweep_t *w, rw_wear_tab_t *t, unsigned max_bins);

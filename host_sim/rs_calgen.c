@@ -603,7 +603,6 @@ rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rs_cal_t *
         {
             /* Eq. 19 per unit area, derived: ring depth and liner area per (N m) of load x travel */
             rw_cal_ring_t *rt = &cal->ring[r];
-            rt->inv_strip_pm = (float)((double)RW_FM_NSUB / (double)rt->width_m);
             rt->wear_ring_k = (float)((double)cal->wear_kappa / (3.0 * (double)rt->bl_m2 * (double)rt->yield_pa));
             rt->wear_liner_k = (float)((double)cal->wear_kappa / (3.0 * CG_PI * (double)cal->bore_m * (double)cal->liner_yield_pa));
         }
@@ -854,7 +853,6 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
         wf(f, "back_m2", g->back_m2);
         wf(f, "flank_m2", g->flank_m2);
         wf(f, "weight_n", g->weight_n);
-        wf(f, "inv_strip_pm", g->inv_strip_pm);
         wf(f, "wear_ring_k", g->wear_ring_k);
         wf(f, "wear_liner_k", g->wear_liner_k);
         wf(f, "t_lo", g->t_lo);

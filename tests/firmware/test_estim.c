@@ -89,35 +89,35 @@ static void test_estim_wear_increment_rules(void)
     RW_CHECK(t.clamped == 1u);
 }
 
-/* a distribution row: all of W_A uniform on the top half of the face (C linear to 1 at NSUB/2) */
-static rw_cal_ring_t g_ring_dist;
-static rw_cal_face_t g_face_dist;
+/* a distribution row: all of W_A uniform on the top half of a 4.4 mm face (C linear to 1 at NSUB/2) */
+static uint16_t g_cum[RW_FM_NSUB + 1u], g_qint[RW_FM_NSUB + 1u];
+static rw_wear_dist_t g_dist;
 
-static void dist_ring_top_half(void)
+static void dist_top_half(void)
 {
     unsigned k;
     double q = 0.0, cprev = 0.0;
-    g_ring_dist = rw_cal_study.ring[0];
-    g_face_dist = *rw_cal_study.ring[0].face;
-    g_ring_dist.face = &g_face_dist;
     for (k = 0u; k <= RW_FM_NSUB; ++k) {
         const double c = k >= RW_FM_NSUB / 2u ? 1.0 : (double)k / (double)(RW_FM_NSUB / 2u);
-        g_face_dist.sub_cum[0][k] = (uint16_t)(65535.0 * c + 0.5);
+        g_cum[k] = (uint16_t)(65535.0 * c + 0.5);
         if (k > 0u) {
             q += 0.5 * (cprev + c);
         }
         cprev = c;
-        g_face_dist.sub_int[0][k] = (uint16_t)((double)RW_DIST_Q_ONE * q + 0.5);
+        g_qint[k] = (uint16_t)((double)RW_DIST_Q_ONE * q + 0.5);
     }
+    g_dist.cum = g_cum;
+    g_dist.qint = g_qint;
+    g_dist.width_m = 4.4e-3f;
 }
 
 /* the share of one sweep in a bin, independently: W_A uniform on [zt, zt + h] (the face's top half)
  * with zt uniform on [z0, z1], so the density at depth z is |[z0, z1] ^ [z - h, z]| / ((z1 - z0) h),
  * integrated over the bin by the midpoint rule (the integrand is piecewise linear) */
-static double sweep_bin_share(const rw_cal_ring_t *r, double z0, double z1, unsigned bin)
+static double sweep_bin_share(const rw_wear_dist_t *d, double z0, double z1, unsigned bin)
 {
     const double dz = (double)rw_cal_study.wear_dz_m, e0 = (double)rw_cal_study.wear_z0_m + dz * bin;
-    const double h = 0.5 * (double)r->width_m;
+    const double h = 0.5 * (double)d->width_m;
     double sum = 0.0;
     unsigned i;
     for (i = 0u; i < 4000u; ++i) {
@@ -139,9 +139,9 @@ static void test_estim_wear_sweep_exact(void)
     const float vol = 2.0e-15f; /* m^2: depth times height */
     const float z0 = 0.1003f, z1 = 0.1003f + 3.1e-3f; /* 1.5 bins of travel: the integral (Q) path */
     const double lsb_per_share = (double)vol / (double)rw_cal_study.wear_dz_m * 1e18;
-    dist_ring_top_half();
+    dist_top_half();
     rw_wear_tab_init(&t);
-    rw_wear_tab_sweep(&t, &rw_cal_study, &g_ring_dist, z0, z1, vol, 0u);
+    rw_wear_tab_sweep(&t, &rw_cal_study, &g_dist, z0, z1, vol);
     for (sum = 0.0, b = 0u; b < RW_WEAR_BINS; ++b) {
         sum += (double)t.liner_lsb[b] * 1e-18 * (double)rw_cal_study.wear_dz_m;
     }
@@ -151,7 +151,7 @@ static void test_estim_wear_sweep_exact(void)
         const unsigned b0 = (unsigned)((z0 - rw_cal_study.wear_z0_m) / rw_cal_study.wear_dz_m);
         for (b = 0u; b < RW_WEAR_BINS; ++b) {
             const double want =
-                (b + 1u >= b0 && b <= b0 + 6u) ? sweep_bin_share(&g_ring_dist, (double)z0, (double)z1, b) * lsb_per_share
+                (b + 1u >= b0 && b <= b0 + 6u) ? sweep_bin_share(&g_dist, (double)z0, (double)z1, b) * lsb_per_share
                                                : 0.0;
             err = max_d(err, rw_fabs_f64((double)t.liner_lsb[b] - want));
             vmax = max_d(vmax, want);
@@ -161,14 +161,14 @@ static void test_estim_wear_sweep_exact(void)
     RW_CHECK(err <= 2e-3 * vmax);
     /* upward travel: the same deposit */
     rw_wear_tab_init(&u);
-    rw_wear_tab_sweep(&u, &rw_cal_study, &g_ring_dist, z1, z0, vol, 0u);
+    rw_wear_tab_sweep(&u, &rw_cal_study, &g_dist, z1, z0, vol);
     for (b = 0u; b < RW_WEAR_BINS; ++b) {
         const double d = (double)u.liner_lsb[b] - (double)t.liner_lsb[b];
         RW_CHECK(rw_fabs_f64(d) <= 1e-4 * lsb_per_share + 1.0);
     }
     /* split over calls, one bin each: identical to the sweep in one go */
     rw_wear_tab_init(&u);
-    RW_CHECK(rw_wear_sweep_begin(&w, &u, &rw_cal_study, &g_ring_dist, z0, z1, vol, 0u) == 1);
+    RW_CHECK(rw_wear_sweep_begin(&w, &u, &rw_cal_study, &g_dist, z0, z1, vol) == 1);
     for (n = 0u; n < RW_WEAR_SWEEP_MAX_BINS && !rw_wear_sweep_run(&w, &u, 1u); ++n) {
     }
     for (b = 0u; b < RW_WEAR_BINS; ++b) {
@@ -177,9 +177,9 @@ static void test_estim_wear_sweep_exact(void)
     /* a stationary face (travel below a quarter strip: the midpoint path) deposits its own distribution:
      * nothing below the face's top half */
     rw_wear_tab_init(&u);
-    rw_wear_tab_sweep(&u, &rw_cal_study, &g_ring_dist, z0, z0 + 1e-6f, vol, 0u);
+    rw_wear_tab_sweep(&u, &rw_cal_study, &g_dist, z0, z0 + 1e-6f, vol);
     {
-        const float z_mid = z0 + 0.5f * g_ring_dist.width_m;
+        const float z_mid = z0 + 0.5f * g_dist.width_m;
         const unsigned b_low = (unsigned)((z_mid - rw_cal_study.wear_z0_m) / rw_cal_study.wear_dz_m) + 1u;
         RW_CHECK(u.liner_lsb[b_low] == 0u);
         for (sum = 0.0, b = 0u; b < RW_WEAR_BINS; ++b) {
@@ -188,29 +188,28 @@ static void test_estim_wear_sweep_exact(void)
         RW_CHECK_NEAR(sum, vol, 0.0, 1e-5);
     }
     /* a face outside the table is counted, not deposited */
-    rw_wear_tab_sweep(&u, &rw_cal_study, &g_ring_dist, -1.0f, -1.0f + 1e-3f, vol, 0u);
+    rw_wear_tab_sweep(&u, &rw_cal_study, &g_dist, -1.0f, -1.0f + 1e-3f, vol);
     RW_CHECK(u.outside == 1u);
 }
 
 /* ---- robust input: rejected samples never reach the model */
 
-static int model_bytes_equal(const rw_est_model_t *a, const rw_est_model_t *b)
+/* FNV-1a over the model's bytes (a 64-bit fingerprint instead of a second 15 KiB copy) */
+static uint64_t model_hash(const rw_est_model_t *a)
 {
-    const unsigned char *pa = (const unsigned char *)a, *pb = (const unsigned char *)b;
+    const unsigned char *p = (const unsigned char *)a;
+    uint64_t h = 14695981039346656037ull;
     size_t i;
     for (i = 0u; i < sizeof *a; ++i) {
-        if (pa[i] != pb[i]) {
-            return 0;
-        }
+        h = (h ^ p[i]) * 1099511628211ull;
     }
-    return 1;
+    return h;
 }
-
-static rw_est_model_t g_snap;
 
 static void test_estim_bad_samples_never_reach_wear(void)
 {
     unsigned i;
+    uint64_t snap;
     est_start();
     for (i = 0u; i <= 400u; ++i) {
         RW_CHECK(rw_est_push_sample(&g_e, (float)i, test_p_cyl((float)i), 1050.0f) == RW_OK);
@@ -223,15 +222,7 @@ static void test_estim_bad_samples_never_reach_wear(void)
         }
         RW_CHECK(any); /* wear did accumulate */
     }
-    {
-        /* byte copy (no memcpy in the freestanding build) */
-        const unsigned char *src = (const unsigned char *)&g_m;
-        unsigned char *dst = (unsigned char *)&g_snap;
-        size_t k;
-        for (k = 0u; k < sizeof g_m; ++k) {
-            dst[k] = src[k];
-        }
-    }
+    snap = model_hash(&g_m);
     RW_CHECK(rw_est_push_sample(&g_e, 401.0f, rw_nan_f32(), 1050.0f) == RW_E_NAN);
     RW_CHECK(rw_est_push_sample(&g_e, 401.0f, test_p_cyl(401.0f), rw_inf_f32()) == RW_E_NAN);
     RW_CHECK(rw_est_push_sample(&g_e, 401.0f, 60e6f, 1050.0f) == RW_E_RANGE);
@@ -239,7 +230,7 @@ static void test_estim_bad_samples_never_reach_wear(void)
     RW_CHECK(rw_est_push_sample(&g_e, 400.0f, test_p_cyl(400.0f), 1050.0f) == RW_E_ORDER); /* repeated */
     RW_CHECK(rw_est_push_sample(&g_e, 350.0f, test_p_cyl(350.0f), 1050.0f) == RW_E_ORDER); /* backwards */
     RW_CHECK(rw_est_push_sample(&g_e, -3.0f, test_p_cyl(0.0f), 1050.0f) == RW_E_RANGE);
-    RW_CHECK(model_bytes_equal(&g_m, &g_snap));
+    RW_CHECK(model_hash(&g_m) == snap); /* the model's bytes unchanged */
     RW_CHECK(g_e.diag.rej_nan == 2u && g_e.diag.rej_range == 3u && g_e.diag.rej_order == 2u);
     /* a missing stretch (gap) is bridged: accepted, counted, one model step */
     RW_CHECK(rw_est_push_sample(&g_e, 420.0f, test_p_cyl(420.0f), 1050.0f) == RW_OK);
@@ -332,52 +323,49 @@ static void test_estim_step_budget_is_shared(void)
 
 /* ---- tables */
 
-/* the rigid part of a ring's maps: the deformation correction scales zeroed */
-static rw_cal_ring_t g_ring_rigid;
-static rw_cal_face_t g_face_rigid;
-
 static void test_estim_film_map_at_nodes(void)
 {
-    /* at a q node and a direction node the map returns the tabulated value exactly (to rounding) */
-    const rw_cal_ring_t *full = &rw_cal_study.ring[2], *r = &g_ring_rigid;
-    const unsigned iq = 9u;
-    const float t = rw_exp_f32(full->q0 + full->dq * (float)iq);
-    const float h0 = (t - RW_FM_H_SHIFT) * full->sigma_m, hs = full->sigma_m * t;
-    rw_fm_out_t o, o2, of, of2;
-    unsigned i;
+    /* at a q node and a direction node the map returns the tabulated value exactly (to rounding):
+     * node 16 (H0 ~ 3.6), above the deformation correction's nodes (rw_cal.h), so the rigid map */
+    const rw_cal_ring_t *r = &rw_cal_study.ring[2];
+    const rw_cal_face_t *fc = r->face;
+    unsigned iq = 16u;
+    float t = rw_exp_f32(r->q0 + r->dq * (float)iq);
+    float h0 = (t - RW_FM_H_SHIFT) * r->sigma_m, hs = r->sigma_m * t;
+    rw_fm_out_t o, o2, o3;
     /* pure sliding U > 0: direction (x, y) = (1, 0) -> node [iy = (NS-1)/2][ix = NS-1] */
     const float mu_u = 0.01f * 10.0f;
-    const float pu = 6.0f * mu_u * full->width_m / (hs * hs) * full->face->k_u[iq];
-    const float want = pu * full->width_m * full->circ_m * (float)full->face->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] *
-                       full->face->load_scale[iq];
-    g_ring_rigid = *full;
-    g_face_rigid = *full->face;
-    g_ring_rigid.face = &g_face_rigid;
-    for (i = 0u; i < RW_FM_NQD; ++i) {
-        g_face_rigid.dload_scale[i] = 0.0f;
-    }
-    for (i = 0u; i < RW_FM_NQW; ++i) {
-        g_face_rigid.dwasp_scale[i] = 0.0f;
-    }
+    const float pu = 6.0f * mu_u * r->width_m / (hs * hs) * fc->k_u[iq];
+    const float want = pu * r->width_m * r->circ_m * (float)fc->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] *
+                       fc->load_scale[iq];
+    RW_CHECK(iq >= RW_FM_DQ0 + RW_FM_NQD && iq >= RW_FM_WQ0 + RW_FM_NQW);
     (void)rw_fm_film(r, h0, mu_u, 0.0f, 0.0f, 0.0f, &o);
     RW_CHECK_NEAR(o.load_n, want, 0.0, 2e-3);
     /* on an axis the weighted map is 1 by construction */
-    RW_CHECK_NEAR((float)full->face->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] * full->face->load_scale[iq], 1.0, 0.0, 2e-3);
-    /* the rigid part is homogeneous of degree 1 in the forcing, the deformation correction of degree 2
-     * (a forcing whose correction stays below its bound, half the rigid load) */
-    (void)rw_fm_film(r, h0, 0.01f * mu_u, -0.02f * 1e-6f, 0.0f, 0.02f * 3e4f, &o2);
-    (void)rw_fm_film(r, h0, 0.005f * mu_u, -0.01f * 1e-6f, 0.0f, 0.01f * 3e4f, &o);
+    RW_CHECK_NEAR((float)fc->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] * fc->load_scale[iq], 1.0, 0.0, 2e-3);
+    /* there the map is homogeneous of degree 1 in the forcing, and has no asperity correction */
+    (void)rw_fm_film(r, h0, 2.0f * mu_u, -2.0f * 1e-6f, 0.0f, 2.0f * 3e4f, &o2);
+    (void)rw_fm_film(r, h0, mu_u, -1e-6f, 0.0f, 3e4f, &o);
     RW_CHECK_NEAR(o2.load_n, 2.0f * o.load_n, 0.0, 1e-5);
     RW_CHECK_NEAR(o2.fric_n, 2.0f * o.fric_n, 0.0, 1e-5);
     RW_CHECK(o.dwasp_n == 0.0f);
-    (void)rw_fm_film(full, h0, 0.01f * mu_u, -0.02f * 1e-6f, 0.0f, 0.02f * 3e4f, &of2);
-    (void)rw_fm_film(full, h0, 0.005f * mu_u, -0.01f * 1e-6f, 0.0f, 0.01f * 3e4f, &of);
-    RW_CHECK(rw_fabs_f32(of2.load_n - o2.load_n) < 0.5f * o2.load_n); /* not at the bound */
-    RW_CHECK(of.load_n != o.load_n); /* the correction is there */
-    RW_CHECK_NEAR(of2.load_n - o2.load_n, 4.0f * (of.load_n - o.load_n), 0.0, 2e-3);
+    /* at node 9 (H0 ~ 0.7) the deformation correction adds a degree-2 part: L(s) = s A + s^2 D for the
+     * forcing scaled by s (small enough that the correction stays below its bound) */
+    iq = 9u;
+    t = rw_exp_f32(r->q0 + r->dq * (float)iq);
+    h0 = (t - RW_FM_H_SHIFT) * r->sigma_m;
+    (void)rw_fm_film(r, h0, 0.005f * mu_u, -0.01f * 1e-6f, 0.0f, 0.01f * 3e4f, &o);
+    (void)rw_fm_film(r, h0, 0.010f * mu_u, -0.02f * 1e-6f, 0.0f, 0.02f * 3e4f, &o2);
+    (void)rw_fm_film(r, h0, 0.015f * mu_u, -0.03f * 1e-6f, 0.0f, 0.03f * 3e4f, &o3);
+    {
+        const float d = 0.5f * (o2.load_n - 2.0f * o.load_n), a = o.load_n - d;
+        RW_CHECK(d != 0.0f && rw_fabs_f32(4.0f * d) < 0.5f * rw_fabs_f32(2.0f * a)); /* present, not at the bound */
+        RW_CHECK_NEAR(o3.load_n, 3.0f * a + 9.0f * d, 0.0, 1e-3);
+        RW_CHECK_NEAR(o2.fric_n, 2.0f * o.fric_n, 0.0, 1e-5); /* friction has no correction */
+    }
     /* clamps are flagged, never NaN */
-    RW_CHECK(rw_fm_film(full, -1.0f, mu_u, 0.0f, 0.0f, 0.0f, &o) == RW_FM_CLAMP_LO && rw_isfinite_f32(o.load_n));
-    RW_CHECK(rw_fm_film(full, 1.0f, mu_u, 0.0f, 0.0f, 0.0f, &o) == RW_FM_CLAMP_HI && rw_isfinite_f32(o.load_n));
+    RW_CHECK(rw_fm_film(r, -1.0f, mu_u, 0.0f, 0.0f, 0.0f, &o) == RW_FM_CLAMP_LO && rw_isfinite_f32(o.load_n));
+    RW_CHECK(rw_fm_film(r, 1.0f, mu_u, 0.0f, 0.0f, 0.0f, &o) == RW_FM_CLAMP_HI && rw_isfinite_f32(o.load_n));
 }
 
 static void test_estim_film_map_slope(void)
