@@ -52,7 +52,7 @@ typedef struct {
     float dlnw_pm;   /**< d ln w_n / d h0 [1/m] (0 above the table) */
     float a_c_m2;    /**< real contact area [m^2] */
     float dlnac_pm;  /**< d ln a_c_m2 / d h0 [1/m] */
-    uint8_t row;     /**< nearest row of the face distribution (rw_cal_ring_t.sub_cum / sub_int) */
+    uint8_t row;     /**< nearest row of the face distribution (rw_cal_face_t sub_cum / sub_int) */
 } rw_fm_asp_t;
 
 /**
