@@ -145,31 +145,22 @@ rs_status_t rs_calgen_direct(const rs_config_t *cfg, int ring, double h0_m, doub
     return rc == 0 ? RS_OK : rs_fail(err, RS_E_SOLVER, "calgen: film solve did not converge");
 }
 
-static int16_t cg_q16(double v, double scale)
+/* v / scale rounded and clamped to [-lim, lim] (the int16 and int8 map values) */
+static long cg_qn(double v, double scale, long lim)
 {
     const double s = (scale > 0.0) ? v / scale : 0.0;
     long r = lround(s);
-    if (r > 32767) {
-        r = 32767;
+    if (r > lim) {
+        r = lim;
     }
-    if (r < -32767) {
-        r = -32767;
+    if (r < -lim) {
+        r = -lim;
     }
-    return (int16_t)r;
+    return r;
 }
 
-static int8_t cg_q8(double v, double scale)
-{
-    const double s = (scale > 0.0) ? v / scale : 0.0;
-    long r = lround(s);
-    if (r > 127) {
-        r = 127;
-    }
-    if (r < -127) {
-        r = -127;
-    }
-    return (int8_t)r;
-}
+static int16_t cg_q16(double v, double scale) { return (int16_t)cg_qn(v, scale, 32767); }
+static int8_t cg_q8(double v, double scale) { return (int8_t)cg_qn(v, scale, 127); }
 
 /* d p_asp / dh [Pa/m] */
 static double cg_dgt(const rs_config_t *cfg, double e_star, double sigma, double h)
@@ -618,22 +609,28 @@ static void wf(FILE *f, const char *name, float v)
     fprintf(f, "    .%s = %.8ef,\n", name, (double)v);
 }
 
-/* one int16 film map [q][y][x] as a C initializer body (without the outer braces) */
-static void w_map(FILE *f, const int16_t m[RW_FM_NQ][RW_FM_NS][RW_FM_NS])
+/* one map [q][y][x] of nq slices as a C initializer body (without the outer braces), its values
+ * read by at(m, index) from the flat array m (int16 film maps and int8 correction maps) */
+static void w_map_any(FILE *f, const void *m, unsigned nq, int (*at)(const void *, size_t))
 {
     unsigned i, j, k;
-    for (i = 0; i < RW_FM_NQ; ++i) {
+    for (i = 0; i < nq; ++i) {
         fputs("{", f);
         for (j = 0; j < RW_FM_NS; ++j) {
             fputs("{", f);
             for (k = 0; k < RW_FM_NS; ++k) {
-                fprintf(f, "%s%d", k ? "," : "", (int)m[i][j][k]);
+                fprintf(f, "%s%d", k ? "," : "", at(m, ((size_t)i * RW_FM_NS + j) * RW_FM_NS + k));
             }
             fputs(j + 1u < RW_FM_NS ? "}," : "}", f);
         }
-        fputs(i + 1u < RW_FM_NQ ? "},\n" : "}", f);
+        fputs(i + 1u < nq ? "},\n" : "}", f);
     }
 }
+
+static int at16(const void *m, size_t i) { return (int)((const int16_t *)m)[i]; }
+static int at8(const void *m, size_t i) { return (int)((const int8_t *)m)[i]; }
+
+static void w_map(FILE *f, const int16_t m[RW_FM_NQ][RW_FM_NS][RW_FM_NS]) { w_map_any(f, &m[0][0][0], RW_FM_NQ, at16); }
 
 /* rows of a face-distribution table as a C initializer body (without the outer braces) */
 static void w_u16_rows(FILE *f, const uint16_t m[RW_DIST_N][RW_FM_NSUB + 1u])
@@ -648,22 +645,7 @@ static void w_u16_rows(FILE *f, const uint16_t m[RW_DIST_N][RW_FM_NSUB + 1u])
     }
 }
 
-/* one int8 correction map [q][y][x] */
-static void w_map8(FILE *f, const int8_t (*m)[RW_FM_NS][RW_FM_NS], unsigned nq)
-{
-    unsigned i, j, k;
-    for (i = 0; i < nq; ++i) {
-        fputs("{", f);
-        for (j = 0; j < RW_FM_NS; ++j) {
-            fputs("{", f);
-            for (k = 0; k < RW_FM_NS; ++k) {
-                fprintf(f, "%s%d", k ? "," : "", (int)m[i][j][k]);
-            }
-            fputs(j + 1u < RW_FM_NS ? "}," : "}", f);
-        }
-        fputs(i + 1u < nq ? "},\n" : "}", f);
-    }
-}
+static void w_map8(FILE *f, const int8_t (*m)[RW_FM_NS][RW_FM_NS], unsigned nq) { w_map_any(f, &m[0][0][0], nq, at8); }
 
 static void wfa(FILE *f, const float *v, unsigned n)
 {
