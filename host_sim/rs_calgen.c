@@ -162,6 +162,18 @@ static long cg_qn(double v, double scale, long lim)
 static int16_t cg_q16(double v, double scale) { return (int16_t)cg_qn(v, scale, 32767); }
 static int8_t cg_q8(double v, double scale) { return (int8_t)cg_qn(v, scale, 127); }
 
+/* one slice of an int8 correction map with its scale (the largest magnitude -> 127) */
+static void cg_q8_slice(const double v[RW_FM_NS][RW_FM_NS], double vmax, int8_t out[RW_FM_NS][RW_FM_NS], float *scale)
+{
+    unsigned ix, iy;
+    *scale = (float)(vmax / 127.0);
+    for (iy = 0; iy < RW_FM_NS; ++iy) {
+        for (ix = 0; ix < RW_FM_NS; ++ix) {
+            out[iy][ix] = cg_q8(v[iy][ix], (double)*scale);
+        }
+    }
+}
+
 /* d p_asp / dh [Pa/m] */
 static double cg_dgt(const rs_config_t *cfg, double e_star, double sigma, double h)
 {
@@ -387,22 +399,10 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
             }
         }
         if (defl_l) {
-            const unsigned d = iq - RW_FM_DQ0;
-            fc->dload_scale[d] = (float)(dlmax / 127.0);
-            for (iy = 0; iy < RW_FM_NS; ++iy) {
-                for (ix = 0; ix < RW_FM_NS; ++ix) {
-                    fc->dload[d][iy][ix] = cg_q8(dload[iy][ix], (double)fc->dload_scale[d]);
-                }
-            }
+            cg_q8_slice(dload, dlmax, fc->dload[iq - RW_FM_DQ0], &fc->dload_scale[iq - RW_FM_DQ0]);
         }
         if (defl_w) {
-            const unsigned d = iq - RW_FM_WQ0;
-            fc->dwasp_scale[d] = (float)(dwmax / 127.0);
-            for (iy = 0; iy < RW_FM_NS; ++iy) {
-                for (ix = 0; ix < RW_FM_NS; ++ix) {
-                    fc->dwasp[d][iy][ix] = cg_q8(dwasp[iy][ix], (double)fc->dwasp_scale[d]);
-                }
-            }
+            cg_q8_slice(dwasp, dwmax, fc->dwasp[iq - RW_FM_WQ0], &fc->dwasp_scale[iq - RW_FM_WQ0]);
         }
     }
     /* asperity tables: Simpson per cell on the rigid face (as rs_ringdyn) */
