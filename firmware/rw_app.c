@@ -807,6 +807,15 @@ rw_status_t rw_app_poll(rw_app_t *app)
     return RW_OK;
 }
 
+void rw_app_shutdown(rw_app_t *app)
+{
+    if (app == NULL || app->est.model == NULL) {
+        return;
+    }
+    rw_est_wear_flush(app->est.model);
+    rw_app_collect_outputs(app);
+}
+
 void rw_app_attach_svc(rw_app_t *app, rw_svc_t *svc)
 {
     if (app != NULL) {

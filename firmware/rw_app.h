@@ -201,6 +201,14 @@ uint32_t rw_app_diag_value(const rw_app_t *app, uint32_t index);
  */
 void rw_app_attach_svc(rw_app_t *app, rw_svc_t *svc);
 
+/**
+ * Shutdown request: deposit the estimator's deferred wear now (rw_est_wear_flush: the table
+ * otherwise lags the model by ~14 cycles) and carry it into the outputs and the service
+ * record, so that the commit which follows (rw_svc_shutdown) loses nothing.  Bounded but
+ * not for the sample loop (~1e6 instructions: every accumulator deposited).
+ */
+void rw_app_shutdown(rw_app_t *app);
+
 /** Name of a DIAG mux index (as in PROTOCOL.md), NULL for an unused index.  Static strings. */
 const char *rw_app_diag_name(uint32_t index);
 

@@ -255,6 +255,7 @@ int main(int argc, char **argv)
             (void)can.wait(can.ctx, idle);
         }
     }
+    rw_app_shutdown(&app); /* the estimator's deferred wear into the record before it is committed */
     if (app.svc != NULL && rw_svc_shutdown(&svc) != RW_OK) { /* shutdown request: commit the record */
         fprintf(stderr, "ringwear-ecu: --nvm %s: the shutdown commit failed\n", nvm);
     }

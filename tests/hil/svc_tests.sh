@@ -21,6 +21,12 @@ sval() { # sval FILE NAME: `service counter NAME V`
     awk -v n="$2" '$1 == "service" && $2 == "counter" && $3 == n {v = $4} END {print (v == "" ? -1 : v)}' "$1"
 }
 tsum() { awk '$1 == "service" && $2 == "table" {print $6 ":" $8}' "$1"; }   # nonzero:sum_pm
+# tcover NEW OLD: every liner / ring entry of NEW at least OLD's (`service liner|ring I V` lines)
+tcover() {
+    awk 'NR == FNR { if ($1 == "service" && ($2 == "liner" || $2 == "ring")) a[$2 " " $3] = $4; next }
+         $1 == "service" && ($2 == "liner" || $2 == "ring") { b[$2 " " $3] = $4 }
+         END { n = 0; for (k in a) { n++; if (!(k in b) || b[k] + 0 < a[k] + 0) exit 1 } exit (n > 0 ? 0 : 1) }' "$2" "$1"
+}
 sres() { awk '$1 == "service" && $2 == "result" {v = $3} END {print (v == "" ? "none" : v)}' "$1"; }
 sread() { svc read > "$OUT/$1.txt" 2>&1; }
 
@@ -105,7 +111,9 @@ ecu_stop
 check svc-truncated-nvm-fault 'grep -q "status .* nvm_fault 1" "$OUT/svc_r9.txt" && [ "$(tsum $OUT/svc_r9.txt)" = "0:0" ] && grep -qi "04 F0 EC" "$OUT/svc_dm1.txt"' \
     "$(grep '^service status' "$OUT/svc_r9.txt"); DM1 520196 seen $(grep -ci '04 F0 EC' "$OUT/svc_dm1.txt") of $(grep -c . "$OUT/svc_dm1.txt") DM1 frames"
 # 7. the estimator's wear goes into the record: the engine played for 6 cycles, a shutdown
-#    (SIGTERM: commit), a restart: the table read back is the same; 3 more cycles add to it
+#    (SIGTERM: the deferred wear deposited, then the commit), a restart: the table read back holds
+#    at least what was read before the shutdown in every bin (plus the deposits the table had not
+#    caught up with: nothing lost), and 3 more cycles add to it
 EN="$OUT/svc_est.nvm"
 rm -f "$EN"
 ecu_start est1 --nvm "$EN" --key-file "$SK" $LOSSLESS
@@ -118,7 +126,8 @@ sread est_r2
 sread est_r3
 ecu_stop
 n1=$(tsum "$OUT/est_r1.txt" | cut -d: -f1); s1=$(tsum "$OUT/est_r1.txt" | cut -d: -f2); s3=$(tsum "$OUT/est_r3.txt" | cut -d: -f2)
-check svc-estimator-wear-persists '[ "${n1:-0}" -gt 10 ] && [ "$(tsum $OUT/est_r2.txt)" = "$(tsum $OUT/est_r1.txt)" ] && [ "${s3:-0}" -gt "${s1:-0}" ]' \
+s2=$(tsum "$OUT/est_r2.txt" | cut -d: -f2)
+check svc-estimator-wear-persists '[ "${n1:-0}" -gt 10 ] && tcover "$OUT/est_r2.txt" "$OUT/est_r1.txt" && [ "${s2:-0}" -gt "${s1:-0}" ] && [ "${s3:-0}" -gt "${s2:-0}" ]' \
     "after 6 cycles nonzero:sum $(tsum $OUT/est_r1.txt) pm, after a restart $(tsum $OUT/est_r2.txt), after 3 more cycles $(tsum $OUT/est_r3.txt)"
 
 kill $SCD 2>/dev/null; wait $SCD 2>/dev/null
