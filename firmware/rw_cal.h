@@ -163,5 +163,6 @@ typedef struct {
  * pack has three faces (barrel, rectangular x 3, rail): the calibration takes ~70 KiB of flash */
 RW_STATIC_ASSERT(sizeof(rw_cal_face_t) <= (size_t)23u * 1024u, rw_cal_face_fits);
 RW_STATIC_ASSERT(sizeof(rw_cal_t) <= (size_t)4u * 1024u, rw_cal_fits);
+RW_STATIC_ASSERT(sizeof(rw_cal_ring_t) <= 128u, rw_cal_ring_t_size);
 
 #endif /* RW_CAL_H */

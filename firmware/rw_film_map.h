@@ -28,6 +28,8 @@ typedef struct {
     float ddwasp_npm; /**< its slope along h0 (degree-1 scaling in R1) [N/m] */
 } rw_fm_out_t;
 
+RW_STATIC_ASSERT(sizeof(rw_fm_out_t) == 20u, rw_fm_out_t_size);
+
 /**
  * Hydrodynamic film of ring r at h0_m [m] with mu_u = mu U [Pa m] (liner
  * velocity relative to the ring, + down the bore), mu_sq = mu dh0/dt [Pa m],
@@ -54,6 +56,8 @@ typedef struct {
     float dlnac_pm;  /**< d ln a_c_m2 / d h0 [1/m] */
     uint8_t row;     /**< nearest row of the face distribution (rw_cal_face_t sub_cum / sub_int) */
 } rw_fm_asp_t;
+
+RW_STATIC_ASSERT(sizeof(rw_fm_asp_t) <= 24u, rw_fm_asp_t_size);
 
 /**
  * Greenwood-Tripp asperity load, its slope, the real contact area and the

@@ -81,6 +81,7 @@ typedef struct {
 } rw_ring_est_t;
 
 RW_STATIC_ASSERT(sizeof(rw_ring_est_t) <= 44u, rw_ring_est_t_size);
+RW_STATIC_ASSERT(sizeof(rw_ring_out_t) <= 40u, rw_ring_out_t_size);
 
 /** Reset the state (h0 = 3 sigma, as the reference starts). */
 void rw_ring_est_init(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring);

@@ -67,6 +67,8 @@ typedef struct {
     float width_m;        /**< face height B [m] */
 } rw_wear_dist_t;
 
+RW_STATIC_ASSERT(sizeof(rw_wear_dist_t) <= 24u, rw_wear_dist_t_size);
+
 /** Most bins one sweep deposits into (face height plus travel <= RW_WEAR_SWEEP_MAX_BINS - 1 bins;
  * a longer sweep loses the rest, counted in `clamped`). */
 #define RW_WEAR_SWEEP_MAX_BINS 16u
@@ -95,6 +97,8 @@ typedef struct {
     uint16_t b;
     uint8_t k, small, active, pad_[3];
 } rw_wear_sweep_t;
+
+RW_STATIC_ASSERT(sizeof(rw_wear_sweep_t) <= 56u, rw_wear_sweep_t_size);
 
 /** Start the sweep of rw_wear_tab_sweep into *w; 0 (and w inactive) when there is nothing to deposit. */
 int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *cal, const rw_wear_dist_t *d,
