@@ -42,7 +42,7 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
     const float p_cav = pa < pb ? pa : pb;
     const float idt = 1.0f / in->dt_s;
     float t_film, mu, mu0, f_net, mu_u, sq_c0, sq_hist;
-    float x, xn = 0.0f, dx = 0.0f, res = 0.0f, jac = 0.0f, lo = h_lo, hi = RW_RING_H0_MAX_M, w_el = 0.0f;
+    float x, xn = 0.0f, dx = 0.0f, res = 0.0f, jac = 0.0f, lo = h_lo, hi = RW_RING_H0_MAX_M;
     int have_lo = 0, have_hi = 0, conv = 0;
     rw_fm_out_t fo;
     rw_fm_asp_t as;
@@ -107,12 +107,10 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         (void)rw_fm_asp(r, x, &as);
         ++evals;
         /* the rigid asperity load plus the face-deformation correction (rw_fm_film), >= 0 */
-        w_el = as.w_n + fo.dwasp_n;
-        if (w_el > 0.0f) {
-            res = fo.load_n + w_el - f_net;
+        if (as.w_n + fo.dwasp_n > 0.0f) {
+            res = fo.load_n + as.w_n + fo.dwasp_n - f_net;
             jac = fo.dload_npm + as.dw_npm + fo.ddwasp_npm;
         } else {
-            w_el = 0.0f;
             res = fo.load_n - f_net;
             jac = fo.dload_npm;
         }
@@ -201,7 +199,6 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         if (!(w_asp > 0.0f)) {
             w_asp = 0.0f;
         }
-        (void)w_el;
         w_h = fo.load_n + fo.dload_npm * dx; /* above the cavity pressure */
         out->h0_m = xn;
         out->h_min_m = xn + r->h_min_off_m;

@@ -46,35 +46,6 @@ void rw_wear_tab_add_ring(rw_wear_tab_t *t, unsigned ring, uint32_t inc_lsb)
     }
 }
 
-void rw_wear_tab_strip(rw_wear_tab_t *t, const rw_cal_t *cal, float z_top_m, float height_m, float depth_m)
-{
-    const float g0 = (z_top_m - cal->wear_z0_m) / cal->wear_dz_m;
-    const float g1 = g0 + height_m / cal->wear_dz_m;
-    float lo;
-    unsigned k, b;
-    if (!(depth_m > 0.0f) || !(height_m > 0.0f)) {
-        return;
-    }
-    if (!(g0 >= 0.0f) || !(g1 <= (float)RW_WEAR_BINS)) {
-        rw_sat_inc_u16(&t->outside);
-        return;
-    }
-    /* a strip no higher than 2 bins covers at most 3 */
-    b = (unsigned)g0;
-    lo = g0;
-    for (k = 0u; k < 3u && b < RW_WEAR_BINS; ++k, ++b) {
-        const float hi_b = (float)(b + 1u);
-        const float hi = g1 < hi_b ? g1 : hi_b;
-        if (hi > lo) {
-            rw_wear_tab_add_liner(t, b, rw_wear_tab_lsb(t, depth_m * (hi - lo)), 1u);
-        }
-        lo = hi_b;
-        if (lo >= g1) {
-            break;
-        }
-    }
-}
-
 float rw_wear_tab_liner_m(const rw_wear_tab_t *t, unsigned bin)
 {
     if (bin >= RW_WEAR_BINS) {

@@ -6,10 +6,12 @@
  * Archard-type adhesive wear of the study's Eq. 19 read per unit area:
  * the radial wear depth grows as dh/ds = kappa p_asp / (3 sigma_s), p_asp
  * the asperity pressure, s the sliding distance, sigma_s the yield
- * strength of the worn body.  Per sample, each of the RW_FM_NSUB face
- * sub-strips of ring r adds kappa p_asp,k |v| dt / (3 sigma_liner) to the
- * liner bins it covers (by overlap, so a bin holds its mean depth), and the
- * ring adds kappa (W_A / (B L)) |v| dt / (3 sigma_ring) to its own total.
+ * strength of the worn body.  A deposit (rw_wear_tab_sweep, called by the
+ * estimator for each crank degree's accumulated load, firmware/rw_est.c)
+ * sweeps a ring face over its travel and adds to the liner bins it covers
+ * by exact overlap with the face's distribution of W_A (so a bin holds its
+ * mean depth); the ring adds kappa (W_A / (B L)) ds / (3 sigma_ring) to its
+ * own total (rw_wear_tab_add_ring).
  *
  * Precision: depths are uint64 counts of RW_WEAR_LSB_M = 1e-18 m.  A bin
  * gains ~1e-12 m (~1e6 LSB) per sample and must reach ~1e-4 m (1e14 LSB)
@@ -52,12 +54,6 @@ void rw_wear_tab_add_liner(rw_wear_tab_t *t, unsigned bin, uint32_t inc_lsb, uin
 /** Add to ring `ring`'s total. */
 void rw_wear_tab_add_ring(rw_wear_tab_t *t, unsigned ring, uint32_t inc_lsb);
 
-/**
- * Deposit a strip [z_top_m, z_top_m + height_m] (depth below the liner top)
- * worn by depth_m into the bins it overlaps (each bin gains depth_m times
- * its overlap over the bin height).
- */
-void rw_wear_tab_strip(rw_wear_tab_t *t, const rw_cal_t *cal, float z_top_m, float height_m, float depth_m);
 
 /** A face distribution of the asperity load: C and Q at the RW_FM_NSUB + 1 strip edges (one row of
  * rw_cal_face_t sub_cum / sub_int; borrowed) and the face height. */
