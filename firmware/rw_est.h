@@ -117,7 +117,7 @@ typedef struct {
     uint8_t row[RW_EST_WEAR_DEG];  /**< face-distribution row of its dominant contribution */
 } rw_est_wear_acc_t;
 
-RW_STATIC_ASSERT(sizeof(rw_est_wear_acc_t) == 5u * RW_EST_WEAR_DEG, rw_est_wear_acc_t_size);
+RW_STATIC_ASSERT(sizeof(rw_est_wear_acc_t) == (size_t)5u * RW_EST_WEAR_DEG, rw_est_wear_acc_t_size);
 
 /** Estimator model state: caller-owned (static), initialise with rw_est_model_init(). */
 typedef struct {
