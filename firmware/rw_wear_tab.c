@@ -102,7 +102,7 @@ int rw_wear_sweep_begin(rw_wear_sweep_t *w, rw_wear_tab_t *t, const rw_cal_t *ca
         rw_sat_inc_u16(&t->outside);
         return 0;
     }
-    w->scale = vol_m2 * inv_dz * RW_WEAR_INV_LSB; /* LSB per unit share */
+    w->scale = vol_m2 * inv_dz; /* depth [m] per unit share */
     w->u0 = (cal->wear_z0_m - z0_m) * ihs;       /* face coordinates of depth 0 at the two ends */
     w->u1 = (cal->wear_z0_m - z1_m) * ihs;
     w->du = cal->wear_dz_m * ihs; /* one bin in sub-strips */
@@ -130,7 +130,8 @@ int rw_wear_sweep_run(rw_wear_sweep_t *w, rw_wear_tab_t *t, unsigned max_bins)
     }
     for (n = 0u; n < max_bins; ++n, ++k, ++b) {
         const int last = !((float)(b + 1u) < g1) || k + 1u >= RW_WEAR_SWEEP_MAX_BINS || b + 1u >= RW_WEAR_BINS;
-        float s_hi = 1.0f, v;
+        float s_hi = 1.0f;
+        uint32_t inc;
         if (!last) {
             /* swept share above the lower edge of bin b: the mean of C over the face positions */
             if (w->small) {
@@ -146,14 +147,10 @@ int rw_wear_sweep_run(rw_wear_sweep_t *w, rw_wear_tab_t *t, unsigned max_bins)
         } else if ((float)(b + 1u) < g1) {
             rw_sat_inc_u16(&t->clamped); /* longer than RW_WEAR_SWEEP_MAX_BINS: the rest in this bin */
         }
-        v = scale * (s_hi - s_lo) + 0.5f; /* rounded to the LSB */
-        if (v >= 1.0f) {
-            if (v >= (float)RW_WEAR_INC_MAX_LSB) {
-                rw_sat_inc_u16(&t->clamped);
-                v = (float)RW_WEAR_INC_MAX_LSB;
-            }
-            t->liner_lsb[b] += (uint64_t)(uint32_t)v;
-            s_lo = s_hi;
+        inc = rw_wear_tab_lsb(t, scale * (s_hi - s_lo));
+        if (inc > 0u) {
+            rw_wear_tab_add_liner(t, b, inc, 1u);
+            s_lo = s_hi; /* a share below half an LSB goes on to the next bin */
         }
         if (last) {
             w->active = 0u;
