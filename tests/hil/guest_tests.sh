@@ -42,6 +42,19 @@ figure() { echo "RW_HIL_FIGURE $*"; }
 # the timeouts themselves are checked in test 8.
 LOSSLESS="--timeouts 10000,10000,10000"
 CHUNK=64
+# listening PID...: wait (at most 5 s) until each process has opened a socket, then 0.1 s for its
+# bind and filter.  A fixed sleep alone raced on a slow (TCG, loaded) guest: candump started after
+# the first frames and the 100k round trip came up a few thousand short, at the 60 s timeout.
+listening() {
+    for _p in "$@"; do
+        _i=0
+        while [ $_i -lt 100 ] && ! ls -l "/proc/$_p/fd" 2>/dev/null | grep -q 'socket:'; do
+            sleep 0.05
+            _i=$((_i + 1))
+        done
+    done
+    sleep 0.1
+}
 ecu_start() { # ecu_start NAME [ECU OPTIONS...]
     _n=$1; shift
     "$BIN/ringwear-ecu" --can "$IF" --quiet "$@" > "$OUT/$_n.ecu" 2>&1 &
@@ -59,7 +72,7 @@ ecu_stop() {
 # ---- 1. vcan itself: 100k frames cangen -> candump
 timeout 60 candump -r 16777216 -n 100000 "$IF,123:7FF" > "$OUT/rt.log" &
 CD=$!
-sleep 0.3
+listening $CD
 t0=$(now_ms)
 cangen "$IF" -g 0 -I 123 -L 8 -D i -n 100000 -p 10
 wait $CD
@@ -80,7 +93,7 @@ candump -r 16777216 -L "$IF,000000A0:000000FF" > "$OUT/ecu_out.log" &
 CD1=$!
 candump -r 16777216 -L "$IF,08FF1000:1FFFFFFF" "$IF,0CF00400:1FFFFFFF" "$IF,18FEEE00:1FFFFFFF" > "$OUT/player.log" &
 CD2=$!
-sleep 0.2
+listening $CD1 $CD2
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 20 --rate ecu --log "$OUT/play1.candump" > "$OUT/play1.txt" 2>&1
 "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag1.txt"
 sleep 0.2
@@ -184,7 +197,7 @@ figure latency_fd_us_paced "$(grep '^play latency_us' "$OUT/play_fd.txt") (--rat
 ecu_start tp_play
 candump -L "$IF,08FF1000:1FFFFFFF" "$IF,0CF00400:1FFFFFFF" > "$OUT/tp.log" &
 CD=$!
-sleep 0.2
+listening $CD
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 40 --schedule full --rate max > "$OUT/tp_play.txt" 2>&1
 kill $CD 2>/dev/null; wait $CD 2>/dev/null
 ecu_stop
