@@ -1,44 +1,72 @@
 # ringwear build.  `make help` lists the targets.
 #
-# Two builds of one model: the firmware side (model/ + firmware/ + the
-# firmware-side hal/ files) is freestanding C99 and is compiled for the host
-# and for a Cortex-M4F; host_sim/ is the hosted reference solver.
+# Two builds of one model: the firmware side (model/, firmware/, hal/ without
+# hal/posix) is freestanding C99 and is compiled for the host and for a
+# Cortex-M4F; host_sim/ is the hosted reference solver.
+#
+# Every object is compiled once per variant into $(BUILD)/<variant>/obj/ and
+# collected into archives that the programs and tests link:
+#   rel    host, -O2: firmware side with the freestanding flags, host side hosted
+#   san    host, ASan+UBSan -O1 (unit and hosted tests)
+#   ubsan  host, UBSan -O2 (the hosted tests that run whole engine cycles)
+#   arm    Cortex-M4F (firmware image, target test images)
+# The compiler writes the dependencies of every object (-MMD -MP); the
+# generated headers in $(BUILD)/gen are ordinary targets with their own
+# generators as prerequisites.
 
 BUILD    ?= build
 CC       ?= cc
+AR       ?= ar
 ARM_PREFIX ?= arm-none-eabi-
 ARM_CC   := $(ARM_PREFIX)gcc
-ARM_NM   := $(ARM_PREFIX)nm
+ARM_AR   := $(ARM_PREFIX)ar
 ARM_SIZE := $(ARM_PREFIX)size
 QEMU_ARM ?= qemu-system-arm
 PYTHON   ?= python3
 
-# ---------------------------------------------------------------- sources
-MODEL_SRC   := $(sort $(wildcard model/*.c))
-FW_SRC      := $(sort $(wildcard firmware/*.c))
-FW_ARM_SRC  := firmware/arm/startup.c firmware/arm/main.c
-# host-only HAL backends (Linux headers, stdio); every other hal/*.c is firmware-side (freestanding)
-HAL_HOST_SRC := $(wildcard hal/socketcan.c hal/nvm_file.c)
-HAL_FW_SRC  := $(filter-out $(HAL_HOST_SRC),$(sort $(wildcard hal/*.c)))
-HAL_TARGET_ONLY := hal/rw_semihost.c
-# firmware-side HAL backends the unit tests link (loopback bus, ...)
-HAL_UNIT_SRC := $(filter-out $(HAL_TARGET_ONLY),$(HAL_FW_SRC))
-HOSTSIM_LIB_SRC := $(filter-out host_sim/ringsim.c,$(sort $(wildcard host_sim/*.c)))
-UNIT_SRC    := tests/rw_test.c tests/model/rw_model_tests.c \
-               $(sort $(wildcard tests/model/test_*.c)) $(sort $(wildcard tests/firmware/test_*.c))
+# ---------------------------------------------------------------- sources (by folder)
+MODEL_SRC     := $(sort $(wildcard model/*/*.c))
+FW_SRC        := $(sort $(wildcard firmware/est/*.c firmware/can/*.c firmware/store/*.c firmware/app/*.c))
+FW_ARM_SRC    := $(sort $(wildcard firmware/arm/*.c))
+HAL_SIM_SRC   := $(sort $(wildcard hal/sim/*.c))
+HAL_POSIX_SRC := $(sort $(wildcard hal/posix/*.c))
+HAL_ARM_SRC   := $(sort $(wildcard hal/arm/*.c))
+RINGSIM_MAIN  := host_sim/cli/ringsim.c
+SOLVER_SRC    := $(sort $(wildcard host_sim/solver/*/*.c host_sim/calgen/rs_*.c host_sim/compare/*.c \
+                   $(filter-out $(RINGSIM_MAIN),$(wildcard host_sim/cli/*.c))))
+BUS_SRC       := $(sort $(wildcard host_sim/bus/*.c))
+UNIT_SRC      := tests/rw_test.c $(sort $(wildcard tests/model/rw_*.c tests/model/test_*.c tests/firmware/test_*.c))
 HOST_TEST_SRC := $(sort $(wildcard tests/host/test_*.c))
+
+# include paths: every folder that holds headers; the firmware side never sees host_sim/ or hal/posix/
+HDR_DIRS_FW   := $(sort $(patsubst %/,%,$(dir $(wildcard model/*/*.h firmware/*/*.h hal/*.h hal/sim/*.h hal/arm/*.h \
+                   tests/*.h tests/model/*.h))))
+HDR_DIRS_HOST := $(sort $(HDR_DIRS_FW) $(patsubst %/,%,$(dir $(wildcard hal/posix/*.h host_sim/*/*.h host_sim/*/*/*.h))))
+INC_FW   := $(addprefix -I,$(HDR_DIRS_FW)) -I$(BUILD)/gen
+INC_HOST := $(addprefix -I,$(HDR_DIRS_HOST)) -I$(BUILD)/gen
 
 # ---------------------------------------------------------------- flags
 WARN_FW := -std=c99 -pedantic -Wall -Wextra -Werror -Wconversion -Wdouble-promotion -Wshadow \
            -Wundef -Wcast-align -Wvla -Wstrict-prototypes -Wmissing-prototypes -Wpointer-arith \
            -Wwrite-strings -Wformat=2
 FREESTANDING := -ffreestanding -fno-math-errno -fno-common
-INC := -Imodel -Ifirmware -Ihal -Itests -Itests/model -I$(BUILD)/gen
 WARN_HOST := -std=c99 -Wall -Wextra -Werror -Wshadow -D_POSIX_C_SOURCE=200809L
 # OpenMP across rings in the reference solver (hosted side only)
 OMP ?= -fopenmp
 SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+UBSAN := -fsanitize=undefined -fno-sanitize-recover=all
 HOST_OPT ?= -O2 -g
+
+# firmware-side sources (freestanding, strict warnings); tests/ sources define their cases
+# without prototypes; tests/host, tests/hil, tests/bench and host_sim/ are hosted
+fw_side = $(filter model/% firmware/% hal/sim/% hal/arm/% tests/rw_test.c tests/model/% tests/firmware/% \
+                   tests/target/% tests/fuzz/%,$(1))
+src_flags = $(if $(call fw_side,$(1)),$(WARN_FW) $(FREESTANDING) $(INC_FW),$(WARN_HOST) $(OMP) $(INC_HOST)) \
+            $(if $(filter tests/%,$(1)),-Wno-missing-prototypes)
+
+VARIANT_OPT_rel   := $(HOST_OPT)
+VARIANT_OPT_san   := -O1 -g $(SAN)
+VARIANT_OPT_ubsan := -O2 -g $(UBSAN)
 
 ARM_CPU := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb
 ARM_CFLAGS := $(ARM_CPU) $(WARN_FW) $(FREESTANDING) -O2 -g -ffunction-sections -fdata-sections \
@@ -46,33 +74,74 @@ ARM_CFLAGS := $(ARM_CPU) $(WARN_FW) $(FREESTANDING) -O2 -g -ffunction-sections -
 ARM_LD := linker/stm32f405_ringwear.ld
 ARM_LDFLAGS := $(ARM_CPU) -nostdlib -T $(ARM_LD) -Wl,--gc-sections -Wl,--print-memory-usage \
                -Wl,--fatal-warnings -Wl,--no-warn-rwx-segments
-# the test image holds the reference tables: it gets the whole chip, not the ECU budgets
+# the test images hold the reference tables: they get the whole chip, not the ECU budgets
 ARM_TEST_LDFLAGS := -Wl,--defsym=RW_FLASH_BUDGET=1024K -Wl,--defsym=RW_RAM_BUDGET=128K \
                     -Wl,--defsym=RW_STACK_SIZE=16K
 
+# ---------------------------------------------------------------- generated headers
+GEN_REFS  := $(BUILD)/host/gen_refs
+REFS_H    := $(BUILD)/gen/rw_refs.h
+GEN_CAL   := $(BUILD)/host/gen_cal
+STUDY_INI := host_sim/engines/study_5ring.ini
+CAL_H     := $(BUILD)/gen/rw_cal_study.h
+TRACE_H   := $(BUILD)/gen/rw_trace_study.h
+GEN_H     := $(REFS_H) $(CAL_H) $(TRACE_H)
+
+# ---------------------------------------------------------------- objects and archives
+obj = $(patsubst %.c,$(BUILD)/$(1)/obj/%.o,$(2))
+
+# lib_fw: model + firmware (estimator, CAN, record store, app); lib_halsim: in-memory bus and flash;
+# lib_solver: reference solver, calibration generator, comparison, CLI verbs; lib_bus: bus player
+# and service tool; lib_halposix: SocketCAN and file-backed flash
+define variant_libs
+LIB_FW_$(1)       := $(BUILD)/$(1)/libringwear_fw.a
+LIB_HALSIM_$(1)   := $(BUILD)/$(1)/libringwear_halsim.a
+LIB_SOLVER_$(1)   := $(BUILD)/$(1)/libringsim_solver.a
+LIB_BUS_$(1)      := $(BUILD)/$(1)/libringsim_bus.a
+LIB_HALPOSIX_$(1) := $(BUILD)/$(1)/libringwear_halposix.a
+$(BUILD)/$(1)/libringwear_fw.a: $(call obj,$(1),$(MODEL_SRC) $(FW_SRC))
+$(BUILD)/$(1)/libringwear_halsim.a: $(call obj,$(1),$(HAL_SIM_SRC))
+$(BUILD)/$(1)/libringsim_solver.a: $(call obj,$(1),$(SOLVER_SRC))
+$(BUILD)/$(1)/libringsim_bus.a: $(call obj,$(1),$(BUS_SRC))
+$(BUILD)/$(1)/libringwear_halposix.a: $(call obj,$(1),$(HAL_POSIX_SRC))
+# host programs link everything in one group (the archives refer to each other)
+HOST_LIBS_$(1) := $(BUILD)/$(1)/libringsim_bus.a $(BUILD)/$(1)/libringsim_solver.a \
+                  $(BUILD)/$(1)/libringwear_halposix.a $(BUILD)/$(1)/libringwear_fw.a $(BUILD)/$(1)/libringwear_halsim.a
+$(BUILD)/$(1)/obj/%.o: %.c
+	@mkdir -p $$(@D)
+	$$(CC) $$(call src_flags,$$<) $$(VARIANT_OPT_$(1)) $$(EXTRA_CFLAGS) -MMD -MP -c $$< -o $$@
+endef
+$(foreach v,rel san ubsan,$(eval $(call variant_libs,$(v))))
+
+$(BUILD)/%.a:
+	@mkdir -p $(@D)
+	rm -f $@ && $(AR) rcs $@ $^
+
+host_link = $(CC) $(OMP) $(VARIANT_OPT_$(1)) $(filter %.o,$^) -Wl,--start-group $(HOST_LIBS_$(1)) -Wl,--end-group -lm -o $@
+
+# sources that include a generated header get it before their first compile (the .d files
+# record the dependency from then on); the generators themselves link none of these
+GEN_USER_SRC := $(wildcard tests/*.c tests/*/*.c host_sim/bus/*.c host_sim/ecu/*.c firmware/arm/*.c)
+$(foreach v,rel san ubsan arm,$(call obj,$(v),$(GEN_USER_SRC))): | $(GEN_H)
+
 # ---------------------------------------------------------------- outputs
 RINGSIM      := $(BUILD)/ringsim
-GEN_REFS     := $(BUILD)/host/gen_refs
-REFS_H       := $(BUILD)/gen/rw_refs.h
-GEN_CAL      := $(BUILD)/host/gen_cal
-STUDY_INI    := host_sim/engines/study_5ring.ini
-CAL_H        := $(BUILD)/gen/rw_cal_study.h
-TRACE_H      := $(BUILD)/gen/rw_trace_study.h
+ECU          := $(BUILD)/ringwear-ecu
 UNIT_HOST    := $(BUILD)/tests/unit_host
+HOST_TESTS_WHOLE_CYCLE := test_cycle test_estimator
 HOST_TESTS   := $(patsubst tests/host/%.c,$(BUILD)/tests/%,$(HOST_TEST_SRC))
 ARM_ELF      := $(BUILD)/arm/ringwear.elf
 ARM_TEST_ELF := $(BUILD)/arm/unit_target.elf
-ARM_OBJ      := $(patsubst %.c,$(BUILD)/arm/obj/%.o,$(MODEL_SRC) $(FW_SRC) $(FW_ARM_SRC))
-HOST_FW_OBJ  := $(patsubst %.c,$(BUILD)/host/obj/%.o,$(MODEL_SRC) $(FW_SRC) $(filter-out $(HAL_TARGET_ONLY),$(HAL_FW_SRC)))
-HOSTSIM_OBJ  := $(patsubst %.c,$(BUILD)/host/obj/%.o,$(HOSTSIM_LIB_SRC))
-HOST_HAL_OBJ := $(patsubst %.c,$(BUILD)/host/obj/%.o,$(HAL_HOST_SRC))
-ECU          := $(BUILD)/ringwear-ecu
+EST_RUN_ELF  := $(BUILD)/arm/est_run.elf
+EST_RUN_HOST := $(BUILD)/tests/est_run_host
+HIL_TOOL     := $(BUILD)/hil/rw_hil
+TOOLS        := $(BUILD)/host/fit_gt $(BUILD)/host/bench_model $(BUILD)/host/bench_nvm
 
-.PHONY: all help test arm target-test target-test-build lint demo bench plots clean host-tests deps hil fuzz est-run
+.PHONY: all help test arm target-test target-test-build lint demo bench plots clean host-tests deps hil fuzz \
+        est-run print-host-tests print-inc-fw print-inc-host
 .DEFAULT_GOAL := all
 
-all: $(if $(wildcard host_sim/ringsim.c),$(RINGSIM)) $(UNIT_HOST) $(HOST_TESTS) $(BUILD)/host/fit_gt \
-     $(BUILD)/host/bench_model $(ECU) $(EST_RUN_HOST)
+all: $(RINGSIM) $(ECU) $(UNIT_HOST) $(HOST_TESTS) $(EST_RUN_HOST) $(HIL_TOOL) $(TOOLS)
 
 help:
 	@echo "ringwear make targets"
@@ -88,16 +157,19 @@ help:
 	@echo "  make fuzz         libFuzzer run of the CAN frame decoders (FUZZ_SECONDS, default 20)"
 
 deps:
-	@bash tests/tools/ensure_deps.sh
+	@bash tests/tools/ensure_deps.sh all
 
-# ---------------------------------------------------------------- host
-$(BUILD)/host/obj/%.o: %.c
-	@mkdir -p $(@D)
-	$(CC) $(if $(filter host_sim/%,$<),$(WARN_HOST) $(OMP),$(WARN_FW) $(FREESTANDING)) $(HOST_OPT) $(INC) -Ihost_sim -MMD -MP -c $< -o $@
+print-host-tests:
+	@echo $(HOST_TESTS)
+print-inc-fw:
+	@echo $(INC_FW)
+print-inc-host:
+	@echo $(INC_HOST)
 
+# ---------------------------------------------------------------- generators
 $(GEN_REFS): tests/model/gen_refs.c
 	@mkdir -p $(@D)
-	$(CC) $(WARN_HOST) -O2 $< -o $@ -lm
+	$(CC) $(WARN_HOST) -O2 -MMD -MP $< -o $@ -lm
 
 $(REFS_H): $(GEN_REFS)
 	@mkdir -p $(@D)
@@ -105,109 +177,107 @@ $(REFS_H): $(GEN_REFS)
 
 # the estimator's calibration (film maps from the reference film solver) and the recorded
 # trace of the target run, generated from the engine configuration: never hand-copied
-# (not rs_play.o: it embeds the generated calibration itself)
-GEN_CAL_OBJ  := $(filter-out $(BUILD)/host/obj/host_sim/rs_play.o,$(HOSTSIM_OBJ))
-$(GEN_CAL): host_sim/tools/gen_cal.c $(GEN_CAL_OBJ) $(HOST_FW_OBJ) $(HOST_HAL_OBJ)
+$(GEN_CAL): $(call obj,rel,host_sim/calgen/gen_cal.c) $(LIB_SOLVER_rel) $(LIB_HALPOSIX_rel) $(LIB_FW_rel) $(LIB_HALSIM_rel)
 	@mkdir -p $(@D)
-	$(CC) $(WARN_HOST) $(OMP) $(HOST_OPT) $(INC) -Ihost_sim $^ -o $@ -lm
+	$(CC) $(OMP) $(HOST_OPT) $(filter %.o,$^) -Wl,--start-group $(filter %.a,$^) -Wl,--end-group -lm -o $@
 
 $(CAL_H) $(TRACE_H) &: $(GEN_CAL) $(STUDY_INI)
 	@mkdir -p $(@D)
 	$(GEN_CAL) $(STUDY_INI) $(CAL_H) rw_cal_study $(TRACE_H)
 
-# offline analysis of the face deformation's effect on the asperity load (not part of the build)
-$(BUILD)/host/defl_probe: host_sim/tools/defl_probe.c $(HOSTSIM_OBJ) $(HOST_FW_OBJ) $(HOST_HAL_OBJ)
-	@mkdir -p $(@D)
-	$(CC) $(WARN_HOST) $(OMP) $(HOST_OPT) $(INC) -Ihost_sim $^ -o $@ -lm
+# ---------------------------------------------------------------- host programs
+$(RINGSIM): $(call obj,rel,$(RINGSIM_MAIN)) $(HOST_LIBS_rel)
+	$(call host_link,rel)
 
-$(BUILD)/host/fit_gt: host_sim/tools/fit_gt.c
-	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -O2 $< -o $@ -lm
-
-$(BUILD)/host/bench_model: tests/bench/bench_model.c $(MODEL_SRC) $(FW_SRC)
-	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -Werror -fno-math-errno -O2 -g $(INC) tests/bench/bench_model.c $(MODEL_SRC) $(FW_SRC) -o $@
-
-$(BUILD)/host/bench_nvm: tests/bench/bench_nvm.c $(FW_SRC) $(MODEL_SRC) hal/nvm_ram.c
-	@mkdir -p $(@D)
-	$(CC) -std=c99 -Wall -Wextra -Werror -fno-math-errno -O2 -g $(INC) $^ -o $@
-
-# host-only HAL backends (Linux headers): hosted flags, not the freestanding ones
-$(HOST_HAL_OBJ): $(BUILD)/host/obj/%.o: %.c
-	@mkdir -p $(@D)
-	$(CC) $(WARN_HOST) $(HOST_OPT) $(INC) -MMD -MP -c $< -o $@
-
-# the ECU program: the firmware loop (same objects, firmware flags) over SocketCAN
-$(ECU): host_sim/ecu/ringwear_ecu.c $(HOST_FW_OBJ) $(HOST_HAL_OBJ) $(BUILD)/host/obj/host_sim/rs_service.o $(CAL_H)
-	@mkdir -p $(@D)
-	$(CC) $(WARN_HOST) $(HOST_OPT) $(INC) -Ihost_sim $(filter-out %.h,$^) -o $@ -lm
-
-# the in-process ECU of `ringsim play --can loopback` carries the generated calibration
-$(BUILD)/host/obj/host_sim/rs_play.o: $(CAL_H)
+# the ECU program: the firmware loop (firmware-side objects) over SocketCAN
+$(ECU): $(call obj,rel,host_sim/ecu/ringwear_ecu.c) $(HOST_LIBS_rel)
+	$(call host_link,rel)
 
 # HIL peer tool (bus player, fault injector, DIAG reader) for tests/hil
-HIL_TOOL := $(BUILD)/hil/rw_hil
-HIL_TOOL_OBJ := $(patsubst %.c,$(BUILD)/host/obj/%.o,host_sim/rs_play.c host_sim/rs_config.c host_sim/rs_trace.c host_sim/rs_util.c host_sim/rs_service.c)
-$(HIL_TOOL): tests/hil/rw_hil.c $(HIL_TOOL_OBJ) $(HOST_FW_OBJ) $(HOST_HAL_OBJ)
+$(HIL_TOOL): $(call obj,rel,tests/hil/rw_hil.c) $(HOST_LIBS_rel)
 	@mkdir -p $(@D)
-	$(CC) $(WARN_HOST) $(OMP) $(HOST_OPT) $(INC) -Ihost_sim $^ -o $@ -lm
+	$(call host_link,rel)
 
-$(RINGSIM): host_sim/ringsim.c $(HOSTSIM_OBJ) $(HOST_FW_OBJ) $(HOST_HAL_OBJ)
+# offline analysis of the face deformation's effect on the asperity load (not part of all)
+$(BUILD)/host/defl_probe: $(call obj,rel,host_sim/tools/defl_probe.c) $(HOST_LIBS_rel)
 	@mkdir -p $(@D)
-	$(CC) $(WARN_HOST) $(OMP) $(HOST_OPT) $(INC) -Ihost_sim $^ -o $@ -lm
+	$(call host_link,rel)
 
-# unit tests of model/ and firmware/, host build under ASan+UBSan (same sources as the target run)
-$(UNIT_HOST): $(UNIT_SRC) tests/model/main_host.c $(MODEL_SRC) $(FW_SRC) $(HAL_UNIT_SRC) $(REFS_H) $(CAL_H) $(wildcard model/*.h firmware/*.h hal/*.h tests/*.h tests/model/*.h)
+$(BUILD)/host/fit_gt: $(call obj,rel,host_sim/tools/fit_gt.c)
 	@mkdir -p $(@D)
-	$(CC) $(WARN_FW) -Wno-missing-prototypes -fno-math-errno -O1 -g $(SAN) $(INC) \
-	    $(UNIT_SRC) tests/model/main_host.c $(MODEL_SRC) $(FW_SRC) $(HAL_UNIT_SRC) -o $@
+	$(CC) $^ -o $@ -lm
 
-# hosted test programs (tests/host/test_*.c), each under ASan+UBSan; the ones that run
-# whole engine cycles (listed here) under UBSan at -O2 only: ASan makes them 3x slower,
-# and the same solver code runs under ASan on small meshes in test_film/test_elastic
-HOST_TESTS_WHOLE_CYCLE := test_cycle test_estimator
-TEST_CFLAGS = $(if $(filter $(notdir $@),$(HOST_TESTS_WHOLE_CYCLE)),-O2 -g -fsanitize=undefined -fno-sanitize-recover=all,-O1 -g $(SAN))
-$(BUILD)/tests/%: tests/host/%.c tests/rw_test.c $(HOSTSIM_LIB_SRC) $(MODEL_SRC) $(FW_SRC) $(HAL_HOST_SRC) $(HAL_UNIT_SRC) $(CAL_H) $(wildcard host_sim/*.h model/*.h firmware/*.h)
+$(BUILD)/host/bench_model: $(call obj,rel,tests/bench/bench_model.c) $(LIB_FW_rel)
 	@mkdir -p $(@D)
-	$(CC) $(WARN_HOST) $(OMP) $(TEST_CFLAGS) $(INC) -Ihost_sim $< tests/rw_test.c $(HOSTSIM_LIB_SRC) $(MODEL_SRC) $(FW_SRC) $(HAL_HOST_SRC) $(HAL_UNIT_SRC) -o $@ -lm
+	$(CC) $^ -o $@
+
+$(BUILD)/host/bench_nvm: $(call obj,rel,tests/bench/bench_nvm.c) $(LIB_FW_rel) $(LIB_HALSIM_rel)
+	@mkdir -p $(@D)
+	$(CC) $^ -o $@
+
+$(BUILD)/host/bench_elastic: $(call obj,rel,tests/bench/bench_elastic.c) $(HOST_LIBS_rel)
+	@mkdir -p $(@D)
+	$(call host_link,rel)
+
+# ---------------------------------------------------------------- host tests
+# unit tests of model/ and firmware/ under ASan+UBSan (the same sources run on the target)
+UNIT_MAIN_HOST := tests/model/main_host.c
+$(UNIT_HOST): $(call obj,san,$(UNIT_SRC) $(UNIT_MAIN_HOST)) $(LIB_FW_san) $(LIB_HALSIM_san)
+	@mkdir -p $(@D)
+	$(CC) $(VARIANT_OPT_san) $^ -o $@
+
+# hosted test programs (tests/host/test_*.c) under ASan+UBSan; the ones that run whole engine
+# cycles under UBSan at -O2 only: ASan makes them 3x slower, and the same solver code runs
+# under ASan on small meshes in test_film / test_elastic
+test_variant = $(if $(filter $(1),$(HOST_TESTS_WHOLE_CYCLE)),ubsan,san)
+define host_test
+$(BUILD)/tests/$(1): $(call obj,$(call test_variant,$(1)),tests/host/$(1).c tests/rw_test.c) $(HOST_LIBS_$(call test_variant,$(1)))
+	@mkdir -p $$(@D)
+	$$(call host_link,$(call test_variant,$(1)))
+endef
+$(foreach t,$(notdir $(HOST_TESTS)),$(eval $(call host_test,$(t))))
 
 host-tests: $(UNIT_HOST) $(HOST_TESTS)
 
 # ---------------------------------------------------------------- Cortex-M4F
 $(BUILD)/arm/obj/%.o: %.c
 	@mkdir -p $(@D)
-	$(ARM_CC) $(ARM_CFLAGS) $(INC) -MMD -MP -c $< -o $@
+	$(ARM_CC) $(ARM_CFLAGS) $(if $(filter tests/%,$<),-Wno-missing-prototypes) $(INC_FW) -MMD -MP -c $< -o $@
 
-# main.c holds the generated calibration
-$(BUILD)/arm/obj/firmware/arm/main.o: $(CAL_H)
+ARM_FW_OBJ := $(call obj,arm,$(MODEL_SRC) $(FW_SRC))
+LIB_FW_arm := $(BUILD)/arm/libringwear_fw.a
+LIB_HALSIM_arm := $(BUILD)/arm/libringwear_halsim.a
+$(LIB_FW_arm): $(ARM_FW_OBJ)
+$(LIB_HALSIM_arm): $(call obj,arm,$(HAL_SIM_SRC))
+$(LIB_FW_arm) $(LIB_HALSIM_arm):
+	@mkdir -p $(@D)
+	rm -f $@ && $(ARM_AR) rcs $@ $^
 
 arm: $(ARM_ELF)
-$(ARM_ELF): $(ARM_OBJ) $(ARM_LD)
+ARM_IMG_OBJ := $(call obj,arm,$(FW_ARM_SRC)) $(ARM_FW_OBJ)
+$(ARM_ELF): $(ARM_IMG_OBJ) $(ARM_LD)
 	@mkdir -p $(@D)
-	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_OBJ) -lgcc -Wl,-Map=$(BUILD)/arm/ringwear.map -o $@
+	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_IMG_OBJ) -lgcc -Wl,-Map=$(BUILD)/arm/ringwear.map -o $@
 	$(ARM_SIZE) -A $@ > $(BUILD)/arm/ringwear.size
 	$(PYTHON) tests/tools/stack_report.py --root rw_reset_handler --limit-symbol RW_STACK_SIZE \
-	    --map $(BUILD)/arm/ringwear.map $(patsubst %.o,%.ci,$(ARM_OBJ)) | tee $(BUILD)/arm/ringwear.stack
+	    --map $(BUILD)/arm/ringwear.map $(patsubst %.o,%.ci,$(ARM_IMG_OBJ)) | tee $(BUILD)/arm/ringwear.stack
 
-ARM_TEST_SRC := $(UNIT_SRC) tests/target/main_target.c hal/rw_semihost.c firmware/arm/startup.c $(MODEL_SRC) $(FW_SRC) \
-                $(HAL_UNIT_SRC)
+# the unit tests on the target: same test sources as unit_host, semihosting console
+ARM_TEST_OBJ := $(call obj,arm,$(UNIT_SRC) tests/target/main_target.c $(HAL_ARM_SRC) firmware/arm/startup.c)
 target-test-build: $(ARM_TEST_ELF)
-$(ARM_TEST_ELF): $(ARM_TEST_SRC) $(ARM_LD) $(REFS_H) $(CAL_H) $(wildcard model/*.h firmware/*.h hal/*.h tests/*.h tests/model/*.h)
+$(ARM_TEST_ELF): $(ARM_TEST_OBJ) $(LIB_FW_arm) $(LIB_HALSIM_arm) $(ARM_LD)
 	@mkdir -p $(@D)
-	$(ARM_CC) $(ARM_CPU) $(WARN_FW) -Wno-missing-prototypes $(FREESTANDING) -O2 -g -ffunction-sections -fdata-sections \
-	    $(INC) $(ARM_TEST_SRC) $(ARM_LDFLAGS) $(ARM_TEST_LDFLAGS) -lgcc -o $@
+	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_TEST_LDFLAGS) $(filter %.o %.a,$^) -lgcc -o $@
 
 # the estimator over the recorded study trace: target image (SysTick counts) and its host twin
-EST_RUN_ELF  := $(BUILD)/arm/est_run.elf
-EST_RUN_HOST := $(BUILD)/tests/est_run_host
-EST_RUN_SRC  := tests/target/est_run.c $(MODEL_SRC) $(FW_SRC)
-$(EST_RUN_ELF): $(EST_RUN_SRC) hal/rw_semihost.c firmware/arm/startup.c $(ARM_LD) $(CAL_H) $(TRACE_H) $(wildcard model/*.h firmware/*.h hal/*.h)
+EST_RUN_ARM_OBJ := $(call obj,arm,tests/target/est_run.c $(HAL_ARM_SRC) firmware/arm/startup.c)
+$(EST_RUN_ELF): $(EST_RUN_ARM_OBJ) $(LIB_FW_arm) $(ARM_LD)
 	@mkdir -p $(@D)
-	$(ARM_CC) $(ARM_CPU) $(WARN_FW) -Wno-missing-prototypes $(FREESTANDING) -O2 -g -ffunction-sections -fdata-sections \
-	    $(INC) $(EST_RUN_SRC) hal/rw_semihost.c firmware/arm/startup.c $(ARM_LDFLAGS) $(ARM_TEST_LDFLAGS) -lgcc -o $@
-$(EST_RUN_HOST): $(EST_RUN_SRC) $(CAL_H) $(TRACE_H) $(wildcard model/*.h firmware/*.h)
+	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_TEST_LDFLAGS) $(filter %.o %.a,$^) -lgcc -o $@
+$(call obj,rel,tests/target/est_run.c): EXTRA_CFLAGS := -DEST_RUN_HOST
+$(EST_RUN_HOST): $(call obj,rel,tests/target/est_run.c) $(LIB_FW_rel)
 	@mkdir -p $(@D)
-	$(CC) $(WARN_FW) -Wno-missing-prototypes -fno-math-errno -O2 -g -DEST_RUN_HOST $(INC) $(EST_RUN_SRC) -o $@
+	$(CC) $^ -o $@
 est-run: $(EST_RUN_ELF) $(EST_RUN_HOST)
 
 target-test: $(ARM_TEST_ELF)
@@ -215,10 +285,10 @@ target-test: $(ARM_TEST_ELF)
 	    -semihosting-config enable=on,target=native -kernel $(ARM_TEST_ELF)
 
 # ---------------------------------------------------------------- checks
-LINT_FW_SRC := $(MODEL_SRC) $(FW_SRC) $(FW_ARM_SRC) $(HAL_FW_SRC)
-lint: $(REFS_H)
-	bash tests/tools/lint.sh $(BUILD) $(LINT_FW_SRC) -- $(HOSTSIM_LIB_SRC) $(wildcard host_sim/ringsim.c) \
-	    $(HAL_HOST_SRC) host_sim/ecu/ringwear_ecu.c
+LINT_FW_SRC   := $(MODEL_SRC) $(FW_SRC) $(FW_ARM_SRC) $(HAL_SIM_SRC) $(HAL_ARM_SRC)
+LINT_HOST_SRC := $(SOLVER_SRC) $(BUS_SRC) $(RINGSIM_MAIN) $(HAL_POSIX_SRC) host_sim/ecu/ringwear_ecu.c
+lint: $(GEN_H)
+	LINT_INC_FW="$(INC_FW)" LINT_INC_HOST="$(INC_HOST)" bash tests/tools/lint.sh $(BUILD) $(LINT_FW_SRC) -- $(LINT_HOST_SRC)
 
 test:
 	@BUILD=$(BUILD) bash tests/run_all.sh
@@ -226,17 +296,22 @@ test:
 hil: $(ECU) $(HIL_TOOL) $(RINGSIM)
 	@BUILD=$(BUILD) bash tests/hil/hil.sh
 
-fuzz:
-	@BUILD=$(BUILD) bash tests/fuzz/fuzz.sh
+fuzz: $(GEN_H)
+	@BUILD=$(BUILD) FUZZ_INC="$(INC_FW)" FUZZ_SRC="$(MODEL_SRC) $(FW_SRC) hal/sim/loopback.c" bash tests/fuzz/fuzz.sh
 
 # ---------------------------------------------------------------- results
-demo: deps all
+# the demo installs what it runs (gcc, gnuplot) first, then builds only the reference solver
+demo:
+	@bash tests/tools/ensure_deps.sh demo
+	@$(MAKE) --no-print-directory BUILD=$(BUILD) $(RINGSIM)
 	@bash tests/tools/demo.sh $(BUILD)
 
 bench: $(BUILD)/host/bench_model $(BUILD)/host/bench_nvm $(ARM_ELF) $(EST_RUN_ELF)
 	@bash tests/tools/bench.sh $(BUILD)
 
-plots: deps all
+plots:
+	@bash tests/tools/ensure_deps.sh demo
+	@$(MAKE) --no-print-directory BUILD=$(BUILD) $(RINGSIM)
 	@bash tests/tools/plots.sh $(BUILD)
 
 clean:

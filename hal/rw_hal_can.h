@@ -3,10 +3,10 @@
  * @brief CAN interface and time source of the ECU, as structs of function
  *        pointers plus a context (littlefs / libcanard / Zephyr style).
  *
- * The application (firmware/rw_app) is given one rw_hal_can_t and one
+ * The application (firmware/app/rw_app) is given one rw_hal_can_t and one
  * rw_hal_time_t at init and never knows which backend is behind them:
- *  - hal/loopback.c  : in-memory bus with fault injection (freestanding, unit tests)
- *  - hal/socketcan.c : Linux SocketCAN raw socket (host only; the one file with Linux headers)
+ *  - hal/sim/loopback.c  : in-memory bus with fault injection (freestanding, unit tests)
+ *  - hal/posix/socketcan.c : Linux SocketCAN raw socket (host only; the one file with Linux headers)
  *  - a target driver (bxCAN) later.
  *
  * Contract of every function pointer:

@@ -12,8 +12,8 @@
  *  - read(addr, buf, len) has no alignment rule.
  *
  * Backends:
- *  - hal/nvm_ram.c  : RAM image with power-cut injection (freestanding, unit tests)
- *  - hal/nvm_file.c : a file on the host (build/ringwear-ecu --nvm FILE; host only)
+ *  - hal/sim/nvm_ram.c  : RAM image with power-cut injection (freestanding, unit tests)
+ *  - hal/posix/nvm_file.c : a file on the host (build/ringwear-ecu --nvm FILE; host only)
  *  - the target's flash driver (STM32F405 sectors 1..2, 16 KiB each) later.
  *
  * Contract of every function pointer: returns RW_OK (0) or a negative

@@ -3,13 +3,13 @@
  *                    [--svc-times DELAY_MS,LOCKOUT_MS,GAP_MS]] [--fd] [--quiet]
  *                    [--timeouts PCYL_MS,SPEED_MS,ET1_MS]
  *
- * The ECU firmware loop (firmware/rw_app.c, unchanged) on a Linux SocketCAN
- * interface: hal/socketcan.c is the CAN HAL and CLOCK_MONOTONIC the time
+ * The ECU firmware loop (firmware/app/rw_app.c, unchanged) on a Linux SocketCAN
+ * interface: hal/posix/socketcan.c is the CAN HAL and CLOCK_MONOTONIC the time
  * source.  Between polls it waits on the socket (at most until the next
  * scheduled transmission, <= 10 ms), so it uses no CPU when the bus is idle.
  *
- * --nvm FILE keeps the wear record (firmware/rw_svc, docs/NVM.md) in FILE
- * (hal/nvm_file.c: 2 pages x 16 KiB, 4-byte program unit, as STM32F405
+ * --nvm FILE keeps the wear record (firmware/store/rw_svc, docs/NVM.md) in FILE
+ * (hal/posix/nvm_file.c: 2 pages x 16 KiB, 4-byte program unit, as STM32F405
  * sectors 1-2), and --key-file the per-ECU service key (hex, 16..64 bytes)
  * that CLEAR / WRITE / REBASE over CAN need; entropy for the challenges
  * comes from /dev/urandom.

@@ -1,5 +1,5 @@
 /*
- * fit_gt: derive the Chebyshev coefficients of model/rw_gt.c (run once; the
+ * fit_gt: derive the Chebyshev coefficients of model/tribo/rw_gt.c (run once; the
  * output is pasted into rw_gt_coef.h).  Hosted C, long double.
  *
  * F_n(H) = (2 pi)^-1/2 int_H^inf (s-H)^n exp(-s^2/2) ds     (Greenwood-Tripp 1970)
@@ -46,8 +46,12 @@ int main(int argc, char **argv)
     long double n = atof(argv[1]) / 2.0L;
     int deg = atoi(argv[2]);
     long double a = atof(argv[3]), b = atof(argv[4]);
-    long double c[64], gv[64];
+    long double c[64] = {0.0L}, gv[64] = {0.0L};
     int k, j, N = deg + 1;
+    if (deg < 0 || deg > 63) {
+        fprintf(stderr, "fit_gt: DEGREE %d out of range 0..63\n", deg);
+        return 2;
+    }
     const long double pi = 3.14159265358979323846264338L;
     for (k = 0; k < N; ++k) {
         long double x = cosl(pi * (k + 0.5L) / N);

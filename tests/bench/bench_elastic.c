@@ -1,11 +1,11 @@
 /*
- * bench_elastic [MAX_N]: wall time of host_sim/rs_elastic on growing grids,
+ * bench_elastic [MAX_N]: wall time of host_sim/solver/film/rs_elastic on growing grids,
  * to show the DC-FFT deformation grows like N log N (and the direct sum like
  * N^2).  Not a test: prints a table, exits 0.
  *
  * Build and run (from the repository root):
  *   gcc -std=c99 -O2 -D_POSIX_C_SOURCE=200809L -Imodel -Ihost_sim \
- *       tests/bench/bench_elastic.c host_sim/rs_elastic.c -o build/host/bench_elastic -lm
+ *       tests/bench/bench_elastic.c host_sim/solver/film/rs_elastic.c -o build/host/bench_elastic -lm
  *   build/host/bench_elastic          # square grids up to 1024 x 1024
  *
  * Columns: grid (nx x ny cells), padded FFT size (mx x my), plan time, time

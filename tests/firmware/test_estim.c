@@ -442,7 +442,7 @@ static void test_estim_asperity_and_viscosity_tables(void)
         (void)rw_fm_asp(r, 1.05f * r->sigma_m, &a);
         RW_CHECK_NEAR(a.w_n, rw_sqrt_f32(a0.w_n * a1.w_n), 0.0, 2e-3);
     }
-    /* viscosity table against Roelands of model/rw_lube */
+    /* viscosity table against Roelands of model/tribo/rw_lube */
     for (i = 0u; i < 50u; ++i) {
         const float t_k = 330.0f + 3.0f * (float)i, p = 0.7e6f * (float)i;
         float mu0;

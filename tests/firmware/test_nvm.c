@@ -1,4 +1,4 @@
-/* Record store (firmware/rw_nvm) over the RAM flash backend (hal/nvm_ram):
+/* Record store (firmware/store/rw_nvm) over the RAM flash backend (hal/sim/nvm_ram):
  * CRC-32, flash semantics, commits rotating over the pages, an exhaustive
  * power cut at every program / erase operation of a commit (clean and torn),
  * and corrupted images.  Freestanding (host and target). */

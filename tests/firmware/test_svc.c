@@ -1,4 +1,4 @@
-/* Authenticated service operations and the persistent wear record (firmware/rw_svc) over the RAM
+/* Authenticated service operations and the persistent wear record (firmware/store/rw_svc) over the RAM
  * flash backend and a manual clock; then through rw_app on the loopback bus (frames, DM1). */
 #include "loopback.h"
 #include "nvm_ram.h"

@@ -10,9 +10,11 @@ F="$BUILD/fuzz"
 mkdir -p "$F/corpus"
 CLANG=${CLANG:-clang}
 # the whole firmware side (rw_app pulls in the estimator, the service and the record store)
-src=(tests/fuzz/fuzz_proto.c firmware/*.c model/*.c hal/loopback.c)
+read -r -a fw_src <<<"${FUZZ_SRC:?fuzz.sh is run by make fuzz}"
+read -r -a inc <<<"${FUZZ_INC:?fuzz.sh is run by make fuzz}"
+src=(tests/fuzz/fuzz_proto.c "${fw_src[@]}")
 if ! "$CLANG" -std=c99 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-        -Imodel -Ifirmware -Ihal -I"$BUILD/gen" "${src[@]}" -o "$F/fuzz_proto" 2>"$F/build.log"; then
+        "${inc[@]}" "${src[@]}" -o "$F/fuzz_proto" 2>"$F/build.log"; then
     cat "$F/build.log"; echo "0 passed, 1 failed"; exit 1
 fi
 "$F/fuzz_proto" -max_total_time="$SECS" -max_len=1024 -timeout=5 -rss_limit_mb=1024 \

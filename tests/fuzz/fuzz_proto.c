@@ -3,7 +3,7 @@
  *
  * Input: a sequence of records  [id:4 LE][flags:1][len:1][data: min(len,64) bytes][dt_ms:1]
  * (a short tail is zero-padded).  Each frame goes to every decoder in
- * firmware/rw_proto.c (checked: a decoder that fails leaves zeros / N/A,
+ * firmware/can/rw_proto.c (checked: a decoder that fails leaves zeros / N/A,
  * a decoder that succeeds re-encodes to a frame that decodes the same),
  * then onto a loopback bus into a running rw_app, which is polled after
  * advancing the clock by dt_ms.  ASan/UBSan catch memory and UB errors;

@@ -121,7 +121,7 @@ emit "$OUT/ecu_out.log" ecu_out.log
 emit "$OUT/diag1.txt" diag1.txt
 
 # ---- 3c. the same lossless play through the loopback HAL (the ECU firmware in the player's process,
-# the in-memory bus of hal/loopback.c): the ECU over vcan gives the same per-ring outputs and wear table
+# the in-memory bus of hal/sim/loopback.c): the ECU over vcan gives the same per-ring outputs and wear table
 "$BIN/rw_hil" play --can loopback --engine "$ENG" --cycles 20 --rate ecu --ecu-timeouts 10000,10000,10000 \
     > "$OUT/play_lb.txt" 2>&1
 grep -E '^play (ring|wear) ' "$OUT/play1.txt" > "$OUT/outputs_vcan.txt"

@@ -1,7 +1,7 @@
 /*
  * rw_hil: the HIL tests' own peer on the bus (hosted; runs in the QEMU guest).
- *   rw_hil play ...                 the bus player (host_sim/rs_play.c, = `ringsim play`)
- *   rw_hil service ...              the service tester (host_sim/rs_service.c, = `ringsim service`)
+ *   rw_hil play ...                 the bus player (host_sim/bus/rs_play.c, = `ringsim play`)
+ *   rw_hil service ...              the service tester (host_sim/bus/rs_service.c, = `ringsim service`)
  *   rw_hil inject --can IF KIND N   N crafted pressure frames with one fault each:
  *        crc | repeat | jump | dlc | foreign | na | badfield
  *   rw_hil diag --can IF            request DIAG from the ECU, print `diag NAME VALUE`

@@ -2,7 +2,7 @@
 # HIL tests of the wear record and the authenticated service (issue 8), sourced by
 # tests/hil/guest_tests.sh (uses its IF, BIN, OUT, ok/bad/check, ecu_start/ecu_stop).
 # The ECU keeps its record in a file (--nvm) and holds the key (--key-file); the tester is
-# `rw_hil service` (host_sim/rs_service.c) and cansend from can-utils the independent replayer.
+# `rw_hil service` (host_sim/bus/rs_service.c) and cansend from can-utils the independent replayer.
 # Checks: the right key writes; a wrong key, a replayed response (cansend, and against a fresh
 # challenge) and a burst of guesses all fail, the burst locks the service out (across an ECU
 # restart too) and the table read back over CAN is unchanged throughout; after the lockout the

@@ -1,6 +1,6 @@
 /*
  * The five-ring cycle of the reference solver on the study's engine
- * (host_sim/rs_cycle, rs_ringdyn): force balance at every step, periodicity,
+ * (host_sim/solver/cycle/rs_cycle, rs_ringdyn): force balance at every step, periodicity,
  * mesh and time-step convergence, and the study's qualitative findings.
  * Uses 1D faces (ny = 1) and rigid surfaces to keep the run short; the
  * circumferential (gap) behaviour is checked on one ring at one instant.
@@ -274,7 +274,7 @@ static void test_row_matrix_equals_fft(void)
 int main(void)
 {
     rs_err_t err;
-    rw_test_begin(out, "cycle (host_sim/rs_cycle, rs_ringdyn)");
+    rw_test_begin(out, "cycle (host_sim/solver/cycle/rs_cycle, rs_ringdyn)");
     if (rs_pipeline_run(engine_path(), NULL, 1.0, 0.0, 1, &g_pl, &err) == RS_OK) {
         g_have_pl = 1;
         g_have_base = run(&g_base, 80, 1.0) == RS_OK;   /* the ringsim cycle default mesh and step */

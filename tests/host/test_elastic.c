@@ -1,5 +1,5 @@
 /*
- * Tests of host_sim/rs_elastic: Love's rectangle against independent values,
+ * Tests of host_sim/solver/film/rs_elastic: Love's rectangle against independent values,
  * influence coefficients, the FFT, DC-FFT against direct summation, a
  * uniform patch against the closed form, Hertz against Johnson, linearity,
  * reciprocity, plan reuse across threads, and argument errors.

@@ -1,5 +1,5 @@
 /*
- * Reference film solver (host_sim/rs_film) against independent solutions:
+ * Reference film solver (host_sim/solver/film/rs_film) against independent solutions:
  *  - Martin's fully flooded parabola with the Reynolds exit (shared/REFERENCES.md);
  *  - the exact 1D integration of a finite-width barrel ring (done here by
  *    quadrature and bisection, independent of the finite-volume code);
@@ -367,7 +367,7 @@ static void test_long_face_matches_1d(void)
 
 int main(void)
 {
-    rw_test_begin(out, "film (host_sim/rs_film)");
+    rw_test_begin(out, "film (host_sim/solver/film/rs_film)");
     RW_RUN(test_band_lu);
     RW_RUN(test_martin_wide_ring);
     RW_RUN(test_finite_width_exact);

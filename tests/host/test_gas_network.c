@@ -1,4 +1,4 @@
-/* Tests of host_sim/rs_gas (ring-pack gas network) against independent numbers:
+/* Tests of host_sim/solver/cycle/rs_gas (ring-pack gas network) against independent numbers:
  * analytic blowdown, a separately solved steady series network, exact mass
  * balance, flow reversal, and the study's qualitative results.
  * Run: build/tests/test_gas_network (from the repository root; RW_SRCDIR

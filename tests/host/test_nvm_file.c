@@ -1,6 +1,6 @@
 /*
- * The file-backed NVM (hal/nvm_file) under the record store (firmware/rw_nvm)
- * and the service record (firmware/rw_svc): flash semantics on the file, a
+ * The file-backed NVM (hal/posix/nvm_file) under the record store (firmware/store/rw_nvm)
+ * and the service record (firmware/store/rw_svc): flash semantics on the file, a
  * record survives closing and reopening, and a damaged file (truncated at any
  * length, bit flips, wrong CRC, erased page, garbage, a directory) boots to
  * the newest valid record or to an empty table with a fault, never a crash.

@@ -1,5 +1,5 @@
 /*
- * Ring face and bore geometry (host_sim/rs_profile) against values written
+ * Ring face and bore geometry (host_sim/solver/film/rs_profile) against values written
  * out independently here: parabola and edge formulas, a measured CSV with
  * every kind of error (one line naming file, line and field), PCHIP
  * interpolation properties (exact on linear data, no overshoot, C1, close

@@ -1,5 +1,5 @@
 /*
- * Adhesive wear (host_sim/rs_wear): the study's Eq. 19 on synthetic cycles
+ * Adhesive wear (host_sim/solver/cycle/rs_wear): the study's Eq. 19 on synthetic cycles
  * whose asperity pressure is known, so every expectation is a hand value or
  * an independent quadrature:
  *   - a constant asperity pressure over a known sliding distance gives the
@@ -350,7 +350,7 @@ static void test_cold_start_stages(void)
 int main(void)
 {
     rs_err_t err;
-    rw_test_begin(out, "wear (host_sim/rs_wear)");
+    rw_test_begin(out, "wear (host_sim/solver/cycle/rs_wear)");
     g_have_cfg = rs_config_load(engine_path(), &g_cfg, &err) == RS_OK;
     if (!g_have_cfg) {
         fprintf(stdout, "  config: %s\n", err.msg);

@@ -14,7 +14,7 @@
  *  - Greenwood-Tripp F_n(H): the defining integral
  *    (2 pi)^-1/2 int_H^inf (s-H)^n exp(-s^2/2) ds, with s = H + u^2, by
  *    composite 16-point Gauss-Legendre on u in [0, 10] (200 panels), long
- *    double.  (The fit in model/rw_gt.c came from a different quadrature.)
+ *    double.  (The fit in model/tribo/rw_gt.c came from a different quadrature.)
  *  - Patir-Cheng phi_f for H > 3: the definition E[h/h_T] over the
  *    polynomial-Gaussian density 35/96 (1 - d^2/9)^3 on |d| <= 3 (units of
  *    sigma), h_T = h + d, by the same Gauss-Legendre rule; no closed form.

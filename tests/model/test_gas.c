@@ -1,8 +1,8 @@
-/* Unit tests of model/rw_gas (isentropic orifice flow).  Freestanding: only
+/* Unit tests of model/engine/rw_gas (isentropic orifice flow).  Freestanding: only
  * rw_test.h and model headers.  Expected values are analytic identities or
  * hand-computed in the comments. */
-#include "../rw_test.h"
-#include "../../model/rw_gas.h"
+#include "rw_test.h"
+#include "rw_gas.h"
 
 void rw_tests_gas(void);
 

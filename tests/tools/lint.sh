@@ -14,9 +14,11 @@ while [ $# -gt 0 ] && [ "$1" != "--" ]; do fw+=("$1"); shift; done
 host=("$@")
 fail=0
 root=$(cd "$(dirname "$0")/../.." && pwd)
-inc=(-Imodel -Ifirmware -Ihal -Itests -Itests/model -I"$build/gen" -Ihost_sim)
+# include paths from the Makefile (every header folder; the firmware side without host_sim/, hal/posix/)
+read -r -a inc_fw <<<"${LINT_INC_FW:-$(make -s --no-print-directory BUILD="$build" print-inc-fw)}"
+read -r -a inc_host <<<"${LINT_INC_HOST:-$(make -s --no-print-directory BUILD="$build" print-inc-host)}"
 
-fw_all=("${fw[@]}" $(ls model/*.h firmware/*.h 2>/dev/null) $(ls hal/*.h 2>/dev/null | grep -v -e socketcan -e nvm_file))
+fw_all=("${fw[@]}" $(ls model/*/*.h firmware/*/*.h hal/*.h hal/sim/*.h hal/arm/*.h 2>/dev/null))
 
 # 1a. only freestanding headers (C99 4p6: float, iso646, limits, stdarg, stdbool, stddef, stdint)
 if grep -nE '^\s*#\s*include\s*<' "${fw_all[@]}" | grep -vE '<(float|iso646|limits|stdarg|stdbool|stddef|stdint)\.h>'; then
@@ -31,16 +33,16 @@ for f in "${fw_all[@]}"; do
 done
 # 1c. compiles with the strict firmware flags incl. -Wvla (syntax only, host compiler)
 for f in "${fw[@]}"; do
-    case "$f" in firmware/arm/*|hal/rw_semihost.c) continue;; esac
+    case "$f" in firmware/arm/*|hal/arm/*) continue;; esac
     gcc -std=c99 -pedantic -Wall -Wextra -Werror -Wvla -Wconversion -Wdouble-promotion -Wshadow -Wundef \
-        -ffreestanding -fno-math-errno -fsyntax-only "${inc[@]}" "$f" || { echo "lint: $f fails the firmware flags"; fail=1; }
+        -ffreestanding -fno-math-errno -fsyntax-only "${inc_fw[@]}" "$f" || { echo "lint: $f fails the firmware flags"; fail=1; }
 done
 
 # 2a. cppcheck
 if ! cppcheck --quiet --std=c99 --enable=warning,style,performance,portability --error-exitcode=1 \
         --inline-suppr --suppress=missingIncludeSystem --suppress=unusedFunction \
         --suppress=variableScope --suppress=constParameter --suppress=constParameterPointer \
-        -D__GNUC__ "${inc[@]}" "${fw[@]}" "${host[@]}" 2>&1; then
+        -D__GNUC__ "${inc_host[@]}" "${fw[@]}" "${host[@]}" 2>&1; then
     echo "lint: cppcheck found problems (above)"; fail=1
 fi
 
@@ -51,11 +53,11 @@ tidy() {
     return 0
 }
 for f in "${fw[@]}"; do
-    case "$f" in firmware/arm/*|hal/rw_semihost.c) flags=(--target=arm-none-eabi -mcpu=cortex-m4 -mfloat-abi=hard -mfpu=fpv4-sp-d16 -mthumb);; *) flags=();; esac
-    tidy "$f" -- -std=c99 -ffreestanding -fno-math-errno "${flags[@]}" "${inc[@]}" || { echo "lint: clang-tidy: $f"; fail=1; }
+    case "$f" in firmware/arm/*|hal/arm/*) flags=(--target=arm-none-eabi -mcpu=cortex-m4 -mfloat-abi=hard -mfpu=fpv4-sp-d16 -mthumb);; *) flags=();; esac
+    tidy "$f" -- -std=c99 -ffreestanding -fno-math-errno "${flags[@]}" "${inc_fw[@]}" || { echo "lint: clang-tidy: $f"; fail=1; }
 done
 for f in "${host[@]}"; do
-    tidy "$f" -- -std=c99 -D_POSIX_C_SOURCE=200809L "${inc[@]}" || { echo "lint: clang-tidy: $f"; fail=1; }
+    tidy "$f" -- -std=c99 -D_POSIX_C_SOURCE=200809L "${inc_host[@]}" || { echo "lint: clang-tidy: $f"; fail=1; }
 done
 
 if [ $fail -eq 0 ]; then

@@ -1,0 +1,226 @@
+/**
+ * @file rw_est.h
+ * @brief ringwear ECU estimator: input stage (validated crank-angle-stamped
+ *        cylinder pressure samples and piston kinematics) and, when a model
+ *        is attached (rw_est_attach), the estimator itself per accepted
+ *        sample: reduced gas network (rw_gas_est), five rings (rw_ring_est
+ *        with the film maps of rw_film_map), wear table (rw_wear_tab).
+ *        docs/ESTIMATOR.md.
+ *
+ * All state lives in a caller-owned rw_est_t (no heap, no globals); the
+ * functions are not reentrant on the same instance, reentrant across
+ * instances.  float32 throughout.  Every function is O(1) with a fixed
+ * instruction bound.
+ *
+ * Sample rules (each rejection is counted in rw_est_diag_t and the sample
+ * never reaches the model state):
+ *  - crank_deg must be finite and in [0, 720); p_cyl_pa finite and within
+ *    [cal.p_min_pa, cal.p_max_pa]; speed_rpm finite and within
+ *    [cal.rpm_min, cal.rpm_max]                         -> RW_E_NAN / RW_E_RANGE
+ *  - the crank advance from the previous accepted sample, taken modulo
+ *    720 deg, must be in (0, cal.max_step_deg]: a repeated angle or one
+ *    behind the previous one is rejected                -> RW_E_ORDER
+ *    (the first sample after init or after rw_est_resync() is accepted
+ *    whatever its angle)
+ *  - an advance above max_step_deg but below 360 deg is a gap: the sample
+ *    is accepted, the gap counted, and the cycle marked incomplete.  The
+ *    model bridges it: the gas network and the rings step over the whole
+ *    interval at once (implicitly; the rings restart their squeeze history
+ *    with backward Euler); the wear of the bridged interval is not credited
+ *    (its travel is unknown when the piston may have reversed in it).
+ * Only accepted samples reach the model; a rejected one changes nothing in
+ * it (in particular not the wear table).
+ */
+#ifndef RW_EST_H
+#define RW_EST_H
+
+#include "rw_cal.h"
+#include "rw_gas_est.h"
+#include "rw_kin.h"
+#include "rw_port.h"
+#include "rw_ring_est.h"
+#include "rw_wear_tab.h"
+
+/** Calibration (engine constants), const, normally in flash. */
+typedef struct {
+    float stroke_m;     /**< piston stroke [m], > 0 */
+    float rod_m;        /**< connecting rod length [m], > stroke/2 */
+    float p_min_pa;     /**< lowest plausible cylinder pressure [Pa, absolute], >= 0 */
+    float p_max_pa;     /**< highest plausible cylinder pressure [Pa], > p_min_pa */
+    float rpm_min;      /**< lowest speed the estimator runs at [rpm], > 0 */
+    float rpm_max;      /**< highest speed [rpm], > rpm_min */
+    float max_step_deg; /**< largest crank advance between samples that is not a gap [deg], (0, 90] */
+} rw_est_cal_t;
+
+/** Saturating diagnostic counters (never wrap). */
+typedef struct {
+    uint32_t samples_ok;   /**< accepted samples */
+    uint16_t rej_nan;      /**< rejected: non-finite value */
+    uint16_t rej_range;    /**< rejected: value outside the calibrated range */
+    uint16_t rej_order;    /**< rejected: repeated or backwards crank angle */
+    uint16_t gaps;         /**< accepted after a gap > max_step_deg */
+    uint16_t cycles;       /**< completed 720-deg cycles (wraps of the crank angle) */
+    uint16_t cycles_incomplete; /**< completed cycles that contained a gap */
+} rw_est_diag_t;
+
+/** Film-map evaluations one densely sampled sample (crank advance below 1.5 deg) may spend on all
+ * rings together (bounded work per step): four ring steps a sample (rings 3 and 4 alternate), one
+ * evaluation each, no spare (the Newton step of the single evaluation is accepted,
+ * docs/ESTIMATOR.md); a ring never gets fewer than the minimum.  A sparser sample steps every ring
+ * with up to round(advance) evaluations each (at most RW_RING_MAX_EVALS): the time per sample
+ * grows with the advance. */
+#define RW_EST_STEP_EVALS 4u
+/** Evaluations each ring is guaranteed within that budget. */
+#define RW_EST_RING_MIN_EVALS 1u
+
+/** Saturating counters of the model. */
+typedef struct {
+    uint32_t steps;          /**< model steps (accepted samples after the first) */
+    uint32_t ring_evals;     /**< film-map evaluations of all rings (saturating; / steps / 5 = mean per ring step) */
+    uint8_t ring_evals_max;  /**< most evaluations one ring step needed (<= RW_RING_MAX_EVALS + 1) */
+    uint8_t pad8_[3];
+    uint16_t ring_noconv;    /**< ring steps whose force balance did not close (clamped estimate) */
+    uint16_t ring_clamp;     /**< ring steps with h0 or the film outside the tables */
+    uint16_t ring_collapse;  /**< ring steps radially collapsed */
+    uint16_t gas_clamp;      /**< chamber pressures clamped */
+    uint16_t bridged;        /**< steps over a gap */
+    uint16_t pad_;
+} rw_est_model_diag_t;
+
+/** Per-ring results of one cycle. */
+typedef struct {
+    float h_min_m;       /**< minimum film [m] */
+    float w_asp_max_n;   /**< peak asperity load [N] */
+    float w_asp_int_ns;  /**< time integral of the asperity load [N s] */
+    float f_abs_mean_n;  /**< time mean of |hydrodynamic + asperity friction| [N] */
+    float p_fric_mean_w; /**< time mean of the friction power [W] */
+} rw_est_ring_cycle_t;
+
+/** Wear accumulators: one per ring and crank degree of a revolution (both strokes of the cycle
+ * sweep the same face positions), deposited into the liner table round-robin, one a sample. */
+#define RW_EST_WEAR_DEG 360u
+/** Liner bins the deferred wear deposit writes in one sample (a deposit spans ~4; a sample either
+ * starts a deposit or writes these bins: bounded work, ~14 cycles from accumulation to table). */
+#define RW_EST_WEAR_BINS_PER_STEP 1u
+/** Rings stepped on alternate samples only (bit r = ring r + 1): the two mid-pack rings 3 and 4,
+ * whose edges see nearly constant low gas pressure (docs/ESTIMATOR.md: cost and accuracy). */
+#ifndef RW_EST_HALF_RATE_RINGS /* 0: every ring every sample (measurement builds, docs/ESTIMATOR.md) */
+#define RW_EST_HALF_RATE_RINGS 0x0Cu
+#endif
+/** Most units of deferred wear work one sample does (one per degree of advance). */
+#define RW_EST_WEAR_UNITS_MAX 8u
+/** Most crank-degree bins one ring step is split over (half-rate steps up to 2 max_step_deg + 1). */
+#define RW_EST_WEAR_SPAN 14u
+
+typedef struct {
+    float w_ndeg[RW_EST_WEAR_DEG]; /**< sum of (mean asperity load x crank degrees) since its deposit [N deg] */
+    uint8_t row[RW_EST_WEAR_DEG];  /**< face-distribution row of its dominant contribution */
+} rw_est_wear_acc_t;
+
+RW_STATIC_ASSERT(sizeof(rw_est_wear_acc_t) == (size_t)5u * RW_EST_WEAR_DEG, rw_est_wear_acc_t_size);
+
+/** Estimator model state: caller-owned (static), initialise with rw_est_model_init(). */
+typedef struct {
+    const rw_cal_t *cal;     /**< borrowed calibration (flash) */
+    rw_gas_est_t gas;
+    rw_ring_est_t ring[RW_CAL_RINGS];
+    rw_ring_out_t out[RW_CAL_RINGS];          /**< last step */
+    rw_est_ring_cycle_t acc[RW_CAL_RINGS];    /**< cycle in progress (sums) */
+    rw_est_ring_cycle_t cycle[RW_CAL_RINGS];  /**< last completed cycle */
+    float acc_t_s;           /**< time covered by the cycle in progress */
+    rw_est_wear_acc_t wacc[RW_CAL_RINGS];
+    float wx_m[RW_EST_WEAR_DEG + 1u]; /**< piston position below TDC at each crank degree 0..360 [m] */
+    float kxp_m[RW_EST_WEAR_DEG + 1u];  /**< its derivative dx/dtheta [m/rad] (velocity at 1 rad/s) */
+    float kxpp_m[RW_EST_WEAR_DEG + 1u]; /**< d2x/dtheta2 [m/rad^2] (acceleration at 1 rad/s) */
+    float w_prev_n[RW_CAL_RINGS];     /**< asperity load of the previous sample [N] */
+    float deg_prev_r[RW_CAL_RINGS];   /**< crank angle of each ring's previous step [deg] */
+    float dt_acc_s[RW_CAL_RINGS];     /**< time since each ring's previous step [s] */
+    uint16_t wear_next;               /**< next accumulator to deposit (ring * RW_EST_WEAR_DEG + degree) */
+    rw_wear_sweep_t sweep;            /**< the deposit in progress (RW_EST_WEAR_BINS_PER_STEP bins a sample) */
+    uint8_t wear_have_prev;           /**< deg_prev_r / w_prev_n valid */
+    uint8_t phase;                    /**< sample parity (the half-rate rings' schedule) */
+    uint8_t gap_rings;                /**< rings whose next step spans a bridged gap (bit r) */
+    uint8_t pad3_[3];
+    rw_wear_tab_t wear;
+    rw_est_model_diag_t diag;
+    uint8_t have_cycle;      /**< 1 once a cycle completed */
+    uint8_t pad_[3];
+} rw_est_model_t;
+
+RW_STATIC_ASSERT(sizeof(rw_est_model_t) <= 17408u, rw_est_model_t_fits_budget);
+
+/** Estimator instance: caller-owned, initialise with rw_est_init(). */
+typedef struct {
+    const rw_est_cal_t *cal; /**< borrowed; must outlive the instance */
+    rw_est_model_t *model;   /**< attached model (NULL: input stage only) */
+    rw_est_diag_t diag;
+    float last_deg;     /**< crank angle of the last accepted sample [deg] */
+    float p_cyl_pa;     /**< last accepted cylinder pressure [Pa] */
+    float speed_rpm;    /**< last accepted speed [rpm] */
+    rw_kin_f32_t kin;   /**< piston kinematics at last_deg */
+    uint8_t have_last;  /**< 0 until the first accepted sample */
+    uint8_t cycle_gap;  /**< current cycle contains a gap */
+} rw_est_t;
+
+RW_STATIC_ASSERT(sizeof(rw_est_diag_t) == 16, rw_est_diag_t_size);
+RW_STATIC_ASSERT(sizeof(rw_est_t) <= 64, rw_est_t_fits_budget);
+
+/**
+ * Check the calibration's invariants and reset the instance.
+ * @return RW_OK, RW_E_ARG (NULL), RW_E_CONFIG (an invariant above violated;
+ *         the instance is then unusable and every push returns RW_E_CONFIG)
+ */
+rw_status_t rw_est_init(rw_est_t *est, const rw_est_cal_t *cal);
+
+/**
+ * Offer one sample.  On RW_OK the kinematics in est->kin are updated.
+ * @return RW_OK, or the reason for rejection (see the rules above)
+ */
+rw_status_t rw_est_push_sample(rw_est_t *est, float crank_deg, float p_cyl_pa, float speed_rpm);
+
+/** The input-stage calibration of a generated estimator calibration. */
+void rw_est_cal_from(const rw_cal_t *cal, rw_est_cal_t *out);
+
+/** Reset a model (gas at the crankcase pressure, h0 = 3 sigma, wear 0).  RW_E_ARG on NULL. */
+rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal);
+
+/**
+ * Attach model m (NULL detaches) to est: from now on every accepted sample
+ * runs one model step.  The model is borrowed and must outlive est.
+ */
+rw_status_t rw_est_attach(rw_est_t *est, rw_est_model_t *m);
+
+/**
+ * One model step (called by rw_est_push_sample for accepted samples; public
+ * for tests): crank angle [0, 720) deg, cylinder pressure, speed, kinematics at
+ * the new sample, dt_s since the previous one (0: first sample, state only),
+ * bridged = 1 over a gap.
+ * Bounded: fixed loops and iteration caps only.
+ */
+void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed_rpm, const rw_kin_f32_t *kin,
+                 float dt_s, int bridged);
+
+/**
+ * Deposit every wear accumulator into the liner table now (normally a
+ * sample either starts one accumulator's deposit or writes
+ * RW_EST_WEAR_BINS_PER_STEP liner bins of it, so the table lags the model by
+ * about 14 cycles at one sample per degree, 1.6 s at 1050 rpm).
+ * For shutdown, tests and comparisons; bounded (RW_CAL_RINGS * RW_EST_WEAR_DEG
+ * deposits), not for the sample loop.
+ */
+void rw_est_wear_flush(rw_est_model_t *m);
+
+/**
+ * Piston kinematics at crank_deg [0, 720) and speed_rpm from the model's
+ * per-degree tables (model/engine/rw_kin at the nodes, linear between them: exact at
+ * whole degrees, relative error ~4e-5 in v and a between them).
+ */
+void rw_est_model_kin(const rw_est_model_t *m, float crank_deg, float speed_rpm, rw_kin_f32_t *k);
+
+/** Close the cycle in progress (called at each 720 -> 0 wrap): publishes m->cycle. */
+void rw_est_cycle_done(rw_est_model_t *m);
+
+/** Forget the crank phase (e.g. after a CAN timeout): the next sample is accepted as a first one. */
+void rw_est_resync(rw_est_t *est);
+
+#endif /* RW_EST_H */

@@ -1,0 +1,851 @@
+/* Bus player (`ringsim play`).  See rs_play.h and docs/PROTOCOL.md. */
+#define _DEFAULT_SOURCE 1
+
+#include "rs_play.h"
+
+#include <errno.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "rs_config.h"
+#include "rs_trace.h"
+#include "rw_app.h"
+#include "rw_cal_study.h"
+#include "rw_proto.h"
+#include "rw_selftest.h"
+#include "loopback.h"
+#include "socketcan.h"
+
+#define PLAY_MAX_SAMPLES 720
+#define PLAY_LB_FIFO 16384u /* ECU -> player frames held for the player (loopback mode) */
+
+/* --can loopback: the ECU firmware (rw_app, exactly the code of ringwear-ecu)
+ * runs in this process on the in-memory bus of hal/sim/loopback.c; the bus clock
+ * follows the real clock, so the ECU's timeouts behave as over SocketCAN.
+ * Every player call into the bus first lets the ECU take what is pending; its
+ * answers are moved into a FIFO large enough for a whole run's outputs. */
+typedef struct {
+    rw_loopback_bus_t bus;
+    rw_hal_can_t port_play, port_ecu;
+    rw_hal_time_t tm;
+    rw_app_t app;
+    rw_app_cfg_t cfg;
+    rw_est_model_t model;
+    uint64_t t0_us, t_bus_us;
+    rw_can_frame_t fifo[PLAY_LB_FIFO];
+    size_t head, count;
+    unsigned long fifo_dropped;
+} play_lb_t;
+
+typedef struct {
+    rw_socketcan_t sc;
+    rw_hal_can_t can;
+    FILE *log;
+    const char *iface;
+    uint64_t t0_us;
+    /* counts */
+    unsigned long sent, sent_pcyl, busy, send_err;
+    /* --rate ecu: flow control by the ECU's progress (its DIAG rx_frames counter) */
+    int pace;
+    unsigned long burst, sent_at_sync, requests, syncs, sync_retries, sync_fail;
+    uint32_t ecu_rx_max;
+    int in_sync;
+    unsigned long rx_total, rx_status, rx_cycle, rx_diag, rx_dm1, rx_ring, rx_wear, rx_bad, rx_other;
+    rw_msg_status_t status;
+    rw_msg_cycle_t cycle;
+    rw_msg_dm1_t dm1;
+    uint32_t diag[RW_DIAG_N_ALL];
+    uint8_t diag_seen[RW_DIAG_N_ALL];
+    /* latency: the pressure frame that completes a cycle -> the ECU's CYCLE frame */
+    uint64_t wrap_sent_us;
+    int wrap_pending;
+    unsigned long lat_n;
+    double lat_sum_us, lat_min_us, lat_max_us;
+    /* the ECU's latest per-ring outputs and wear table entries */
+    rw_msg_ring_t ring[RW_APP_MAX_RINGS];
+    uint8_t ring_seen[RW_APP_MAX_RINGS];
+    uint32_t wear_liner[256], wear_ring[RW_APP_MAX_RINGS];
+    uint8_t wear_liner_seen[256], wear_ring_seen[RW_APP_MAX_RINGS];
+    play_lb_t *lb; /* --can loopback */
+} play_t;
+
+static uint64_t now_us(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (uint64_t)ts.tv_sec * 1000000u + (uint64_t)ts.tv_nsec / 1000u;
+}
+
+static void sleep_until_us(uint64_t t)
+{
+    struct timespec ts;
+    ts.tv_sec = (time_t)(t / 1000000u);
+    ts.tv_nsec = (long)(t % 1000000u) * 1000L;
+    while (clock_nanosleep(CLOCK_MONOTONIC, TIMER_ABSTIME, &ts, NULL) == EINTR) {
+    }
+}
+
+/* candump -L line: (sec.usec) iface ID#DATA, ID##F DATA for FD */
+static void log_frame(play_t *p, const rw_can_frame_t *f, uint64_t t_us)
+{
+    struct timespec rt;
+    unsigned i;
+    if (p->log == NULL) {
+        return;
+    }
+    clock_gettime(CLOCK_REALTIME, &rt);
+    (void)t_us;
+    fprintf(p->log, "(%lld.%06ld) %s ", (long long)rt.tv_sec, rt.tv_nsec / 1000L, p->iface);
+    if (f->flags & RW_CAN_F_ERR) {
+        fprintf(p->log, "%08lX#", (unsigned long)(f->id | 0x20000000u));
+    } else if (f->flags & RW_CAN_F_EXT) {
+        fprintf(p->log, "%08lX#", (unsigned long)f->id);
+    } else {
+        fprintf(p->log, "%03lX#", (unsigned long)f->id);
+    }
+    if (f->flags & RW_CAN_F_FD) {
+        fprintf(p->log, "#%X", (f->flags & RW_CAN_F_BRS) ? 1u : 0u);
+    }
+    for (i = 0; i < f->len; ++i) {
+        fprintf(p->log, "%02X", f->data[i]);
+    }
+    fputc('\n', p->log);
+}
+
+static void handle_rx(play_t *p, const rw_can_frame_t *f)
+{
+    uint32_t pgn;
+    rw_msg_diag_t d;
+    rw_msg_ring_t r;
+    rw_msg_wear_t w;
+    p->rx_total++;
+    log_frame(p, f, f->t_us);
+    if (!(f->flags & RW_CAN_F_EXT) || (f->flags & RW_CAN_F_ERR) || RW_J1939_SA(f->id) != RW_SA_RINGWEAR) {
+        p->rx_other++;
+        return;
+    }
+    pgn = RW_J1939_PGN(f->id);
+    if (pgn == RW_PGN_STATUS) {
+        if (rw_proto_dec_status(f, &p->status) == RW_OK) {
+            p->rx_status++;
+        } else {
+            p->rx_bad++;
+        }
+    } else if (pgn == RW_PGN_CYCLE) {
+        if (rw_proto_dec_cycle(f, &p->cycle) == RW_OK) {
+            p->rx_cycle++;
+            if (p->wrap_pending && f->t_us >= p->wrap_sent_us) {
+                double l = (double)(f->t_us - p->wrap_sent_us);
+                if (p->lat_n == 0 || l < p->lat_min_us) {
+                    p->lat_min_us = l;
+                }
+                if (l > p->lat_max_us) {
+                    p->lat_max_us = l;
+                }
+                p->lat_sum_us += l;
+                p->lat_n++;
+                p->wrap_pending = 0;
+            }
+        } else {
+            p->rx_bad++;
+        }
+    } else if (pgn == RW_PGN_DIAG) {
+        if (rw_proto_dec_diag(f, &d) == RW_OK && d.index < RW_DIAG_N_ALL) {
+            p->rx_diag++;
+            p->diag[d.index] = d.value;
+            p->diag_seen[d.index] = 1;
+            if (d.index == RW_DIAG_RX_FRAMES && d.value > p->ecu_rx_max) {
+                p->ecu_rx_max = d.value;
+            }
+        } else {
+            p->rx_bad++;
+        }
+    } else if (pgn == RW_PGN_DM1) {
+        if (rw_proto_dec_dm1(f, &p->dm1) == RW_OK) {
+            p->rx_dm1++;
+        } else {
+            p->rx_bad++;
+        }
+    } else if (pgn == RW_PGN_RING) {
+        if (rw_proto_dec_ring(f, &r) == RW_OK) {
+            p->rx_ring++;
+            if (r.ring < RW_APP_MAX_RINGS) {
+                p->ring[r.ring] = r;
+                p->ring_seen[r.ring] = 1;
+            }
+        } else {
+            p->rx_bad++;
+        }
+    } else if (pgn == RW_PGN_WEAR) {
+        if (rw_proto_dec_wear(f, &w) == RW_OK) {
+            p->rx_wear++;
+            if (w.table == RW_WEAR_TABLE_LINER) {
+                p->wear_liner[w.index] = w.wear_raw;
+                p->wear_liner_seen[w.index] = 1;
+            } else if (w.table == RW_WEAR_TABLE_RING && w.index < RW_APP_MAX_RINGS) {
+                p->wear_ring[w.index] = w.wear_raw;
+                p->wear_ring_seen[w.index] = 1;
+            }
+        } else {
+            p->rx_bad++;
+        }
+    } else {
+        p->rx_other++;
+    }
+}
+
+static void drain(play_t *p)
+{
+    rw_can_frame_t f;
+    int n;
+    for (n = 0; n < 4096 && p->can.recv(p->can.ctx, &f) == 1; ++n) {
+        handle_rx(p, &f);
+    }
+}
+
+static int sync_ecu(play_t *p);
+
+/* send, retrying while the socket queue is full (at most ~1 s); with --rate ecu, after every
+ * --burst frames wait until the ECU has taken them all off its queue */
+static int send_frame_raw(play_t *p, const rw_can_frame_t *f);
+static int send_frame(play_t *p, const rw_can_frame_t *f)
+{
+    if (send_frame_raw(p, f) != 0) {
+        return -1;
+    }
+    if (p->pace && !p->in_sync && p->sent - p->sent_at_sync >= p->burst) {
+        return sync_ecu(p);
+    }
+    return 0;
+}
+
+static int send_frame_raw(play_t *p, const rw_can_frame_t *f)
+{
+    int tries;
+    for (tries = 0; tries < 10000; ++tries) {
+        int r = p->can.send(p->can.ctx, f);
+        if (r == RW_OK) {
+            p->sent++;
+            log_frame(p, f, now_us());
+            return 0;
+        }
+        if (r != RW_E_FULL) {
+            p->send_err++;
+            return -1;
+        }
+        p->busy++;
+        drain(p);
+        (void)p->can.wait(p->can.ctx, 100u);
+    }
+    p->send_err++;
+    return -1;
+}
+
+/* flow control: request DIAG and wait until the ECU's rx_frames counter (index 0, the first frame
+ * of the answer) covers every frame sent so far, the request included.  The ECU handles its queue in
+ * order, so then nothing sent is still waiting in it: no frame can be lost to a starved ECU and no
+ * wall-clock time matters.  The request is repeated every second without an answer (2 min at most). */
+static int sync_ecu(play_t *p)
+{
+    rw_can_frame_t f;
+    uint64_t t_req, t_end;
+    unsigned long target;
+    if (rw_proto_enc_request(RW_PGN_DIAG, RW_SA_RINGWEAR, 0xF9u, &f) != RW_OK) {
+        return -1;
+    }
+    p->in_sync = 1;
+    if (send_frame_raw(p, &f) != 0) {
+        p->in_sync = 0;
+        return -1;
+    }
+    p->requests++;
+    target = p->sent;
+    t_req = now_us();
+    t_end = t_req + 120000000u;
+    while ((unsigned long)p->ecu_rx_max < target) {
+        uint64_t t = now_us();
+        if (t > t_end) {
+            p->sync_fail++;
+            p->in_sync = 0;
+            return -1;
+        }
+        if (t > t_req + 1000000u) {
+            if (send_frame_raw(p, &f) == 0) {
+                p->requests++;
+            }
+            p->sync_retries++;
+            t_req = t;
+        }
+        drain(p);
+        if ((unsigned long)p->ecu_rx_max < target) {
+            (void)p->can.wait(p->can.ctx, 5000u);
+        }
+    }
+    p->syncs++;
+    p->sent_at_sync = p->sent;
+    p->in_sync = 0;
+    return 0;
+}
+
+/* sample angles of one cycle [deg, integer], ascending in [0, 720): every degree (full), or every
+ * degree in the combustion window [350, 390) and every 5 deg elsewhere (window, PROTOCOL.md) */
+static int schedule(int window, int *deg)
+{
+    int n = 0;
+    int a;
+    for (a = 0; a < 720; ++a) {
+        if (!window || (a >= 350 && a < 390) || a % 5 == 0) {
+            deg[n++] = a;
+        }
+    }
+    return n;
+}
+
+static int parse_rate(const char *s, double *speedup)
+{
+    char *end;
+    if (strcmp(s, "realtime") == 0) {
+        *speedup = 1.0;
+        return 0;
+    }
+    if (strcmp(s, "max") == 0 || strcmp(s, "ecu") == 0) {
+        *speedup = 0.0;
+        return 0;
+    }
+    if (s[0] == 'x') {
+        *speedup = strtod(s + 1, &end);
+        if (*end == '\0' && *speedup > 0.0 && *speedup <= 1e6) {
+            return 0;
+        }
+    }
+    return -1;
+}
+
+/* parse one candump -L line into f; returns 0, or -1 when it is not a frame line */
+static int parse_log_line(const char *line, double *t_s, rw_can_frame_t *f)
+{
+    char iface[32];
+    char frame[300];
+    char *hash;
+    const char *data;
+    size_t idlen;
+    unsigned long id;
+    size_t i;
+    size_t n;
+    memset(f, 0, sizeof *f);
+    if (sscanf(line, " (%lf) %31s %299s", t_s, iface, frame) != 3) {
+        return -1;
+    }
+    hash = strchr(frame, '#');
+    if (hash == NULL) {
+        return -1;
+    }
+    idlen = (size_t)(hash - frame);
+    *hash = '\0';
+    id = strtoul(frame, NULL, 16);
+    data = hash + 1;
+    if (idlen == 8) {
+        if (id & 0x20000000ul) {
+            return -1; /* error frames cannot be sent through the HAL */
+        }
+        f->flags = RW_CAN_F_EXT;
+        f->id = (uint32_t)(id & 0x1FFFFFFFul);
+    } else if (idlen == 3) {
+        f->id = (uint32_t)(id & 0x7FFul);
+    } else {
+        return -1;
+    }
+    if (*data == '#') {
+        unsigned fl;
+        f->flags |= RW_CAN_F_FD;
+        if (sscanf(data + 1, "%1x", &fl) != 1) {
+            return -1;
+        }
+        if (fl & 1u) {
+            f->flags |= RW_CAN_F_BRS;
+        }
+        data += 2;
+    } else if (*data == 'R') {
+        f->flags |= RW_CAN_F_RTR;
+        return 0;
+    }
+    n = strlen(data);
+    if (n % 2 != 0 || n / 2 > RW_CAN_MAX_DLEN) {
+        return -1;
+    }
+    for (i = 0; i < n / 2; ++i) {
+        unsigned b;
+        if (sscanf(data + 2 * i, "%2x", &b) != 1) {
+            return -1;
+        }
+        f->data[i] = (uint8_t)b;
+    }
+    f->len = (uint8_t)(n / 2);
+    return rw_can_len_valid(f->len, (f->flags & RW_CAN_F_FD) != 0) ? 0 : -1;
+}
+
+static int replay(play_t *p, const char *path, double speedup)
+{
+    FILE *in = fopen(path, "r");
+    char line[512];
+    double t_first = -1.0;
+    uint64_t t0 = now_us();
+    rw_can_frame_t f;
+    if (in == NULL) {
+        fprintf(stderr, "ringsim play: %s: %s\n", path, strerror(errno));
+        return -1;
+    }
+    while (fgets(line, sizeof line, in) != NULL) {
+        double t;
+        if (parse_log_line(line, &t, &f) != 0) {
+            continue;
+        }
+        if (t_first < 0.0) {
+            t_first = t;
+        }
+        if (speedup > 0.0) {
+            sleep_until_us(t0 + (uint64_t)((t - t_first) * 1e6 / speedup));
+        }
+        if (RW_J1939_PGN(f.id) == RW_PGN_PCYL || RW_J1939_PGN(f.id) == RW_PGN_PCYL_FD) {
+            p->sent_pcyl++;
+        }
+        if (send_frame(p, &f) != 0) {
+            break;
+        }
+        drain(p);
+    }
+    fclose(in);
+    return 0;
+}
+
+static void request_diag(play_t *p, unsigned wait_ms)
+{
+    rw_can_frame_t f;
+    uint64_t end;
+    if (rw_proto_enc_request(RW_PGN_DIAG, RW_SA_RINGWEAR, 0xF9u, &f) == RW_OK) {
+        (void)send_frame_raw(p, &f);
+        p->requests++;
+    }
+    end = now_us() + (uint64_t)wait_ms * 1000u;
+    while (now_us() < end) {
+        drain(p);
+        (void)p->can.wait(p->can.ctx, 2000u);
+    }
+    drain(p);
+}
+
+/* ---- --can loopback ---------------------------------------------------- */
+static void lb_run(play_lb_t *e)
+{
+    rw_can_frame_t f;
+    const uint64_t t = now_us() - e->t0_us;
+    int k, n;
+    if (t > e->t_bus_us) {
+        rw_loopback_advance_us(&e->bus, t - e->t_bus_us);
+        e->t_bus_us = t;
+    }
+    /* a few polls: each handles up to rx_budget frames and a queue of transmissions */
+    for (k = 0; k < 8; ++k) {
+        (void)rw_app_poll(&e->app);
+        for (n = 0; n < (int)RW_LOOPBACK_QLEN && e->port_play.recv(e->port_play.ctx, &f) == 1; ++n) {
+            if (e->count < PLAY_LB_FIFO) {
+                rw_can_frame_copy(&e->fifo[(e->head + e->count) % PLAY_LB_FIFO], &f);
+                e->count++;
+            } else {
+                e->fifo_dropped++;
+            }
+        }
+    }
+}
+
+static int lb_send(void *ctx, const rw_can_frame_t *f)
+{
+    play_lb_t *e = ctx;
+    int rc = e->port_play.send(e->port_play.ctx, f);
+    lb_run(e);
+    return rc;
+}
+
+static int lb_recv(void *ctx, rw_can_frame_t *f)
+{
+    play_lb_t *e = ctx;
+    if (e->count == 0) {
+        lb_run(e);
+    }
+    if (e->count == 0) {
+        return 0;
+    }
+    rw_can_frame_copy(f, &e->fifo[e->head]);
+    e->head = (e->head + 1u) % PLAY_LB_FIFO;
+    e->count--;
+    return 1;
+}
+
+static int lb_filters(void *ctx, const rw_can_filter_t *filt, uint32_t n)
+{
+    play_lb_t *e = ctx;
+    return e->port_play.set_filters(e->port_play.ctx, filt, n);
+}
+
+static int lb_bus(void *ctx, rw_can_bus_t *b)
+{
+    play_lb_t *e = ctx;
+    return e->port_play.get_bus(e->port_play.ctx, b);
+}
+
+static int lb_wait(void *ctx, uint32_t timeout_us)
+{
+    play_lb_t *e = ctx;
+    (void)timeout_us;
+    lb_run(e);
+    return 0;
+}
+
+static int lb_open(play_t *p, const char *timeouts)
+{
+    play_lb_t *e = calloc(1, sizeof *e);
+    if (e == NULL) {
+        return -1;
+    }
+    rw_loopback_init(&e->bus);
+    if (rw_loopback_port(&e->bus, 0u, &e->port_play) != RW_OK || rw_loopback_port(&e->bus, 1u, &e->port_ecu) != RW_OK) {
+        free(e);
+        return -1;
+    }
+    rw_loopback_time(&e->bus, &e->tm);
+    rw_app_cfg_default(&e->cfg);
+    if (timeouts != NULL) {
+        unsigned long tp, ts, te;
+        char extra;
+        if (sscanf(timeouts, "%lu,%lu,%lu%c", &tp, &ts, &te, &extra) != 3 || tp > 60000ul || ts > 60000ul ||
+            te > 60000ul) {
+            free(e);
+            return -1;
+        }
+        e->cfg.pcyl_timeout_us = (uint32_t)(tp * 1000ul);
+        e->cfg.speed_timeout_us = (uint32_t)(ts * 1000ul);
+        e->cfg.et1_timeout_us = (uint32_t)(te * 1000ul);
+    }
+    if (rw_selftest_run() != 0u || rw_app_init(&e->app, &e->cfg, &e->port_ecu, &e->tm) != RW_OK ||
+        rw_est_model_init(&e->model, &rw_cal_study) != RW_OK || rw_est_attach(&e->app.est, &e->model) != RW_OK) {
+        free(e);
+        return -1;
+    }
+    e->t0_us = now_us();
+    p->lb = e;
+    p->can.ctx = e;
+    p->can.send = lb_send;
+    p->can.recv = lb_recv;
+    p->can.set_filters = lb_filters;
+    p->can.get_bus = lb_bus;
+    p->can.wait = lb_wait;
+    return 0;
+}
+
+static void play_close(play_t *p)
+{
+    if (p->lb != NULL) {
+        free(p->lb);
+        p->lb = NULL;
+    } else {
+        rw_socketcan_close(&p->sc);
+    }
+}
+
+static int usage(void)
+{
+    fputs("usage: ringsim play --can IFACE --engine FILE [--trace FILE] [--cycles N]\n"
+          "                    [--rate realtime|max|xK|ecu] [--layout classic|fd] [--schedule full|window]\n"
+          "                    [--load FRAC] [--log FILE] [--replay LOG] [--wait-ms N] [--burst N]\n"
+          "Play cylinder pressure (PropB 0xFF10 / 0xFF11), EEC1 and ET1 of the engine onto a\n"
+          "SocketCAN bus for the ringwear ECU and report what it answers (docs/PROTOCOL.md).\n"
+          "--can loopback runs the ECU firmware in this process on the in-memory bus instead\n"
+          "(--ecu-timeouts P,S,E: its pressure, EEC1, ET1 timeouts [ms], as ringwear-ecu --timeouts).\n"
+          "Defaults: --cycles 10 --rate realtime --layout classic --schedule window (classic)\n"
+          "or full (fd) --load 1 --wait-ms 300.  --log writes candump -L lines (sent and\n"
+          "received); --replay sends a candump -L log instead of the engine.  --rate ecu: as fast\n"
+          "as the ECU takes the frames (after every --burst frames, default 64, wait until its\n"
+          "DIAG rx_frames counter has seen them all): lossless whatever the CPU load.\n",
+          stderr);
+    return 2;
+}
+
+int rs_play_main(int argc, char **argv)
+{
+    const char *iface = NULL, *engine = NULL, *trace = NULL, *rate_s = "realtime", *layout = "classic";
+    const char *sched_s = NULL, *log_path = NULL, *replay_path = NULL, *ecu_timeouts = NULL;
+    long cycles = 10;
+    double load = 1.0;
+    double speedup = 1.0;
+    unsigned wait_ms = 300;
+    long burst = 64;
+    static play_t p;
+    static rs_config_t cfg;
+    rs_err_t err;
+    rs_trace_t tr;
+    rs_synth_info_t info;
+    int deg[PLAY_MAX_SAMPLES];
+    int nsched;
+    int fd;
+    int window;
+    double rpm;
+    int i;
+    int rc;
+    uint64_t t_start, t_end;
+    memset(&p, 0, sizeof p);
+    memset(&tr, 0, sizeof tr);
+    for (i = 1; i < argc; ++i) {
+        const char *o = argv[i];
+        const char *v = (i + 1 < argc) ? argv[i + 1] : NULL;
+        if (strcmp(o, "--help") == 0 || strcmp(o, "-h") == 0) {
+            usage();
+            return 0;
+        }
+        if (v == NULL) {
+            return usage();
+        }
+        if (strcmp(o, "--can") == 0) {
+            iface = v;
+        } else if (strcmp(o, "--engine") == 0) {
+            engine = v;
+        } else if (strcmp(o, "--trace") == 0) {
+            trace = v;
+        } else if (strcmp(o, "--cycles") == 0) {
+            cycles = strtol(v, NULL, 10);
+        } else if (strcmp(o, "--rate") == 0) {
+            rate_s = v;
+        } else if (strcmp(o, "--layout") == 0) {
+            layout = v;
+        } else if (strcmp(o, "--schedule") == 0) {
+            sched_s = v;
+        } else if (strcmp(o, "--load") == 0) {
+            load = strtod(v, NULL);
+        } else if (strcmp(o, "--log") == 0) {
+            log_path = v;
+        } else if (strcmp(o, "--replay") == 0) {
+            replay_path = v;
+        } else if (strcmp(o, "--ecu-timeouts") == 0) {
+            ecu_timeouts = v;
+        } else if (strcmp(o, "--burst") == 0) {
+            burst = strtol(v, NULL, 10);
+        } else if (strcmp(o, "--wait-ms") == 0) {
+            wait_ms = (unsigned)strtoul(v, NULL, 10);
+        } else {
+            return usage();
+        }
+        ++i;
+    }
+    fd = strcmp(layout, "fd") == 0;
+    if (iface == NULL || (engine == NULL && replay_path == NULL) || cycles < 1 || cycles > 1000000 ||
+        parse_rate(rate_s, &speedup) != 0 || (!fd && strcmp(layout, "classic") != 0) || !(load > 0.0 && load <= 1.2) ||
+        wait_ms > 60000 || burst < 1 || burst > 4096) {
+        return usage();
+    }
+    p.pace = strcmp(rate_s, "ecu") == 0;
+    p.burst = (unsigned long)burst;
+    window = sched_s != NULL ? strcmp(sched_s, "window") == 0 : !fd;
+    if (sched_s != NULL && !window && strcmp(sched_s, "full") != 0) {
+        return usage();
+    }
+    p.iface = iface;
+    if (strcmp(iface, "loopback") == 0) {
+        if (lb_open(&p, ecu_timeouts) != 0) {
+            fprintf(stderr, "ringsim play: --can loopback: the in-process ECU did not start (self-test / rw_app_init)\n");
+            return 3;
+        }
+    } else {
+        rc = rw_socketcan_open(&p.sc, iface, fd);
+        if (rc != 0) {
+            fprintf(stderr, "ringsim play: cannot open CAN interface '%s': %s\n", iface, strerror(-rc));
+            return 3;
+        }
+        if (fd && !p.sc.fd_frames) {
+            fprintf(stderr, "ringsim play: %s is not CAN FD capable (set mtu 72)\n", iface);
+            rw_socketcan_close(&p.sc);
+            return 3;
+        }
+        rw_socketcan_hal(&p.sc, &p.can);
+    }
+    if (log_path != NULL) {
+        p.log = fopen(log_path, "w");
+        if (p.log == NULL) {
+            fprintf(stderr, "ringsim play: %s: %s\n", log_path, strerror(errno));
+            play_close(&p);
+            return 3;
+        }
+    }
+    t_start = now_us();
+    if (replay_path != NULL) {
+        if (replay(&p, replay_path, speedup) != 0) {
+            play_close(&p);
+            return 3;
+        }
+    } else {
+        uint8_t ctr = 0;
+        uint64_t t_eec1 = 0, t_et1 = 0;
+        long c;
+        if (rs_config_load(engine, &cfg, &err) != RS_OK) {
+            fprintf(stderr, "%s\n", err.msg);
+            play_close(&p);
+            return 3;
+        }
+        rpm = cfg.speed_rpm;
+        if (trace != NULL) {
+            if (rs_trace_load(trace, &tr, &err) != RS_OK) {
+                fprintf(stderr, "%s\n", err.msg);
+                play_close(&p);
+                return 3;
+            }
+            if (tr.has_speed) {
+                rpm = tr.speed_rpm;
+            }
+        } else if (rs_trace_synth(&cfg, load, rpm, 0.5, &tr, &info, &err) != RS_OK) {
+            fprintf(stderr, "%s\n", err.msg);
+            play_close(&p);
+            return 3;
+        }
+        nsched = schedule(window, deg);
+        p.t0_us = now_us();
+        for (c = 0; c < cycles; ++c) {
+            int k = 0;
+            while (k < nsched) {
+                rw_msg_pcyl_t m;
+                rw_can_frame_t f;
+                int slots = fd ? (int)RW_PROTO_PCYL_FD_SLOTS : (int)RW_PROTO_PCYL_SLOTS;
+                int step = (k + 1 < nsched) ? deg[k + 1] - deg[k] : 720 - deg[k] + deg[0];
+                int n = 1;
+                int j;
+                double t_engine_us;
+                if (step < 1 || step > 7) {
+                    step = 1;
+                }
+                while (n < slots && k + n < nsched && deg[k + n] - deg[k + n - 1] == step) {
+                    ++n;
+                }
+                memset(&m, 0, sizeof m);
+                m.crank0_raw = (uint16_t)(deg[k] * 50);
+                m.step_code = (uint8_t)(step * 2);
+                m.n_slots = (uint8_t)n;
+                m.counter = ctr;
+                ctr = (uint8_t)((ctr + 1u) % 15u);
+                for (j = 0; j < n; ++j) {
+                    m.p_raw[j] = rw_proto_p_to_raw((float)rs_trace_p_pa(&tr, (double)deg[k + j]));
+                }
+                /* engine time of the frame's last sample */
+                t_engine_us = ((double)c * 720.0 + (double)deg[k + n - 1]) / (6.0 * rpm) * 1e6;
+                while ((double)t_eec1 <= t_engine_us) { /* EEC1 every 20 ms, ET1 every 1 s */
+                    rw_msg_eec1_t e = {(float)rpm, 1u, {0u, 0u, 0u}};
+                    if (speedup > 0.0) {
+                        sleep_until_us(p.t0_us + (uint64_t)((double)t_eec1 / speedup));
+                    }
+                    (void)rw_proto_enc_eec1(&e, RW_SA_ENGINE, &f);
+                    (void)send_frame(&p, &f);
+                    if (t_et1 <= t_eec1) {
+                        rw_msg_et1_t t = {273.15f + 85.0f, 273.15f + 95.0f, 1u, 1u, {0u, 0u}};
+                        (void)rw_proto_enc_et1(&t, RW_SA_ENGINE, &f);
+                        (void)send_frame(&p, &f);
+                        t_et1 += 1000000u;
+                    }
+                    t_eec1 += 20000u;
+                }
+                if (speedup > 0.0) {
+                    sleep_until_us(p.t0_us + (uint64_t)(t_engine_us / speedup));
+                }
+                (void)rw_proto_enc_pcyl(&m, fd, RW_SA_ENGINE, &f);
+                if (c > 0 && k == 0) { /* this frame's first sample wraps the crank: the ECU closes a cycle */
+                    p.wrap_sent_us = now_us(); /* before write(): the answer can beat its return */
+                    p.wrap_pending = 1;
+                }
+                if (send_frame(&p, &f) != 0) {
+                    break;
+                }
+                p.sent_pcyl++;
+                drain(&p);
+                k += n;
+            }
+        }
+        rs_trace_free(&tr);
+    }
+    if (p.pace) {
+        (void)sync_ecu(&p);
+    }
+    t_end = now_us();
+    {
+        uint64_t end = now_us() + (uint64_t)wait_ms * 1000u;
+        while (now_us() < end) {
+            drain(&p);
+            (void)p.can.wait(p.can.ctx, 2000u);
+        }
+    }
+    {
+        /* read the whole wear table out on request (it is otherwise multiplexed, one entry per
+         * wear period): the values after the last cycle, whatever the pacing was */
+        rw_can_frame_t rq;
+        if (rw_proto_enc_request(RW_PGN_WEAR, RW_SA_RINGWEAR, 0xF9u, &rq) == RW_OK) {
+            (void)send_frame_raw(&p, &rq);
+            p.requests++;
+        }
+    }
+    request_diag(&p, wait_ms > 1200 ? wait_ms : 1200);
+    printf("play sent %lu pcyl %lu busy %lu send_errors %lu layout %s schedule %s requests %lu\n", p.sent,
+           p.sent_pcyl, p.busy, p.send_err, fd ? "fd" : "classic", window ? "window" : "full", p.requests);
+    if (p.pace) {
+        printf("play pace ecu burst %lu syncs %lu retries %lu failed %lu\n", p.burst, p.syncs, p.sync_retries,
+               p.sync_fail);
+    }
+    printf("play duration_s %.6f pcyl_frames_per_s %.1f\n", (double)(t_end - t_start) * 1e-6,
+           t_end > t_start ? (double)p.sent_pcyl / ((double)(t_end - t_start) * 1e-6) : 0.0);
+    printf("play rx total %lu status %lu cycle %lu diag %lu dm1 %lu ring %lu wear %lu bad %lu other %lu\n",
+           p.rx_total, p.rx_status, p.rx_cycle, p.rx_diag, p.rx_dm1, p.rx_ring, p.rx_wear, p.rx_bad, p.rx_other);
+    printf("play cycle n %u p_max_pa %.0f p_max_deg %.2f flags %u\n", (unsigned)p.cycle.cycle,
+           (double)rw_proto_p_from_raw(p.cycle.p_max_raw), (double)rw_proto_crank_from_raw(p.cycle.p_max_crank_raw),
+           (unsigned)p.cycle.flags);
+    printf("play status state %u flags 0x%02X faults %u speed_rpm %.3f\n", (unsigned)p.status.state,
+           (unsigned)p.status.flags, (unsigned)p.status.n_faults, (double)p.status.speed_raw * 0.125);
+    printf("play dm1 spn %lu fmi %u oc %u\n", (unsigned long)p.dm1.spn, (unsigned)p.dm1.fmi, (unsigned)p.dm1.oc);
+    if (p.lat_n > 0) {
+        printf("play latency_us n %lu min %.0f mean %.0f max %.0f\n", p.lat_n, p.lat_min_us,
+               p.lat_sum_us / (double)p.lat_n, p.lat_max_us);
+    } else {
+        printf("play latency_us n 0\n");
+    }
+    for (i = 0; i < RW_DIAG_N_ALL; ++i) {
+        const char *name = rw_app_diag_name((uint32_t)i);
+        if (name != NULL && p.diag_seen[i]) {
+            printf("play diag %s %lu\n", name, (unsigned long)p.diag[i]);
+        }
+    }
+    for (i = 0; i < (int)RW_APP_MAX_RINGS; ++i) {
+        if (p.ring_seen[i]) {
+            printf("play ring %d h_min_m %.6e w_asp_max_n %.6e p_fric_mean_w %.6e\n", i + 1, (double)p.ring[i].h_min_m,
+                   (double)p.ring[i].w_asp_max_n, (double)p.ring[i].p_fric_mean_w);
+        }
+    }
+    {
+        unsigned long nl = 0, digest = 5381u;
+        for (i = 0; i < 256; ++i) {
+            if (p.wear_liner_seen[i]) {
+                printf("play wear liner %d raw_pm %lu\n", i, (unsigned long)p.wear_liner[i]);
+                digest = (digest * 33u + (unsigned long)i * 7919u + p.wear_liner[i]) & 0xFFFFFFFFul;
+                nl++;
+            }
+        }
+        for (i = 0; i < (int)RW_APP_MAX_RINGS; ++i) {
+            if (p.wear_ring_seen[i]) {
+                printf("play wear ring %d raw_pm %lu\n", i + 1, (unsigned long)p.wear_ring[i]);
+            }
+        }
+        printf("play wear_table bins %lu digest %08lX\n", nl, digest);
+    }
+    if (p.lb != NULL) {
+        printf("play loopback fifo_dropped %lu\n", p.lb->fifo_dropped);
+    }
+    if (p.log != NULL) {
+        fclose(p.log);
+    }
+    play_close(&p);
+    return 0;
+}

@@ -1,0 +1,60 @@
+/**
+ * @file rs_calgen.h
+ * @brief Calibration generator of the ECU estimator (issue 6): engine
+ *        constants and per-ring film maps computed with the reference film
+ *        solver (rs_film, double) from an engine configuration.
+ *
+ * The maps depend only on the configuration (geometry, roughness, oil,
+ * gas-network constants), never on an operating point: `ringsim compare`
+ * and host_sim/calgen/gen_cal.c (build/gen/rw_cal_study.h, the flash image)
+ * build them by the same function.  Method and sizes: docs/ESTIMATOR.md and
+ * firmware/est/rw_cal.h.
+ *
+ * Ownership: the caller owns the rw_cal_t (plain values, ~85 KiB).
+ */
+#ifndef RS_CALGEN_H
+#define RS_CALGEN_H
+
+#include <stdio.h>
+
+#include "rs_config.h"
+#include "rw_cal.h"
+
+/** Film mesh the maps are solved on (the cycle's default, nx 80). */
+#define RS_CALGEN_NX 80
+
+/** A calibration built on the host: the struct and the storage of its faces (each ring's face
+ * points into face[]; copying an rs_cal_t needs rs_calgen_copy to re-point them). */
+typedef struct {
+    rw_cal_t cal;
+    rw_cal_face_t face[RW_CAL_RINGS];
+} rs_cal_t;
+
+/** Build out from cfg (cfg->rings must be RW_CAL_RINGS).  RS_OK or an error with one line in err. */
+rs_status_t rs_calgen_build(const rs_config_t *cfg, rs_cal_t *out, rs_err_t *err);
+
+/** Copy src to dst, dst's rings pointing to dst's faces. */
+void rs_calgen_copy(rs_cal_t *dst, const rs_cal_t *src);
+
+/**
+ * The same for a chosen face model: elastic = 1 (what rs_calgen_build does, the reference
+ * cycle's default physics) adds the deformation correction maps dload / dwasp (first order in
+ * the compliance, the reference's elastic row matrix); elastic = 0 leaves them zero (the rigid
+ * reference, `ringsim cycle --rigid`).
+ */
+rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rs_cal_t *out, rs_err_t *err);
+
+/**
+ * Direct evaluation of what the map of ring `ring` tabulates, at one point
+ * (for tests and accuracy figures): film force above the cavity pressure
+ * per metre [N/m] and friction per metre [N/m] for h0 [m], mu U [Pa m],
+ * mu dh0/dt [Pa m] and dp = p_above - p_below [Pa].
+ */
+rs_status_t rs_calgen_direct(const rs_config_t *cfg, int ring, double h0_m, double mu_u, double mu_sq,
+                             double dp_pa, double *load_npm, double *fric_npm, rs_err_t *err);
+
+/** Write cal as a C header defining `static const rw_cal_t name` and its faces
+ * `static const rw_cal_face_t name_face[]`, identical faces merged (with RW_STATIC_ASSERTs). */
+int rs_calgen_write_header(FILE *f, const rw_cal_t *cal, const char *name, const char *source);
+
+#endif

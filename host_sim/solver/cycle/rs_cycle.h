@@ -1,0 +1,90 @@
+/**
+ * @file rs_cycle.h
+ * @brief Reference solver: every ring of the pack over the engine cycle,
+ *        driven by the gas network, to a periodic state (issue 4).
+ *
+ * For each ring (in parallel with OpenMP when available) and each crank
+ * step: piston kinematics (model/engine/rw_kin), gas pressures above and below the
+ * ring interpolated from the periodic gas solution (rs_gas), liner
+ * temperature at the ring's depth (the liner top is taken level with the
+ * piston crown at TDC, depth = ring position + piston travel), then
+ * rs_ringdyn_step (film + asperity contact + radial force balance for h0).
+ * Cycles repeat until the cycle's minimum film changes by less than
+ * periodic_tol (relative, every step) from the previous cycle, at least 2
+ * and at most `cycles`; the last cycle is reported (per ring: each ring
+ * settles on its own).
+ *
+ * Ownership: rs_cycle_res_t owns its arrays (rs_cycle_res_free).
+ */
+#ifndef RS_CYCLE_H
+#define RS_CYCLE_H
+
+#include "rs_config.h"
+#include "rs_gas.h"
+#include "rs_ringdyn.h"
+
+#define RS_CYCLE_MAX_SNAP 8
+
+typedef struct {
+    double step_deg;   /**< crank step, > 0, divides 720 (default 1) */
+    int nx, ny;        /**< film mesh per ring (ny = 1: no circumferential variation) */
+    double y_grading;  /**< ratio middle / end cell size in y */
+    int ny_elastic;    /**< uniform grid of the deformation (0 = rigid) */
+    int cycles;        /**< most cycles integrated (>= 2); the last is reported */
+    double periodic_tol; /**< stop once max |h_min - h_min(previous cycle)| / mean |h_min| < this (0: run all) */
+    int keep_p_asp;    /**< 1: keep the asperity pressure field of every reported step (wear) */
+    rs_cav_t cav;
+    int smooth;
+    int n_snap;        /**< field snapshots */
+    double snap_deg[RS_CYCLE_MAX_SNAP];
+    int progress;      /**< 1: progress lines on stderr */
+    /* operating state for transients (wear: cold start); defaults leave the run unchanged */
+    double fill_in;        /**< JFO inlet fill fraction of every ring, (0, 1] (default 1: flooded) */
+    double t_liner_scale;  /**< liner temperature = t_liner_offset_k + t_liner_scale * configured profile */
+    double t_liner_offset_k; /**< (defaults 1 and 0: the configured profile t_top_k..t_bottom_k) */
+} rs_cycle_opt_t;
+
+/** Field snapshot of one ring at one crank angle (x fastest, nx*ny). */
+typedef struct {
+    double crank_deg;
+    int nx, ny;
+    double *x_m, *y_m;           /**< cell centres */
+    double *p_pa, *h_m, *v_m, *p_asp_pa;
+} rs_cycle_snap_t;
+
+typedef struct {
+    int rings;
+    size_t n;                     /**< steps of the reported cycle */
+    double *crank_deg;            /**< [n] */
+    rs_ringdyn_out_t *out[RS_MAX_RINGS]; /**< [n] per ring */
+    rs_cycle_snap_t snap[RS_MAX_RINGS][RS_CYCLE_MAX_SNAP];
+    int n_snap;
+    int failed_steps[RS_MAX_RINGS];     /**< steps whose force balance did not converge */
+    double max_residual[RS_MAX_RINGS];  /**< largest force-balance residual (relative) */
+    double periodic_change[RS_MAX_RINGS]; /**< max |h_min(last) - h_min(previous)| / mean h_min */
+    int cycles_run[RS_MAX_RINGS];       /**< cycles integrated per ring */
+    int nx, ny;                         /**< film mesh (for p_asp) */
+    double *x_frac;                     /**< [nx] film cell centres across the face / face width B (-0.5 top .. 0.5 bottom) */
+    double *dy_frac;                    /**< [ny] film cell sizes along the circumference / circumferential length L (sum 1) */
+    double *p_asp_pa[RS_MAX_RINGS];     /**< keep_p_asp: [n][ny][nx] asperity pressure per step */
+    double run_time_s;
+} rs_cycle_res_t;
+
+/** Defaults: 1 deg, nx 40, ny 1, y grading 100, rigid, up to 2 cycles, periodic_tol 1e-6, Reynolds,
+ * flooded (fill_in 1), the configured liner temperature (the CLI sets its own). */
+void rs_cycle_opt_default(rs_cycle_opt_t *opt);
+
+/** Face + bore shape of each ring (caller-owned, read-only during the run). */
+typedef struct {
+    rs_film_geo_fn fn[RS_MAX_RINGS];
+    void *ctx[RS_MAX_RINGS];
+} rs_cycle_geo_t;
+
+rs_status_t rs_cycle_run(const rs_config_t *cfg, const rs_gas_result_t *gas, const rs_cycle_opt_t *opt,
+                         const rs_cycle_geo_t *geo, rs_cycle_res_t *res, rs_err_t *err);
+void rs_cycle_res_free(rs_cycle_res_t *res);
+
+/** Ring model of ring `ring` from the configuration (exposed for tests). */
+void rs_cycle_ring_model(const rs_config_t *cfg, int ring, const rs_cycle_opt_t *opt, rs_ringdyn_model_t *m);
+
+#endif

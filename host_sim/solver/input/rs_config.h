@@ -1,0 +1,146 @@
+/**
+ * @file rs_config.h
+ * @brief Engine configuration of the reference solver (INI-style text file).
+ *
+ * Format: `[section]` headers, `key = value` lines, comments start with `#`
+ * or `;` (full line, or after whitespace following a value).  Every key
+ * carries its unit in its name (SI: m, Pa, K, kg, s; `_deg` crank degrees,
+ * `_rpm` rev/min; no suffix = dimensionless; `_file` a path or `none`).  Sections:
+ *
+ *   [engine]      geometry, speed, compression ratio, number of rings
+ *   [combustion]  synthetic cylinder-pressure generator (rs_trace.h)
+ *   [oil]         Roelands and Dowson-Higginson constants (model/tribo/rw_lube.h)
+ *   [liner]       material, roughness, length, temperature profile, bore out-of-roundness
+ *   [contact]     Greenwood-Tripp / Patir-Cheng / boundary-friction constants
+ *   [ring.N]      N = 1..rings, top ring first
+ *   [chamber.N]   N = 1..rings-1, inter-ring volume below ring N
+ *   [gas]         orifice flow and boundary gas states (rs_gas.h)
+ *   [wear]        wear law constants (study Eq. 19)
+ *   [solver]      gas integrator tolerances and output step
+ *
+ * Every key listed in rs_config.c is required exactly once; unknown sections
+ * or keys, duplicates, bad numbers and out-of-range values are errors.  The
+ * first error stops parsing; it is reported as one line
+ * `FILE:LINE: [section] key 'x': expected ..., got '...'` in rs_err_t.
+ *
+ * Ownership: the caller owns rs_config_t (plain values, no pointers).
+ * Not thread-safe only in the sense that it uses no shared state: reentrant.
+ */
+#ifndef RS_CONFIG_H
+#define RS_CONFIG_H
+
+#include <stddef.h>
+
+#include "rw_lube.h"
+
+#define RS_MAX_RINGS 8
+#define RS_MAX_CHAMBERS (RS_MAX_RINGS - 1)
+#define RS_ERR_LEN 512
+/** Bore out-of-roundness orders in the configuration: K = RS_CFG_BORE_ORDER0 .. + RS_CFG_BORE_ORDERS - 1. */
+#define RS_CFG_BORE_ORDERS 3
+#define RS_CFG_BORE_ORDER0 2
+
+/** Status codes of host_sim modules (0 = OK). */
+typedef enum {
+    RS_OK = 0,
+    RS_E_IO = -1,     /**< file cannot be opened / read / written */
+    RS_E_SYNTAX = -2, /**< malformed line */
+    RS_E_KEY = -3,    /**< unknown, duplicate or missing key / section */
+    RS_E_VALUE = -4,  /**< bad number or out-of-range value */
+    RS_E_MEM = -5,    /**< allocation failed */
+    RS_E_SOLVER = -6, /**< integrator failure (step size underflow, no convergence) */
+    RS_E_ARG = -7     /**< bad argument to a function */
+} rs_status_t;
+
+/** One error message (one line, no trailing newline). */
+typedef struct {
+    char msg[RS_ERR_LEN];
+} rs_err_t;
+
+/** Ring running-face profile. */
+typedef enum { RS_FACE_FLAT = 0, RS_FACE_BARREL = 1, RS_FACE_MEASURED = 2 } rs_face_t;
+
+/** Longest file path held in the configuration (incl. the NUL). */
+#define RS_PATH_LEN 512
+
+/** Thermodynamic model of the inter-ring chambers (rs_gas.h). */
+typedef enum { RS_CHAMBER_ISOTHERMAL = 0, RS_CHAMBER_ADIABATIC = 1 } rs_chamber_model_t;
+
+typedef struct {
+    int face;                   /**< rs_face_t */
+    double crown_height_m;      /**< barrel crown height (0 for flat) */
+    double crown_offset_m;      /**< barrel crown position below the face centre (0 for flat; |.| <= axial_height_m/2) */
+    double edge_drop_m;         /**< running-in edge relief: parabolic film increase at each edge (0: none) */
+    double edge_length_m;       /**< length of that relief zone from each edge (0 with edge_drop_m = 0; 2x <= axial_height_m) */
+    char profile_file[RS_PATH_LEN]; /**< face = measured: CSV x_m,dh_m (rs_profile.h; x from the face
+                                    centre, + down the bore); relative paths are taken from the
+                                    engine file's directory by rs_config_load; "" for 'none' */
+    double axial_height_m;      /**< ring axial height b */
+    double radial_width_m;      /**< ring radial width */
+    double back_height_m;       /**< height of the ring back loaded by gas */
+    double gap_width_m;         /**< end gap (hot) */
+    double gap_angle_deg;       /**< bore angle of the gap centre (only matters with bore out-of-roundness) */
+    double tip_lift_m;          /**< film increase at the ring tips (gap ends), any sign (rs_profile.h) */
+    double tip_length_m;        /**< circumferential length of the tip zone from each gap end (> 0 if tip_lift_m != 0) */
+    double blowby_area_m2;      /**< geometric gap flow area A_i (study Table 1) */
+    double position_m;          /**< top face below the piston crown */
+    double elastic_pressure_pa; /**< ring elastic (tension) pressure on the liner */
+    double e_pa;                /**< Young's modulus */
+    double nu;                  /**< Poisson's ratio */
+    double rho_kgpm3;           /**< density */
+    double sigma_m;             /**< rms roughness of the running face */
+    double yield_pa;            /**< yield strength (wear law) */
+    double hardness_pa;         /**< hardness (wear law) */
+} rs_ring_t;
+
+typedef struct {
+    double volume_m3;     /**< gas volume of the chamber */
+    double temperature_k; /**< gas temperature (isothermal) or initial temperature (adiabatic) */
+} rs_chamber_t;
+
+typedef struct {
+    /* [engine] */
+    double bore_m, stroke_m, rod_m, speed_rpm, compression_ratio, p_ambient_pa, total_cycles;
+    int rings;
+    /* [combustion] */
+    double p_intake_pa, p_exhaust_pa, ivc_deg, evo_deg, evc_deg, ivo_deg, soc_deg,
+        burn_duration_deg, wiebe_a, wiebe_m, poly_n, blowdown_deg, p_peak_pa;
+    /* [oil] */
+    double oil_rho0_kgpm3, oil_mu0_pas, oil_t0_k, oil_mu_r_pas, oil_p_r_pa, oil_t_r_k, oil_z,
+        oil_s0, oil_c_a_ppa, oil_c_b_ppa, oil_d_t_pk;
+    /* [liner] */
+    double liner_e_pa, liner_nu, liner_rho_kgpm3, liner_sigma_m, liner_length_m, liner_t_top_k,
+        liner_t_bottom_k, liner_yield_pa, liner_hardness_pa;
+    /** bore radius deviation sum a_K cos(K (theta - phi_K)), K = 2, 3, 4 ([liner] bore_orderK_amp_m, bore_orderK_phase_deg; rs_profile.h) */
+    double bore_amp_m[RS_CFG_BORE_ORDERS], bore_phase_deg[RS_CFG_BORE_ORDERS];
+    /* [contact] */
+    double eta_beta_sigma, sigma_over_beta, pc_gamma, boundary_friction, tau0_pa;
+    /* [gas] */
+    int chamber_model; /**< rs_chamber_model_t */
+    double cd, k, r_jpkgk, p_crankcase_pa, t_crankcase_k, t_cyl_k;
+    /* [wear] */
+    double wear_kappa;
+    /* [solver] */
+    double rtol, atol_pa, periodic_tol, out_step_deg, h_max_deg;
+    int max_cycles;
+    /* [ring.N], [chamber.N] */
+    rs_ring_t ring[RS_MAX_RINGS];
+    rs_chamber_t chamber[RS_MAX_CHAMBERS];
+} rs_config_t;
+
+/**
+ * Parse the file at path into cfg.  On failure cfg is unspecified and err
+ * holds one line.  Returns RS_OK or a negative rs_status_t.
+ */
+rs_status_t rs_config_load(const char *path, rs_config_t *cfg, rs_err_t *err);
+
+/** Same, from a NUL-terminated text; name is used in error messages. */
+rs_status_t rs_config_parse(const char *name, const char *text, rs_config_t *cfg, rs_err_t *err);
+
+/** Roelands and Dowson-Higginson parameters of the [oil] section (model/tribo/rw_lube.h). */
+void rs_config_oil(const rs_config_t *cfg, rw_roelands_f64_t *roelands, rw_dh_f64_t *dh);
+
+/** Liner temperature [K] at depth x_m below the liner top (linear profile, clamped). */
+double rs_config_liner_t_k(const rs_config_t *cfg, double x_m);
+
+#endif /* RS_CONFIG_H */
