@@ -118,7 +118,7 @@ rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can
     filt[5] = filt[0];
     filt[5].id = RW_J1939_ID(0u, RW_PGN_REQUEST | 0xFFu, 0u);
     filt[6] = filt[0];
-    filt[6].id = RW_J1939_ID(0u, RW_PGN_SVC_CMD, 0u); /* issue 8: service commands, any source */
+    filt[6].id = RW_J1939_ID(0u, RW_PGN_SVC_CMD, 0u); /* service commands, any source */
     if (app->can.set_filters(app->can.ctx, filt, 7u) < 0) {
         return RW_E_IO;
     }
@@ -174,7 +174,7 @@ static uint8_t next_ctr(uint8_t *c)
 /* ------------------------------------------------------------ estimator hook */
 
 /*
- * HOOK (issue 6): called once per completed 720-deg cycle, after the CYCLE
+ * Called once per completed 720-deg cycle, after the CYCLE
  * frame is queued.  Fills app->out from the estimator model's results of
  * that cycle (rw_est_model_t.cycle: per-ring minimum film, peak asperity
  * load, mean friction power; the liner and ring wear table) and sets
@@ -272,7 +272,7 @@ static void queue_ring_outputs(rw_app_t *app)
     uint32_t i;
     rw_can_frame_t f;
     uint32_t n = app->out.n_rings > RW_APP_MAX_RINGS ? RW_APP_MAX_RINGS : app->out.n_rings;
-    /* cppcheck sees no writer of app->out until issue 6 fills it in rw_app_collect_outputs() */
+    /* cppcheck does not follow the writer of app->out (rw_app_collect_outputs) and takes it as zero */
     // cppcheck-suppress knownConditionTrueFalse
     for (i = 0u; i < n; ++i) {
         rw_msg_ring_t m = app->out.ring[i];
@@ -469,7 +469,7 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         rx_request(app, f, now);
         return;
     }
-    if (pgn == RW_PGN_SVC_CMD && app->svc != NULL) { /* issue 8: authenticated service (rw_svc) */
+    if (pgn == RW_PGN_SVC_CMD && app->svc != NULL) { /* authenticated service (rw_svc) */
         rw_svc_rx(app->svc, f, now);
         return;
     }
@@ -717,7 +717,7 @@ static void queue_wear(rw_app_t *app)
     if (i >= nb + nr) {
         i = 0u;
     }
-    // cppcheck-suppress knownConditionTrueFalse ; no writer of app->out until issue 6
+    // cppcheck-suppress knownConditionTrueFalse ; app->out is written by rw_app_collect_outputs
     if (i < nb) {
         m.table = RW_WEAR_TABLE_LINER;
         m.index = (uint8_t)i;
@@ -797,7 +797,7 @@ rw_status_t rw_app_poll(rw_app_t *app)
     }
     supervise(app, now);
     schedule(app, now);
-    if (app->svc != NULL) { /* issue 8: periodic commit, timeouts, service answers */
+    if (app->svc != NULL) { /* periodic commit, timeouts, service answers */
         rw_svc_poll(app->svc, now, app->est.diag.cycles);
         for (i = 0u; i < RW_SVC_TXQ && app->txq_count < RW_APP_TXQ && rw_svc_next_tx(app->svc, app->cfg->sa, &f); ++i) {
             txq_push(app, &f);

@@ -1,10 +1,10 @@
 /**
  * @file rw_app.h
  * @brief ECU application loop: CAN in -> protocol decode + E2E -> estimator
- *        -> CAN out (status, diagnostics, cycle summary, DM1; per-ring and
- *        wear outputs once the estimator provides them).
+ *        -> CAN out (status, diagnostics, cycle summary, per-ring results,
+ *        wear table, DM1).
  *
- * The same code runs on the target (bxCAN backend, later), in
+ * The same code runs on the target (a bxCAN backend is not written yet), in
  * build/ringwear-ecu (SocketCAN) and in the unit tests (loopback): the HAL
  * is passed in at init.
  *
@@ -18,7 +18,7 @@
  * source address, flags, length, E2E CRC and counter) and a bad one only
  * increments a counter in rw_app_t.diag.  Counters saturate.
  *
- * Estimator outputs (issue 6): when a 720-deg cycle completes, rw_app calls
+ * Estimator outputs: when a 720-deg cycle completes, rw_app calls
  * rw_app_collect_outputs() (rw_app.c), which fills app->out from the model
  * attached to app->est (rw_est_attach(&app->est, &model) after
  * rw_app_init(): per-ring cycle results, the liner wear table merged to
@@ -86,7 +86,7 @@ typedef enum {
     RW_FAULT_BUS = 4,        /**< SPN 639 FMI 14: bus warning / passive / off */
     RW_FAULT_RX_OVFL = 5,    /**< SPN 520194 FMI 31: receive overflow in the last window */
     RW_FAULT_INPUT = 6,      /**< SPN 520195 FMI 2: samples rejected by the estimator in the last window */
-    RW_FAULT_NVM = 7,        /**< SPN 520196 FMI 12: wear record not valid at power-up / commit failed (issue 8) */
+    RW_FAULT_NVM = 7,        /**< SPN 520196 FMI 12: wear record not valid at power-up / commit failed */
     RW_FAULT_N = 8
 } rw_fault_t;
 
@@ -112,7 +112,7 @@ typedef struct {
 /** The defaults of PROTOCOL.md for the study engine (stroke 290 mm, rod 570 mm). */
 void rw_app_cfg_default(rw_app_cfg_t *cfg);
 
-/** Estimator outputs of the last completed cycle: filled by issue 6 in rw_app_collect_outputs(). */
+/** Estimator outputs of the last completed cycle, filled by rw_app_collect_outputs(). */
 typedef struct {
     rw_msg_ring_t ring[RW_APP_MAX_RINGS]; /**< per ring; counter fields are ignored */
     uint32_t liner_wear_pm[RW_APP_MAX_WEAR_BINS]; /**< liner wear depth per axial bin [pm] */
@@ -158,7 +158,7 @@ typedef struct {
     uint8_t pcyl_lost;     /**< the estimator was resynchronised after a pressure timeout */
     uint16_t cycle_count;  /**< completed cycles for the CYCLE frame (wraps) */
     uint8_t pad_[2];
-    rw_svc_t *svc;         /**< issue 8: wear record + service, borrowed (rw_app_attach_svc), NULL = none */
+    rw_svc_t *svc;         /**< wear record + service, borrowed (rw_app_attach_svc), NULL = none */
     /* the estimator's wear carried into the persistent record (rw_app_collect_outputs):
      * record = base (the record when the base was taken: boot, or after a service
      * change) + the estimator's wear since then */
@@ -168,7 +168,7 @@ typedef struct {
     uint64_t est_liner_at_base[RW_WEAR_BINS];  /**< estimator liner bins at the base [1e-18 m] */
     uint64_t est_ring_at_base[RW_APP_MAX_RINGS]; /**< estimator ring totals at the base [1e-18 m] */
 } rw_app_t;
-/* 3 KiB of loop state + 2.2 KiB for carrying the estimator wear into the record (issue 8) */
+/* 3 KiB of loop state + 2.2 KiB for carrying the estimator wear into the record */
 RW_STATIC_ASSERT(sizeof(rw_app_t) <= 6144, rw_app_t_fits_budget);
 
 /**
@@ -193,7 +193,7 @@ rw_status_t rw_app_poll(rw_app_t *app);
 uint32_t rw_app_diag_value(const rw_app_t *app, uint32_t index);
 
 /**
- * Issue 8: attach the persistent wear record and the authenticated service
+ * Attach the persistent wear record and the authenticated service
  * (rw_svc_init done by the caller; svc is borrowed and must outlive app).
  * rw_app_poll then hands it SVC_CMD frames, polls it with the estimator's
  * cycle count, sends its SVC_RSP frames and raises DM1 RW_FAULT_NVM while

@@ -1,5 +1,6 @@
-/* Power-on self-test.  Reference values: shared/REFERENCES.md (exact
- * Greenwood-Tripp integrals, Patir-Cheng spot value) and closed forms. */
+/* Power-on self-test.  Reference values: the exact Greenwood-Tripp integrals
+ * F2 = 0.5 (1+H^2) erfc(H/sqrt 2) - H exp(-H^2/2)/sqrt(2 pi) and F5/2 by quadrature
+ * (Greenwood & Tripp 1970), a Patir-Cheng (1978) spot value, and closed forms. */
 #include "rw_selftest.h"
 
 #include "rw_est.h"

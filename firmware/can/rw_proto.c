@@ -1,5 +1,6 @@
 /* ringwear CAN protocol codecs.  See rw_proto.h and docs/PROTOCOL.md. */
 #include "rw_proto.h"
+#include "rw_le.h"
 
 #include "rw_math.h"
 
@@ -113,30 +114,6 @@ void rw_e2e_protect(uint16_t data_id, uint8_t counter, uint8_t *payload, uint32_
 
 /* ------------------------------------------------------------ helpers */
 
-static void put_u16(uint8_t *p, uint16_t v)
-{
-    p[0] = (uint8_t)(v & 0xFFu);
-    p[1] = (uint8_t)(v >> 8);
-}
-
-static void put_u32(uint8_t *p, uint32_t v)
-{
-    p[0] = (uint8_t)(v & 0xFFu);
-    p[1] = (uint8_t)((v >> 8) & 0xFFu);
-    p[2] = (uint8_t)((v >> 16) & 0xFFu);
-    p[3] = (uint8_t)(v >> 24);
-}
-
-static uint16_t get_u16(const uint8_t *p)
-{
-    return (uint16_t)((uint16_t)p[0] | (uint16_t)((uint16_t)p[1] << 8));
-}
-
-static uint32_t get_u32(const uint8_t *p)
-{
-    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
-}
-
 /* zero the frame, set a 29-bit id and the payload length; the payload is 0xFF-filled
  * (J1939: unused bytes "not available") */
 static void frame_init(rw_can_frame_t *f, uint32_t prio, uint32_t pgn, uint8_t sa, uint8_t len,
@@ -247,9 +224,9 @@ rw_status_t rw_proto_enc_pcyl(const rw_msg_pcyl_t *m, int fd, uint8_t sa, rw_can
     frame_init(f, RW_PRIO_PCYL, fd ? RW_PGN_PCYL_FD : RW_PGN_PCYL, sa, fd ? 64u : 8u,
                fd ? (uint8_t)(RW_CAN_F_FD | RW_CAN_F_BRS) : 0u);
     f->data[1] = (uint8_t)(m->step_code << 4);
-    put_u16(&f->data[2], m->crank0_raw);
+    rw_le_put_u16(&f->data[2], m->crank0_raw);
     for (i = 0u; i < slots; ++i) {
-        put_u16(&f->data[4u + 2u * i], i < m->n_slots ? m->p_raw[i] : RW_PROTO_U16_NA);
+        rw_le_put_u16(&f->data[4u + 2u * i], i < m->n_slots ? m->p_raw[i] : RW_PROTO_U16_NA);
     }
     rw_e2e_protect(fd ? RW_DATAID_PCYL_FD : RW_DATAID_PCYL, m->counter, f->data, f->len);
     return RW_OK;
@@ -281,15 +258,15 @@ rw_status_t rw_proto_dec_pcyl(const rw_can_frame_t *f, rw_msg_pcyl_t *m)
     if (rw_e2e_crc(dataid, f->data, f->len) != f->data[0] || (f->data[1] & 0x0Fu) >= 15u) {
         return RW_E_CORRUPT;
     }
-    if ((f->data[1] >> 4) == 0u || get_u16(&f->data[2]) >= RW_PROTO_CRANK_RAW_CYCLE) {
+    if ((f->data[1] >> 4) == 0u || rw_le_get_u16(&f->data[2]) >= RW_PROTO_CRANK_RAW_CYCLE) {
         return RW_E_CORRUPT;
     }
     m->step_code = (uint8_t)(f->data[1] >> 4);
     m->counter = (uint8_t)(f->data[1] & 0x0Fu);
-    m->crank0_raw = get_u16(&f->data[2]);
+    m->crank0_raw = rw_le_get_u16(&f->data[2]);
     m->n_slots = (uint8_t)(fd ? RW_PROTO_PCYL_FD_SLOTS : RW_PROTO_PCYL_SLOTS);
     for (i = 0u; i < m->n_slots; ++i) {
-        m->p_raw[i] = get_u16(&f->data[4u + 2u * i]);
+        m->p_raw[i] = rw_le_get_u16(&f->data[4u + 2u * i]);
     }
     return RW_OK;
 }
@@ -302,7 +279,7 @@ rw_status_t rw_proto_enc_eec1(const rw_msg_eec1_t *m, uint8_t sa, rw_can_frame_t
         return RW_E_ARG;
     }
     frame_init(f, RW_PRIO_EEC1, RW_PGN_EEC1, sa, 8u, 0u);
-    put_u16(&f->data[3], m->speed_ok ? rw_proto_rpm_to_raw(m->speed_rpm) : RW_PROTO_U16_NA);
+    rw_le_put_u16(&f->data[3], m->speed_ok ? rw_proto_rpm_to_raw(m->speed_rpm) : RW_PROTO_U16_NA);
     return RW_OK;
 }
 
@@ -320,7 +297,7 @@ rw_status_t rw_proto_dec_eec1(const rw_can_frame_t *f, rw_msg_eec1_t *m)
     if (st != RW_OK) {
         return st;
     }
-    raw = get_u16(&f->data[3]);
+    raw = rw_le_get_u16(&f->data[3]);
     if (raw <= RW_PROTO_U16_MAX_VALID) {
         m->speed_rpm = (float)raw * RW_PROTO_RPM_PER_BIT;
         m->speed_ok = 1u;
@@ -342,7 +319,7 @@ rw_status_t rw_proto_enc_et1(const rw_msg_et1_t *m, uint8_t sa, rw_can_frame_t *
     if (m->oil_ok && rw_isfinite_f32(m->t_oil_k)) {
         c = clampf((m->t_oil_k - 273.15f + 273.0f) / RW_PROTO_OIL_C_PER_BIT, 0.0f,
                    (float)RW_PROTO_U16_MAX_VALID);
-        put_u16(&f->data[2], (uint16_t)round_u32(c));
+        rw_le_put_u16(&f->data[2], (uint16_t)round_u32(c));
     }
     return RW_OK;
 }
@@ -367,7 +344,7 @@ rw_status_t rw_proto_dec_et1(const rw_can_frame_t *f, rw_msg_et1_t *m)
         m->t_coolant_k = (float)f->data[0] - 40.0f + 273.15f;
         m->coolant_ok = 1u;
     }
-    raw = get_u16(&f->data[2]);
+    raw = rw_le_get_u16(&f->data[2]);
     if (raw <= RW_PROTO_U16_MAX_VALID) {
         m->t_oil_k = (float)raw * RW_PROTO_OIL_C_PER_BIT - 273.0f + 273.15f;
         m->oil_ok = 1u;
@@ -432,15 +409,15 @@ rw_status_t rw_proto_enc_ring(const rw_msg_ring_t *m, uint8_t sa, rw_can_frame_t
     }
     frame_init(f, RW_PRIO_OUT, RW_PGN_RING, sa, 8u, 0u);
     f->data[1] = (uint8_t)(m->ring << 4);
-    put_u16(&f->data[2], rw_isfinite_f32(m->h_min_m)
+    rw_le_put_u16(&f->data[2], rw_isfinite_f32(m->h_min_m)
                              ? (uint16_t)round_u32(clampf((m->h_min_m - RW_PROTO_HMIN_OFFSET_M) / RW_PROTO_HMIN_M_PER_BIT, 0.0f,
                                                           (float)RW_PROTO_U16_MAX_VALID))
                              : RW_PROTO_U16_NA);
-    put_u16(&f->data[4], rw_isfinite_f32(m->w_asp_max_n)
+    rw_le_put_u16(&f->data[4], rw_isfinite_f32(m->w_asp_max_n)
                              ? (uint16_t)round_u32(clampf(m->w_asp_max_n / RW_PROTO_WASP_N_PER_BIT, 0.0f,
                                                           (float)RW_PROTO_U16_MAX_VALID))
                              : RW_PROTO_U16_NA);
-    put_u16(&f->data[6], rw_isfinite_f32(m->p_fric_mean_w)
+    rw_le_put_u16(&f->data[6], rw_isfinite_f32(m->p_fric_mean_w)
                              ? (uint16_t)round_u32(clampf(m->p_fric_mean_w / RW_PROTO_PFRIC_W_PER_BIT,
                                                           0.0f, (float)RW_PROTO_U16_MAX_VALID))
                              : RW_PROTO_U16_NA);
@@ -468,12 +445,12 @@ rw_status_t rw_proto_dec_ring(const rw_can_frame_t *f, rw_msg_ring_t *m)
     }
     m->ring = (uint8_t)(f->data[1] >> 4);
     m->counter = (uint8_t)(f->data[1] & 0x0Fu);
-    m->h_min_m = u16_phys(get_u16(&f->data[2]), RW_PROTO_HMIN_M_PER_BIT);
+    m->h_min_m = u16_phys(rw_le_get_u16(&f->data[2]), RW_PROTO_HMIN_M_PER_BIT);
     if (rw_isfinite_f32(m->h_min_m)) {
         m->h_min_m += RW_PROTO_HMIN_OFFSET_M;
     }
-    m->w_asp_max_n = u16_phys(get_u16(&f->data[4]), RW_PROTO_WASP_N_PER_BIT);
-    m->p_fric_mean_w = u16_phys(get_u16(&f->data[6]), RW_PROTO_PFRIC_W_PER_BIT);
+    m->w_asp_max_n = u16_phys(rw_le_get_u16(&f->data[4]), RW_PROTO_WASP_N_PER_BIT);
+    m->p_fric_mean_w = u16_phys(rw_le_get_u16(&f->data[6]), RW_PROTO_PFRIC_W_PER_BIT);
     return RW_OK;
 }
 
@@ -489,7 +466,7 @@ rw_status_t rw_proto_enc_wear(const rw_msg_wear_t *m, uint8_t sa, rw_can_frame_t
     f->data[1] = (uint8_t)(m->table << 4);
     f->data[2] = m->index;
     f->data[3] = m->size;
-    put_u32(&f->data[4], m->wear_raw);
+    rw_le_put_u32(&f->data[4], m->wear_raw);
     rw_e2e_protect(RW_DATAID_WEAR, m->counter, f->data, 8u);
     return RW_OK;
 }
@@ -513,7 +490,7 @@ rw_status_t rw_proto_dec_wear(const rw_can_frame_t *f, rw_msg_wear_t *m)
     m->counter = (uint8_t)(f->data[1] & 0x0Fu);
     m->index = f->data[2];
     m->size = f->data[3];
-    m->wear_raw = get_u32(&f->data[4]);
+    m->wear_raw = rw_le_get_u32(&f->data[4]);
     return RW_OK;
 }
 
@@ -527,9 +504,9 @@ rw_status_t rw_proto_enc_cycle(const rw_msg_cycle_t *m, uint8_t sa, rw_can_frame
     }
     frame_init(f, RW_PRIO_OUT, RW_PGN_CYCLE, sa, 8u, 0u);
     f->data[1] = (uint8_t)(m->flags << 4);
-    put_u16(&f->data[2], m->cycle);
-    put_u16(&f->data[4], m->p_max_raw);
-    put_u16(&f->data[6], m->p_max_crank_raw);
+    rw_le_put_u16(&f->data[2], m->cycle);
+    rw_le_put_u16(&f->data[4], m->p_max_raw);
+    rw_le_put_u16(&f->data[6], m->p_max_crank_raw);
     rw_e2e_protect(RW_DATAID_CYCLE, m->counter, f->data, 8u);
     return RW_OK;
 }
@@ -548,9 +525,9 @@ rw_status_t rw_proto_dec_cycle(const rw_can_frame_t *f, rw_msg_cycle_t *m)
     }
     m->flags = (uint8_t)(f->data[1] >> 4);
     m->counter = (uint8_t)(f->data[1] & 0x0Fu);
-    m->cycle = get_u16(&f->data[2]);
-    m->p_max_raw = get_u16(&f->data[4]);
-    m->p_max_crank_raw = get_u16(&f->data[6]);
+    m->cycle = rw_le_get_u16(&f->data[2]);
+    m->p_max_raw = rw_le_get_u16(&f->data[4]);
+    m->p_max_crank_raw = rw_le_get_u16(&f->data[6]);
     return RW_OK;
 }
 
@@ -565,8 +542,8 @@ rw_status_t rw_proto_enc_status(const rw_msg_status_t *m, uint8_t sa, rw_can_fra
     frame_init(f, RW_PRIO_STATUS, RW_PGN_STATUS, sa, 8u, 0u);
     f->data[1] = (uint8_t)(m->state << 4);
     f->data[2] = m->flags;
-    put_u16(&f->data[3], m->crank_raw);
-    put_u16(&f->data[5], m->speed_raw);
+    rw_le_put_u16(&f->data[3], m->crank_raw);
+    rw_le_put_u16(&f->data[5], m->speed_raw);
     f->data[7] = m->n_faults;
     rw_e2e_protect(RW_DATAID_STATUS, m->counter, f->data, 8u);
     return RW_OK;
@@ -587,8 +564,8 @@ rw_status_t rw_proto_dec_status(const rw_can_frame_t *f, rw_msg_status_t *m)
     m->state = (uint8_t)(f->data[1] >> 4);
     m->counter = (uint8_t)(f->data[1] & 0x0Fu);
     m->flags = f->data[2];
-    m->crank_raw = get_u16(&f->data[3]);
-    m->speed_raw = get_u16(&f->data[5]);
+    m->crank_raw = rw_le_get_u16(&f->data[3]);
+    m->speed_raw = rw_le_get_u16(&f->data[5]);
     m->n_faults = f->data[7];
     return RW_OK;
 }
@@ -601,7 +578,7 @@ rw_status_t rw_proto_enc_diag(const rw_msg_diag_t *m, uint8_t sa, rw_can_frame_t
     frame_init(f, RW_PRIO_DIAG, RW_PGN_DIAG, sa, 8u, 0u);
     f->data[1] = 0x00u;
     f->data[2] = m->index;
-    put_u32(&f->data[4], m->value);
+    rw_le_put_u32(&f->data[4], m->value);
     rw_e2e_protect(RW_DATAID_DIAG, m->counter, f->data, 8u);
     return RW_OK;
 }
@@ -621,7 +598,7 @@ rw_status_t rw_proto_dec_diag(const rw_can_frame_t *f, rw_msg_diag_t *m)
     }
     m->counter = (uint8_t)(f->data[1] & 0x0Fu);
     m->index = f->data[2];
-    m->value = get_u32(&f->data[4]);
+    m->value = rw_le_get_u32(&f->data[4]);
     return RW_OK;
 }
 

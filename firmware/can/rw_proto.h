@@ -185,7 +185,7 @@ rw_status_t rw_proto_enc_request(uint32_t pgn, uint8_t da, uint8_t sa, rw_can_fr
 /** Decode a request; *da_out is its destination (0xFF = global). */
 rw_status_t rw_proto_dec_request(const rw_can_frame_t *f, uint32_t *pgn, uint8_t *da_out);
 
-/** Per-ring outputs of one completed cycle (estimator, issue 6). */
+/** Per-ring outputs of one completed cycle (estimator). */
 typedef struct {
     float h_min_m;       /**< minimum nominal film over the cycle [m], -100e-6..542e-6 (negative: mixed lubrication) */
     float w_asp_max_n;   /**< peak asperity contact load [N], 0..128e3 */

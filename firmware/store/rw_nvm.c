@@ -1,5 +1,6 @@
 /* Power-cut-safe record store.  See rw_nvm.h and docs/NVM.md. */
 #include "rw_nvm.h"
+#include "rw_le.h"
 
 #define CHUNK 64u /* bytes per read / program on the stack */
 
@@ -26,19 +27,6 @@ uint32_t rw_crc32_update(uint32_t reg, const uint8_t *data, uint32_t len)
 uint32_t rw_crc32(const uint8_t *data, uint32_t len)
 {
     return rw_crc32_update(0xFFFFFFFFu, data, len) ^ 0xFFFFFFFFu;
-}
-
-static void put_u32(uint8_t *p, uint32_t v)
-{
-    p[0] = (uint8_t)(v & 0xFFu);
-    p[1] = (uint8_t)((v >> 8) & 0xFFu);
-    p[2] = (uint8_t)((v >> 16) & 0xFFu);
-    p[3] = (uint8_t)(v >> 24);
-}
-
-static uint32_t get_u32(const uint8_t *p)
-{
-    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
 }
 
 static uint32_t align8(uint32_t n)
@@ -152,8 +140,8 @@ static slot_kind_t slot_check(rw_nvm_t *nvm, uint32_t page, uint32_t slot, uint3
         hal_read(nvm, a + nvm->slot_bytes - RW_NVM_TRAILER_BYTES, tr, RW_NVM_TRAILER_BYTES) < 0) {
         return SLOT_IOERR;
     }
-    s = get_u32(&hdr[4]);
-    if (get_u32(&tr[0]) != RW_NVM_COMMIT || get_u32(&tr[4]) != ~s) {
+    s = rw_le_get_u32(&hdr[4]);
+    if (rw_le_get_u32(&tr[0]) != RW_NVM_COMMIT || rw_le_get_u32(&tr[4]) != ~s) {
         int bl = is_blank(nvm, a, nvm->slot_bytes);
         if (bl < 0) {
             return SLOT_IOERR;
@@ -161,7 +149,7 @@ static slot_kind_t slot_check(rw_nvm_t *nvm, uint32_t page, uint32_t slot, uint3
         return bl ? SLOT_BLANK : SLOT_TORN;
     }
     n = (uint32_t)hdr[8] | ((uint32_t)hdr[9] << 8);
-    if (get_u32(&hdr[0]) != RW_NVM_MAGIC || s == 0u || s == 0xFFFFFFFFu || n > nvm->max_payload) {
+    if (rw_le_get_u32(&hdr[0]) != RW_NVM_MAGIC || s == 0u || s == 0xFFFFFFFFu || n > nvm->max_payload) {
         return SLOT_CORRUPT;
     }
     reg = rw_crc32_update(0xFFFFFFFFu, hdr, 12u);
@@ -172,7 +160,7 @@ static slot_kind_t slot_check(rw_nvm_t *nvm, uint32_t page, uint32_t slot, uint3
         }
         reg = rw_crc32_update(reg, buf, k);
     }
-    if ((reg ^ 0xFFFFFFFFu) != get_u32(&hdr[12])) {
+    if ((reg ^ 0xFFFFFFFFu) != rw_le_get_u32(&hdr[12])) {
         return SLOT_CORRUPT;
     }
     *seq = s;
@@ -286,15 +274,15 @@ static int write_slot(rw_nvm_t *nvm, uint32_t a, const uint8_t *payload, uint32_
     uint32_t off;
     uint32_t i;
     uint32_t crc;
-    put_u32(&buf[0], RW_NVM_MAGIC);
-    put_u32(&buf[4], seq);
+    rw_le_put_u32(&buf[0], RW_NVM_MAGIC);
+    rw_le_put_u32(&buf[4], seq);
     buf[8] = (uint8_t)(len & 0xFFu);
     buf[9] = (uint8_t)(len >> 8);
     buf[10] = (uint8_t)(fmt & 0xFFu);
     buf[11] = (uint8_t)(fmt >> 8);
     crc = rw_crc32_update(0xFFFFFFFFu, buf, 12u);
     crc = rw_crc32_update(crc, payload, len) ^ 0xFFFFFFFFu;
-    put_u32(&buf[12], crc);
+    rw_le_put_u32(&buf[12], crc);
     if (hal_program(nvm, a, buf, RW_NVM_HDR_BYTES) < 0) {
         return -1;
     }
@@ -308,8 +296,8 @@ static int write_slot(rw_nvm_t *nvm, uint32_t a, const uint8_t *payload, uint32_
             return -1;
         }
     }
-    put_u32(&buf[0], RW_NVM_COMMIT);
-    put_u32(&buf[4], ~seq);
+    rw_le_put_u32(&buf[0], RW_NVM_COMMIT);
+    rw_le_put_u32(&buf[4], ~seq);
     return hal_program(nvm, a + nvm->slot_bytes - RW_NVM_TRAILER_BYTES, buf, RW_NVM_TRAILER_BYTES) < 0 ? -1 : 0;
 }
 

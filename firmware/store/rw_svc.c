@@ -1,5 +1,6 @@
 /* Persistent wear record and authenticated service operations.  See rw_svc.h and docs/NVM.md. */
 #include "rw_svc.h"
+#include "rw_le.h"
 
 #include "rw_proto.h"
 #include "rw_sha256.h"
@@ -28,25 +29,6 @@ static int cfg_ok(const rw_svc_cfg_t *c)
     return c->commit_every_cycles >= 1u && c->challenge_timeout_us >= 1000u && c->delay_base_us <= c->delay_max_us &&
            c->delay_max_us <= 3600000000u && c->lockout_us >= 1000u && c->lockout_after >= 1u &&
            c->lockout_after <= 100u && c->nonce_block >= 1u && c->nonce_block <= 4096u && c->sa < 0xFEu;
-}
-
-static void put_u16(uint8_t *p, uint16_t v)
-{
-    p[0] = (uint8_t)(v & 0xFFu);
-    p[1] = (uint8_t)(v >> 8);
-}
-
-static void put_u32(uint8_t *p, uint32_t v)
-{
-    p[0] = (uint8_t)(v & 0xFFu);
-    p[1] = (uint8_t)((v >> 8) & 0xFFu);
-    p[2] = (uint8_t)((v >> 16) & 0xFFu);
-    p[3] = (uint8_t)(v >> 24);
-}
-
-static uint32_t get_u32(const uint8_t *p)
-{
-    return (uint32_t)p[0] | ((uint32_t)p[1] << 8) | ((uint32_t)p[2] << 16) | ((uint32_t)p[3] << 24);
 }
 
 static void bytes_zero(uint8_t *p, uint32_t n)
@@ -148,8 +130,8 @@ static void send_result(rw_svc_t *svc, uint8_t op_table, rw_svc_result_t code, u
     uint64_t until = svc->locked ? svc->lock_until_us : svc->next_chal_us;
     b[0] = op_table;
     b[1] = (uint8_t)code;
-    put_u16(&b[2], svc->rec.auth_fail_run);
-    put_u16(&b[4], wait_100ms(until, now));
+    rw_le_put_u16(&b[2], svc->rec.auth_fail_run);
+    rw_le_put_u16(&b[4], wait_100ms(until, now));
     txq_put(svc, RW_SVC_RSP_RESULT, b);
 }
 
@@ -269,7 +251,7 @@ void rw_svc_mac(const uint8_t *key, uint32_t key_len, uint8_t ecu_sa, const uint
     m[0] = ecu_sa;
     m[1] = op_table;
     m[2] = index;
-    put_u32(&m[3], value_pm);
+    rw_le_put_u32(&m[3], value_pm);
     m[7] = 0u;
     rw_hmac_sha256_init(&h, key, key_len);
     rw_hmac_sha256_update(&h, label, 6u);
@@ -325,7 +307,7 @@ static void apply(rw_svc_t *svc)
     }
     r->op_seq++;
     lg = &r->log[r->log_head % RW_WEAR_REC_LOG];
-    lg->nonce = get_u32(svc->chal);
+    lg->nonce = rw_le_get_u32(svc->chal);
     lg->value_pm = svc->chal_value_pm;
     lg->cycles = (uint32_t)(r->cycles & 0xFFFFFFFFu);
     lg->seq = (uint16_t)(r->op_seq & 0xFFFFu);
@@ -415,7 +397,7 @@ static void issue_challenge(rw_svc_t *svc, const uint8_t *b, uint64_t now)
     if (svc->entropy.fill != NULL) {
         (void)svc->entropy.fill(svc->entropy.ctx, ent, 8u);
     }
-    put_u32(ctr4, svc->nonce_next);
+    rw_le_put_u32(ctr4, svc->nonce_next);
     rw_hmac_sha256_init(&h, svc->key, svc->key_len);
     rw_hmac_sha256_update(&h, label, 4u);
     rw_hmac_sha256_update(&h, ctr4, 4u);
@@ -433,7 +415,7 @@ static void issue_challenge(rw_svc_t *svc, const uint8_t *b, uint64_t now)
     svc->chal_t_us = now;
     svc->chal_op_table = op_table;
     svc->chal_index = b[1];
-    svc->chal_value_pm = get_u32(&b[2]);
+    svc->chal_value_pm = rw_le_get_u32(&b[2]);
     svc->next_chal_us = now + svc->cfg->challenge_gap_us;
     svc->mac_mask = 0u;
     for (i = 0u; i < 6u; ++i) {
@@ -492,7 +474,7 @@ static void read_status(rw_svc_t *svc)
     b[0] = (uint8_t)(svc->flags | (svc->key_len != 0u ? RW_SVC_F_KEY : 0u) | (svc->locked ? RW_SVC_F_LOCKED : 0u) |
                      (svc->chal_live ? RW_SVC_F_CHALLENGE : 0u));
     b[1] = (uint8_t)(bad > 255u ? 255u : bad);
-    put_u32(&b[2], svc->nvm.seq);
+    rw_le_put_u32(&b[2], svc->nvm.seq);
     txq_put(svc, RW_SVC_RSP_STATUS, b);
 }
 
@@ -530,7 +512,7 @@ static void read_step(rw_svc_t *svc)
         } else {
             b[0] = (uint8_t)(i - 1u);
             b[1] = 0xFFu;
-            put_u32(&b[2], counter_value(svc, i - 1u));
+            rw_le_put_u32(&b[2], counter_value(svc, i - 1u));
             txq_put(svc, RW_SVC_RSP_COUNTER, b);
         }
         if (i >= (uint32_t)RW_SVC_CNT_N) {
@@ -541,11 +523,11 @@ static void read_step(rw_svc_t *svc)
         if (i < nl) {
             b[0] = RW_SVC_TABLE_LINER;
             b[1] = (uint8_t)i;
-            put_u32(&b[2], fm_to_pm(r->liner_fm[i]));
+            rw_le_put_u32(&b[2], fm_to_pm(r->liner_fm[i]));
         } else {
             b[0] = RW_SVC_TABLE_RING;
             b[1] = (uint8_t)(i - nl);
-            put_u32(&b[2], fm_to_pm(r->ring_fm[i - nl]));
+            rw_le_put_u32(&b[2], fm_to_pm(r->ring_fm[i - nl]));
         }
         txq_put(svc, RW_SVC_RSP_DATA, b);
         if (i + 1u >= nl + RW_WEAR_REC_RINGS) {
@@ -557,12 +539,12 @@ static void read_step(rw_svc_t *svc)
         b[0] = (uint8_t)age;
         if ((i & 1u) == 0u) {
             b[1] = lg->op_table;
-            put_u16(&b[2], lg->seq);
+            rw_le_put_u16(&b[2], lg->seq);
             b[4] = lg->index;
             b[5] = r->log_count;
             txq_put(svc, RW_SVC_RSP_LOG, b);
         } else {
-            put_u32(&b[2], lg->cycles);
+            rw_le_put_u32(&b[2], lg->cycles);
             txq_put(svc, RW_SVC_RSP_LOG2, b);
         }
         if (i + 1u >= 2u * r->log_count) {

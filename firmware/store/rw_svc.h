@@ -1,7 +1,7 @@
 /**
  * @file rw_svc.h
  * @brief Persistent wear record + authenticated service operations over CAN
- *        (issue 8; docs/NVM.md, frames in docs/PROTOCOL.md "Service").
+ *        (docs/NVM.md, frames in docs/PROTOCOL.md "Service").
  *
  * Owns the rw_wear_rec_t and its rw_nvm store: mounts it at init (newest
  * valid record, or an empty table and a fault), commits it every
@@ -37,6 +37,7 @@
 #include <stdint.h>
 
 #include "rw_hal_can.h"
+#include "rw_hal_entropy.h"
 #include "rw_nvm.h"
 #include "rw_wear_rec.h"
 
@@ -128,12 +129,9 @@ RW_STATIC_ASSERT(sizeof(rw_svc_cfg_t) == 32, rw_svc_cfg_t_size);
 
 void rw_svc_cfg_default(rw_svc_cfg_t *cfg);
 
-/** Entropy source for challenges (a TRNG on the target, getrandom on the host); may be absent
- *  (fill NULL): challenges are then fresh by the counter but predictable to no one without the key. */
-typedef struct {
-    void *ctx;
-    int (*fill)(void *ctx, uint8_t *buf, uint32_t len); /**< RW_OK or < 0; never blocks */
-} rw_svc_entropy_t;
+/** Entropy source for challenges (hal/rw_hal_entropy.h); may be absent (fill NULL): challenges
+ *  are then fresh by the counter but predictable to no one without the key. */
+typedef rw_hal_entropy_t rw_svc_entropy_t;
 
 #define RW_SVC_KEY_MIN 16u
 #define RW_SVC_KEY_MAX 64u

@@ -5,7 +5,7 @@
  *        format RW_WEAR_REC_VERSION).  docs/NVM.md has the byte layout.
  *
  * Ownership: one rw_wear_rec_t lives in rw_svc_t (rw_svc_rec() returns it).
- * The estimator (issue 6) accumulates its wear increments into liner_fm /
+ * The estimator accumulates its wear increments into liner_fm /
  * ring_fm there (or copies its table in before a commit); an authenticated
  * service operation (CLEAR / WRITE / REBASE) changes the same table and
  * increments rw_svc_t.generation, so a copy kept elsewhere must be re-read

@@ -18,8 +18,9 @@
  * into both builds so the same unit tests run in both precisions on the host
  * and on the target.
  *
- * `RW_DECL()` declares a pair of prototypes in a header: the types in it are
- * written with `RW_R`, which it replaces by float resp. double.
+ * A header declares both variants of a kernel explicitly (float and double
+ * prototypes side by side, e.g. rw_gt.h); only the definitions come from the
+ * template.
  */
 #ifndef RW_REAL_H
 #define RW_REAL_H

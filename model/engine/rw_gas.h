@@ -12,7 +12,8 @@
  *   r_c    = (2/(k+1))^(k/(k-1))           (0.5457 for k = 1.3: the study's 0.546)
  *
  * (Heywood, Internal Combustion Engine Fundamentals, App. C; the study's
- * Eq. 15 with its typos corrected as in REFERENCES.md; the study's "2g" is the
+ * Eq. 15 with its repeated indices corrected: gap i joins chamber i-1 to i, and its
+ * critical ratio 0.546 is that of k = 1.3; the study's "2g" is the
  * kgf unit factor and does not appear in SI.)  The sign gives the direction:
  * the result is positive when gas flows from a to b.
  *

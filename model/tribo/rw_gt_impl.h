@@ -64,7 +64,8 @@ static RW_REAL RW_FN(rw_gt_fit_)(const RW_REAL *c, RW_REAL h)
     return RW_FN(rw_exp)(g - RW_C(0.5) * h * h);
 }
 
-/* Study Eqs. 11-12 (typo-corrected reading, shared/REFERENCES.md). */
+/* Study Eqs. 11-12, read as F(H) = A exp(a ln(4-H) + b (ln(4-H))^2) for H <= 3.5 (the
+ * printed form has typos; this reading is continuous with the second branch at 3.5). */
 static RW_REAL RW_FN(rw_gt_study_)(RW_REAL h, RW_REAL a0, RW_REAL a1, RW_REAL a2, RW_REAL b0,
                                    RW_REAL b1)
 {

@@ -6,9 +6,8 @@
  * H = h / sigma (nominal film over composite rms roughness).  gamma is the
  * Peklenik surface pattern parameter (ratio of x to y correlation lengths;
  * 1 = isotropic, > 1 longitudinal, < 1 transverse).  Coefficients: Patir &
- * Cheng (1978) Tables 1-2 and (1979) Tables 2-3, as tabulated in
- * shared/REFERENCES.md (foam-extend flowFactorsPatirCheng, R. Boman's EHD
- * code).  The phi_fp coefficients D, s for gamma != 1 are Patir & Cheng
+ * Cheng (1978) Tables 1-2 and (1979) Tables 2-3, as also tabulated in
+ * foam-extend's flowFactorsPatirCheng and R. Boman's EHD code.  The phi_fp coefficients D, s for gamma != 1 are Patir & Cheng
  * (1979) Table 3; only gamma = 1 is cross-checked by published spot values.
  *
  * Between the tabulated gammas {1/9, 1/6, 1/3, 1, 3, 6, 9} each factor is
