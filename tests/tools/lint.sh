@@ -38,26 +38,40 @@ for f in "${fw[@]}"; do
         -ffreestanding -fno-math-errno -fsyntax-only "${inc_fw[@]}" "$f" || { echo "lint: $f fails the firmware flags"; fail=1; }
 done
 
-# 2a. cppcheck
+# 2a. cppcheck (one process, $jobs threads)
+jobs_n=${LINT_JOBS:-$(nproc 2>/dev/null || echo 2)}
 if ! cppcheck --quiet --std=c99 --enable=warning,style,performance,portability --error-exitcode=1 \
         --inline-suppr --suppress=missingIncludeSystem --suppress=unusedFunction \
         --suppress=variableScope --suppress=constParameter --suppress=constParameterPointer \
-        -D__GNUC__ "${inc_host[@]}" "${fw[@]}" "${host[@]}" 2>&1; then
+        -j "$jobs_n" -D__GNUC__ "${inc_host[@]}" "${fw[@]}" "${host[@]}" 2>&1; then
     echo "lint: cppcheck found problems (above)"; fail=1
 fi
 
-# 2b. clang-tidy (firmware side with the freestanding flags, host side hosted)
-tidy() {
-    local out
-    out=$(clang-tidy --quiet --config-file="$root/.clang-tidy" "$@" 2>&1) || { echo "$out" | grep -v -e '^[0-9]* warnings* generated' ; return 1; }
-    return 0
+# 2b. clang-tidy (firmware side with the freestanding flags, host side hosted), one file per
+# process, $jobs_n at a time; each file's findings are printed in the order of the arguments
+tdir=$(mktemp -d)
+trap 'rm -rf "$tdir"' EXIT
+tidy() { # tidy INDEX FILE -- FLAGS...
+    local idx=$1 f=$2 out
+    shift 2
+    if ! out=$(clang-tidy --quiet --config-file="$root/.clang-tidy" "$f" "$@" 2>&1); then
+        { echo "$out" | grep -v -e '^[0-9]* warnings* generated'; echo "lint: clang-tidy: $f"; } >"$tdir/$idx.out"
+    fi
 }
-for f in "${fw[@]}"; do
-    case "$f" in firmware/arm/*|hal/arm/*) flags=(--target=arm-none-eabi -mcpu=cortex-m4 -mfloat-abi=hard -mfpu=fpv4-sp-d16 -mthumb);; *) flags=();; esac
-    tidy "$f" -- -std=c99 -ffreestanding -fno-math-errno "${flags[@]}" "${inc_fw[@]}" || { echo "lint: clang-tidy: $f"; fail=1; }
+n=0
+for f in "${fw[@]}" "${host[@]}"; do
+    if [ $n -lt ${#fw[@]} ]; then
+        case "$f" in firmware/arm/*|hal/arm/*) flags=(--target=arm-none-eabi -mcpu=cortex-m4 -mfloat-abi=hard -mfpu=fpv4-sp-d16 -mthumb);; *) flags=();; esac
+        tidy "$n" "$f" -- -std=c99 -ffreestanding -fno-math-errno "${flags[@]}" "${inc_fw[@]}" &
+    else
+        tidy "$n" "$f" -- -std=c99 -D_POSIX_C_SOURCE=200809L "${inc_host[@]}" &
+    fi
+    n=$((n + 1))
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs_n" ]; do wait -n; done
 done
-for f in "${host[@]}"; do
-    tidy "$f" -- -std=c99 -D_POSIX_C_SOURCE=200809L "${inc_host[@]}" || { echo "lint: clang-tidy: $f"; fail=1; }
+wait
+for ((i = 0; i < n; ++i)); do
+    if [ -f "$tdir/$i.out" ]; then cat "$tdir/$i.out"; fail=1; fi
 done
 
 if [ $fail -eq 0 ]; then
