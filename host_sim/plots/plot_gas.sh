@@ -34,29 +34,44 @@ ngap=$((nch + 1))
 gnuplot <<GP
 set datafile separator ","
 set terminal pngcairo size 1200,900 font "DejaVu Sans,11" noenhanced
-set key autotitle columnhead
 set grid
 set xrange [0:720]
 set xtics 90
+# one colour per ring (gap k and the chamber below ring k: colour k) in every panel
+set linetype 1 lc rgb "#1f77b4"
+set linetype 2 lc rgb "#ff7f0e"
+set linetype 3 lc rgb "#2ca02c"
+set linetype 4 lc rgb "#d62728"
+set linetype 5 lc rgb "#9467bd"
+set linetype 6 lc rgb "#8c564b"
+set linetype 7 lc rgb "#e377c2"
+set linetype 8 lc rgb "#7f7f7f"
+set linetype cycle 8
+set key outside right top Left reverse
+set lmargin at screen 0.08
+set rmargin at screen 0.80
 set output "$out/gas_pressure.png"
-set multiplot layout 2,1 title "Cylinder and inter-ring gas pressure (cf. study Fig. 9)"
+set multiplot layout 2,1 title "Cylinder and inter-ring gas pressure (cf. study Fig. 9); p_k: chamber below ring k"
 set ylabel "pressure [MPa]"
 set xlabel "crank angle [deg] (firing TDC = 360)"
-plot "$csv" using 1:(\$2/1e6) with lines lw 2 title "p_cyl", \
-     for [i=1:$nch] "" using 1:(column(2+i)/1e6) with lines lw 2 title sprintf("p%d (below ring %d)", i, i)
+plot "$csv" using 1:(\$2/1e6) skip 1 with lines lw 2 lc rgb "black" title "p_cyl", \
+     for [i=1:$nch] "" using 1:(column(2+i)/1e6) skip 1 with lines lw 2 lc i title sprintf("p%d (below ring %d)", i, i)
 set logscale y
+set format y "%g"
 set ylabel "pressure [MPa], log scale"
-plot "$csv" using 1:(\$2/1e6) with lines lw 2 title "p_cyl", \
-     for [i=1:$nch] "" using 1:(column(2+i)/1e6) with lines lw 2 title sprintf("p%d", i)
+plot "$csv" using 1:(\$2/1e6) skip 1 with lines lw 2 lc rgb "black" title "p_cyl", \
+     for [i=1:$nch] "" using 1:(column(2+i)/1e6) skip 1 with lines lw 2 lc i title sprintf("p%d (below ring %d)", i, i)
 unset multiplot
 unset logscale y
+set format y "%g"
 set output "$out/gas_flow.png"
-set multiplot layout 2,1 title "Gas mass flow through the ring gaps, + downward (cf. study Fig. 10)"
+set multiplot layout 2,1 title "Gas mass flow through the ring gaps, + downward (cf. study Fig. 10); colour k: gap of ring k in both panels"
 set ylabel "mass flow [g/s]"
 set xlabel "crank angle [deg] (firing TDC = 360)"
-plot for [i=1:$ngap] "$csv" using 1:(column(2+$nch+i)*1e3) with lines lw 2 title sprintf("gap %d", i)
-set ylabel "mass flow [g/s] (gaps 2..$ngap)"
-plot for [i=2:$ngap] "$csv" using 1:(column(2+$nch+i)*1e3) with lines lw 2 title sprintf("gap %d", i)
+set title "all gaps"
+plot for [i=1:$ngap] "$csv" using 1:(column(2+$nch+i)*1e3) skip 1 with lines lw 2 lc i title sprintf("gap %d (ring %d)", i, i)
+set title "gaps 2..$ngap enlarged"
+plot for [i=2:$ngap] "$csv" using 1:(column(2+$nch+i)*1e3) skip 1 with lines lw 2 lc i title sprintf("gap %d (ring %d)", i, i)
 unset multiplot
 GP
 echo "$out/gas_pressure.png"
