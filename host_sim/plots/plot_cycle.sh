@@ -1,23 +1,35 @@
 #!/usr/bin/env bash
 # Render `ringsim cycle` results as PNG (study Figs. 11-16).
-#   usage: plot_cycle.sh CYCLEDIR OUTDIR
-# Reads CYCLEDIR/ring<i>.csv and CYCLEDIR/field_ring<i>_<deg>.csv and writes
+#   usage: plot_cycle.sh [--fields-only] CYCLEDIR OUTDIR
+# Reads CYCLEDIR/ring<i>.csv, CYCLEDIR/field_ring<i>_<deg>.csv and (for the mesh
+# named in the titles) CYCLEDIR/cycle.json, and writes
 #   OUTDIR/cycle_friction.png   total friction per ring over crank angle, rings
 #                               2..n enlarged, and hydrodynamic vs asperity
 #                               friction of ring 1 (cf. study Fig. 11)
 #   OUTDIR/cycle_heat_flux.png  friction heat flux per ring (cf. study Fig. 12)
-#   OUTDIR/cycle_min_film.png   minimum film thickness per ring, the minimum of
-#                               each ring marked (cf. study Fig. 14)
-#   OUTDIR/field_tdc_ring<i>.png     for every field snapshot at 360 deg:
-#   OUTDIR/field_<deg>deg_ring<i>.png and at any other angle: film pressure,
-#                               nominal film and elastic deformation over the
-#                               face as pm3d surfaces (cf. study Figs. 13, 15,
-#                               16); line plots over x when the run had ny = 1
-# Needs gnuplot (Debian/Ubuntu: apt-get install -y gnuplot-nox); installs it
-# with apt-get when missing and running as root.
+#   OUTDIR/cycle_min_film.png   minimum nominal film (mean-plane gap) per ring,
+#                               the minimum of each ring marked (cf. study Fig. 14)
+# and for the field snapshots at each crank angle D (<tag> = tdc for 360, else <D>deg):
+#   gap-resolved run (ny > 1): axial x circumferential maps of all rings, one PNG per
+#   field, every panel (all rings, all snapshot angles) on one colour scale:
+#     OUTDIR/field_map_pressure_<tag>.png  film pressure (cf. study Fig. 13)
+#     OUTDIR/field_map_film_<tag>.png      nominal film, mean-plane gap (cf. Fig. 15)
+#     OUTDIR/field_map_contact_<tag>.png   asperity contact pressure
+#     OUTDIR/field_map_deformation_<tag>.png  elastic deformation (cf. Fig. 16; not for
+#                                          a rigid run, whose deformation is zero)
+#   axisymmetric run (ny = 1):
+#     OUTDIR/field_axial_<tag>.png  pressure, film, contact, deformation over x, all rings
+# --fields-only: the field plots only (the crank-angle plots come from another run).
+# Prints the PNGs written, one a line.  Needs gnuplot (Debian/Ubuntu: apt-get install
+# -y gnuplot-nox); installs it with apt-get when missing and running as root.
 set -euo pipefail
+fields_only=0
+if [ $# -ge 1 ] && [ "$1" = "--fields-only" ]; then
+    fields_only=1
+    shift
+fi
 if [ $# -ne 2 ] || [ "$1" = "--help" ]; then
-    echo "usage: plot_cycle.sh CYCLEDIR OUTDIR" >&2
+    echo "usage: plot_cycle.sh [--fields-only] CYCLEDIR OUTDIR" >&2
     [ $# -eq 1 ] && [ "$1" = "--help" ] && exit 0
     exit 2
 fi
@@ -42,12 +54,24 @@ while [ -r "$dir/ring$((n + 1)).csv" ]; do
     head -1 "$dir/ring$n.csv" | grep -q '^crank_deg,h_min_m,h0_m,w_hydro_n,w_asp_n,f_hydro_n,f_asp_n,power_w,heat_flux_wpm2,' ||
         { echo "plot_cycle.sh: $dir/ring$n.csv: not a ringsim cycle ring CSV (header)" >&2; exit 1; }
 done
-# steps where the force balance failed (cycle.json): named on stderr and in the titles
+# the run (cycle.json): mesh and model for the titles, failed steps named on stderr and in the titles
+jnum() { grep -o "\"$2\":[-0-9.e+]*" "$1" | head -1 | cut -d: -f2; }
 failed=""
+run="ringsim: mesh not known (no cycle.json)"
 if [ -r "$dir/cycle.json" ]; then
     failed=$(grep -o '"ring":[0-9]*\|"failed_steps":[0-9]*' "$dir/cycle.json" |
         awk -F: '/ring/ { r = $2 } /failed/ { if ($2 > 0) s = s (s ? ", " : "") "ring " r ": " $2 } END { print s }')
+    j_nx=$(jnum "$dir/cycle.json" nx)
+    j_ny=$(jnum "$dir/cycle.json" ny)
+    j_step=$(jnum "$dir/cycle.json" step_deg)
+    j_nye=$(jnum "$dir/cycle.json" ny_elastic)
+    if [ "${j_nye:-0}" = 0 ]; then model="rigid ring (no elastic deformation)"; else model="elastic (deformation on ${j_nye} circumferential cells)"; fi
+    if [ "${j_ny:-1}" = 1 ]; then mesh="nx ${j_nx} axial cells, ny 1 (axisymmetric: the gap not resolved)"; else mesh="${j_nx}x${j_ny} cells (axial x circumferential, graded to the gap)"; fi
+    run="ringsim: $model, $mesh, ${j_step} deg steps"
 fi
+study="the study: 3D EHD with elastic deformation, gap resolved"
+if [ "${j_nye:-0}" = 0 ]; then notes="- rigid ring: no elastic deformation\\n  (the study: elastic, Fig. 16)"; else notes="- elastic deformation as the study"; fi
+notes="$notes\\n- coarse mesh: ${j_nx:-?} axial x ${j_ny:-?} circumferential\\n  cells, ${j_step:-?} deg crank steps\\n  (the study's mesh is not stated)"
 warn=""
 if [ -n "$failed" ]; then
     echo "plot_cycle.sh: warning: $dir/cycle.json reports failed steps ($failed); the curves include them" >&2
@@ -57,6 +81,17 @@ mkdir -p "$out"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
+cat >"$tmp/colours.gp" <<GP
+set linetype 1 lc rgb "#1f77b4"
+set linetype 2 lc rgb "#ff7f0e"
+set linetype 3 lc rgb "#2ca02c"
+set linetype 4 lc rgb "#d62728"
+set linetype 5 lc rgb "#9467bd"
+set linetype 6 lc rgb "#8c564b"
+set linetype 7 lc rgb "#e377c2"
+set linetype 8 lc rgb "#7f7f7f"
+set linetype cycle 8
+GP
 # common settings of the crank-angle plots (columns: 1 crank_deg, 2 h_min_m,
 # 6 f_hydro_n, 7 f_asp_n, 9 heat_flux_wpm2)
 cat >"$tmp/common.gp" <<GP
@@ -68,20 +103,13 @@ set xrange [0:720]
 set xtics 90
 set xlabel "crank angle [deg] (firing TDC = 360)"
 set key outside right top Left reverse spacing 1.2
-set linetype 1 lc rgb "#1f77b4"
-set linetype 2 lc rgb "#ff7f0e"
-set linetype 3 lc rgb "#2ca02c"
-set linetype 4 lc rgb "#d62728"
-set linetype 5 lc rgb "#9467bd"
-set linetype 6 lc rgb "#8c564b"
-set linetype 7 lc rgb "#e377c2"
-set linetype 8 lc rgb "#7f7f7f"
-set linetype cycle 8
+load "$tmp/colours.gp"
 set lmargin at screen 0.09
 set rmargin at screen 0.78
 rf(i) = sprintf("$dir/ring%d.csv", i)
 GP
 
+if [ "$fields_only" = 0 ]; then
 # the enlarged panels of rings 2..n only with more than one ring
 if [ "$n" -gt 1 ]; then
     fr_rows=3
@@ -101,7 +129,7 @@ fi
 gnuplot <<GP
 load "$tmp/common.gp"
 set output "$out/cycle_friction.png"
-set multiplot layout $fr_rows,1 title "Friction force per ring over the cycle, + toward BDC on the ring (cf. study Fig. 11)$warn"
+set multiplot layout $fr_rows,1 title "Friction force per ring over the cycle, + toward BDC on the ring (cf. study Fig. 11)\n$run; $study$warn"
 set ylabel "total friction [kN]"
 set title "total friction f_hydro + f_asp, all rings"
 plot for [i=1:$n] rf(i) using 1:((\$6 + \$7)/1e3) with lines lw 2 lc i title sprintf("ring %d", i)
@@ -120,7 +148,7 @@ gnuplot <<GP
 load "$tmp/common.gp"
 set terminal pngcairo size 1200,900 font "DejaVu Sans,11" noenhanced
 set output "$out/cycle_heat_flux.png"
-set multiplot layout $hf_rows,1 title "Friction heat flux per ring over the cycle: friction power / ring face area (cf. study Fig. 12)$warn"
+set multiplot layout $hf_rows,1 title "Friction heat flux per ring over the cycle: friction power / ring face area (cf. study Fig. 12)\n$run; $study$warn"
 set ylabel "heat flux [MW/m^2]"
 set title "all rings"
 plot for [i=1:$n] rf(i) using 1:(\$9/1e6) with lines lw 2 lc i title sprintf("ring %d", i)
@@ -141,99 +169,180 @@ for i in $(seq 1 "$n"); do
 done
 gnuplot <<GP
 load "$tmp/common.gp"
-set terminal pngcairo size 1200,700 font "DejaVu Sans,11" noenhanced
+set terminal pngcairo size 1200,760 font "DejaVu Sans,11" noenhanced
 set output "$out/cycle_min_film.png"
-set title "Minimum film thickness per ring over the cycle, dots: minimum of each ring (cf. study Fig. 14)$warn"
-set ylabel "minimum film thickness h_min [um]"
-set rmargin at screen 0.72
+set title "Minimum nominal film per ring over the cycle, dots: minimum of each ring (cf. study Fig. 14)\nh_min = smallest gap between the mean planes of ring and liner roughness; below 0 the asperities overlap (contact)\n$run; $study$warn"
+set ylabel "minimum nominal film h_min [um] (mean-plane gap, < 0: asperity contact)"
+set rmargin at screen 0.70
 set offsets 0, 0, graph 0.06, graph 0.06
-plot $curves$marks
+plot $curves$marks, 0 with lines lw 1 dt 2 lc rgb "gray30" title "h = 0 (mean planes touch)"
 GP
 echo "$out/cycle_min_film.png"
+fi
 
-# ---- fields: pressure, nominal film, deformation over the face
+# ---- fields over the ring face
 shopt -s nullglob
-for f in "$dir"/field_ring*_*.csv; do
-    base=$(basename "$f" .csv)
-    ring=$(echo "$base" | sed -n 's/^field_ring\([0-9]*\)_.*$/\1/p')
-    deg=${base#field_ring"${ring}"_}
-    if [ -z "$ring" ] || [ -z "$deg" ]; then continue; fi
+fields=("$dir"/field_ring*_*.csv)
+[ ${#fields[@]} -gt 0 ] || exit 0
+degs=""
+for f in "${fields[@]}"; do
     head -1 "$f" | grep -q '^x_m,y_m,p_pa,h_m,v_m,p_asp_pa' ||
         { echo "plot_cycle.sh: $f: not a ringsim field CSV (header)" >&2; exit 1; }
-    if [ "$deg" = 360 ]; then
-        png="$out/field_tdc_ring$ring.png"
-        when="TDC (360 deg)"
-    else
-        png="$out/field_${deg}deg_ring$ring.png"
-        when="$deg deg"
-    fi
-    ny=$(awk -F, 'NR > 1 && NF > 1 && !($2 in s) { s[$2] = 1; k++ } END { print k + 0 }' "$f")
-    rigid=$(awk -F, 'NR > 1 && NF > 1 && $5 + 0 != 0 { nz = 1 } END { print nz ? 0 : 1 }' "$f")
-    vnote=""
-    v3d=""
-    v2d=""
-    if [ "$rigid" = 1 ]; then
-        vnote=" (zero: rigid run)"
-        v3d="set zrange [-1:1]; set cbrange [-1:1]"
-        v2d="set yrange [-1:1]"
-    fi
-    if [ "$ny" -gt 1 ]; then
-        gnuplot <<GP
-set datafile separator ","
-set datafile columnheaders
-set terminal pngcairo size 1800,640 font "DejaVu Sans,11" noenhanced
-set output "$png"
-set multiplot layout 1,3 title "Ring $ring at $when: film fields over the ring face, unrolled from the gap (cf. study Figs. 13, 15, 16)"
-set pm3d depthorder border lc rgb "#404040" lw 0.3
-set palette rgbformulae 33,13,10
-set view 55,35
-set grid
-set xlabel "x, axial [mm]" offset 0,-0.5
-set ylabel "y, circumferential [mm]" offset 2,-1.5
-set xyplane 0
-set autoscale xfix
-set autoscale yfix
-set xtics 1 offset 0,-0.3
-set ytics 200 offset 1,-0.3
-set format z "%.3g"
-set format cb "%.3g"
-set colorbox vertical
-set title "film pressure p [MPa]"
-set zlabel "p [MPa]" rotate by 90
-splot "$f" using (\$1*1e3):(\$2*1e3):(\$3/1e6) with pm3d notitle
-set title "nominal film thickness h [um]"
-set zlabel "h [um]" rotate by 90
-splot "$f" using (\$1*1e3):(\$2*1e3):(\$4*1e6) with pm3d notitle
-set title "elastic deformation v [um]$vnote"
-set zlabel "v [um]" rotate by 90
-$v3d
-splot "$f" using (\$1*1e3):(\$2*1e3):(\$5*1e6) with pm3d notitle
-unset multiplot
-GP
-    else
-        gnuplot <<GP
-set datafile separator ","
-set datafile columnheaders
-set terminal pngcairo size 1200,1100 font "DejaVu Sans,11" noenhanced
-set output "$png"
-set multiplot layout 3,1 title "Ring $ring at $when: film over the ring face, axisymmetric run (ny = 1) (cf. study Figs. 13, 15, 16)"
-set grid
-set xlabel "x, axial position on the face [mm]"
-set format y "%.3g"
-set autoscale xfix
-set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
-set title "film pressure p [MPa]"
-set ylabel "p [MPa]"
-plot "$f" using (\$1*1e3):(\$3/1e6) with linespoints lw 2 pt 7 ps 0.6 lc rgb "#1f77b4" notitle
-set title "nominal film thickness h [um]"
-set ylabel "h [um]"
-plot "$f" using (\$1*1e3):(\$4*1e6) with linespoints lw 2 pt 7 ps 0.6 lc rgb "#ff7f0e" notitle
-set title "elastic deformation v [um]$vnote"
-set ylabel "v [um]"
-$v2d
-plot "$f" using (\$1*1e3):(\$5*1e6) with linespoints lw 2 pt 7 ps 0.6 lc rgb "#2ca02c" notitle
-unset multiplot
-GP
-    fi
-    echo "$png"
+    base=$(basename "$f" .csv)
+    deg=${base##*_}
+    case " $degs " in *" $deg "*) ;; *) degs="$degs $deg" ;; esac
 done
+degs=$(echo "$degs" | tr ' ' '\n' | grep . | sort -g | tr '\n' ' ')
+ny=$(awk -F, 'NR > 1 && NF >= 6 && !($2 in s) { s[$2] = 1; k++ } END { print k + 0 }' "${fields[0]}")
+rigid=$(cat "${fields[@]}" | awk -F, '$1 !~ /^x/ && NF >= 6 && $5 + 0 != 0 { nz = 1 } END { print nz ? 0 : 1 }')
+tag_of() { if [ "$1" = 360 ]; then echo tdc; else echo "${1}deg"; fi; }
+when_of() { if [ "$1" = 360 ]; then echo "TDC (360 deg)"; else echo "$1 deg"; fi; }
+# every field file as cells: xc,row,xlo,xhi,row-0.5,row+0.5,p [MPa],h [um],v [um],p_asp [MPa]
+# (x in mm; one row per circumferential cell: the mesh is graded to the gap) and the y of each row [mm]
+for f in "${fields[@]}"; do
+    b=$(basename "$f" .csv)
+    awk -F, 'NR > 1 && NF >= 6 { print $1 }' "$f" | sort -g -u >"$tmp/$b.xs"
+    awk -F, 'NR > 1 && NF >= 6 { print $2 }' "$f" | sort -g -u >"$tmp/$b.ys"
+    awk -F, -v xs="$tmp/$b.xs" -v ys="$tmp/$b.ys" '
+        BEGIN { while ((getline v < xs) > 0) { nx++; x[nx] = v + 0; ix[v + 0] = nx }
+                while ((getline v < ys) > 0) { nyy++; y[nyy] = v + 0; iy[v + 0] = nyy }
+                for (i = 1; i <= nx; i++) {
+                    lo[i] = (i > 1) ? (x[i - 1] + x[i]) / 2 : (nx > 1 ? x[1] - (x[2] - x[1]) / 2 : x[1] - 1e-4)
+                    hi[i] = (i < nx) ? (x[i] + x[i + 1]) / 2 : (nx > 1 ? x[nx] + (x[nx] - x[nx - 1]) / 2 : x[1] + 1e-4) } }
+        NR > 1 && NF >= 6 { i = ix[$1 + 0]; j = iy[$2 + 0] - 1
+            printf "%.6g,%d,%.6g,%.6g,%.1f,%.1f,%.6g,%.6g,%.6g,%.6g\n", $1 * 1e3, j, lo[i] * 1e3, hi[i] * 1e3, j - 0.5, j + 0.5,
+                   $3 / 1e6, $4 * 1e6, $5 * 1e6, $6 / 1e6 }' "$f" >"$tmp/$b.cells"
+done
+# one colour scale per field over all rings and snapshot angles: min max of columns 7..10
+cat "$tmp"/*.cells | awk -F, '{ for (c = 7; c <= 10; c++) { if (!s || $c < lo[c]) lo[c] = $c; if (!s || $c > hi[c]) hi[c] = $c } s = 1 }
+    END { for (c = 7; c <= 10; c++) { if (hi[c] <= lo[c]) { hi[c] = lo[c] + 1 } printf "%.6g %.6g\n", lo[c], hi[c] } }' >"$tmp/ranges"
+read -r p_lo p_hi < <(sed -n 1p "$tmp/ranges")
+read -r h_lo h_hi < <(sed -n 2p "$tmp/ranges")
+read -r v_lo v_hi < <(sed -n 3p "$tmp/ranges")
+read -r a_lo a_hi < <(sed -n 4p "$tmp/ranges")
+rings_of() { for f in "$dir"/field_ring*_"$1".csv; do b=$(basename "$f" .csv); b=${b#field_ring}; echo "${b%_*}"; done | sort -n; }
+
+if [ "$ny" -gt 1 ]; then
+    # one PNG per field and snapshot angle: a panel per ring and a panel of notes
+    quantities="pressure film contact"
+    [ "$rigid" = 1 ] || quantities="$quantities deformation"
+    for deg in $degs; do
+        rings=$(rings_of "$deg")
+        nr=$(echo "$rings" | wc -w)
+        cols=3
+        [ "$nr" -lt 3 ] && cols=$((nr + 1))
+        rows=$(((nr + 1 + cols - 1) / cols))
+        for q in $quantities; do
+            case $q in
+            pressure) col=7; lo=$p_lo; hi=$p_hi; unit="MPa"; sym="p"; what="film pressure p [MPa]"; fig="study Fig. 13" ;;
+            film) col=8; lo=$h_lo; hi=$h_hi; unit="um"; sym="h"; what="nominal film h [um] = mean-plane gap, < 0: asperity contact"; fig="study Fig. 15" ;;
+            contact) col=10; lo=$a_lo; hi=$a_hi; unit="MPa"; sym="p_asp"; what="asperity contact pressure p_asp [MPa] (Greenwood-Tripp)"; fig="the study's W_A, not drawn there" ;;
+            deformation) col=9; lo=$v_lo; hi=$v_hi; unit="um"; sym="v"; what="elastic deformation v [um]"; fig="study Fig. 16" ;;
+            esac
+            png="$out/field_map_${q}_$(tag_of "$deg").png"
+            # pressures span decades between the rings: a log colour scale (contact: down
+            # to 1e-4 of its maximum, smaller shown at the bottom colour)
+            cbset="unset logscale cb; set cbrange [$lo:$hi]"
+            val="$col"
+            scale="linear"
+            case $q in
+            pressure | contact)
+                floor=$(awk -v lo="$lo" -v hi="$hi" 'BEGIN { f = hi * 1e-4; if (lo > f) f = lo; printf "%.3g", f }')
+                if awk -v f="$floor" -v hi="$hi" 'BEGIN { exit !(f > 0 && hi / f > 20) }'; then
+                    cbset="set logscale cb; set cbrange [$floor:$hi]"
+                    val="(column($col) > $floor ? column($col) : $floor)"
+                    scale="logarithmic"
+                    [ "$(awk -v f="$floor" -v lo="$lo" 'BEGIN { print (lo < f) }')" = 1 ] && scale="$scale;\\nbelow $floor $unit: the bottom colour"
+                fi
+                ;;
+            esac
+            body=""
+            for r in $rings; do
+                c="$tmp/field_ring${r}_$deg.cells"
+                read -r mn mx < <(awk -F, -v c=$col '{ if (!s || $c < a) a = $c; if (!s || $c > b) b = $c; s = 1 } END { if (a != 0 && b > 0 && a < b * 1e-6) printf "~0 %.3g\n", b; else printf "%.3g %.3g\n", a, b }' "$c")
+                nrow=$(wc -l <"$tmp/field_ring${r}_$deg.ys")
+                every=$(((nrow + 11) / 12))
+                ytics=$(awk -v e="$every" '{ if ((NR - 1) % e == 0) printf "%s\"%.3g\" %d", (k++ ? ", " : ""), $1 * 1e3, NR - 1 }' "$tmp/field_ring${r}_$deg.ys")
+                body="$body
+set title \"ring $r: $sym from $mn to $mx $unit\"
+set ytics ($ytics)
+set yrange [-0.5:$nrow - 0.5]
+plot \"$c\" using 1:2:3:4:5:6:$val with boxxyerror fs solid 1.0 noborder lc palette notitle"
+            done
+            gnuplot <<GP
+set datafile separator ","
+set terminal pngcairo size 1800,$((rows * 470 + 90)) font "DejaVu Sans,11" noenhanced
+set output "$png"
+set multiplot layout $rows,$cols title "Ring faces at $(when_of "$deg"): $what, unrolled from the gap (cf. $fig); colour: $sym [$unit]\n$run; $study$warn"
+set palette defined (0 "#30123b", 0.15 "#4662d7", 0.3 "#36aaf9", 0.45 "#1ae4b6", 0.6 "#72fe5e", 0.75 "#c7ef34", 0.87 "#faba39", 1 "#e4460a")
+$cbset
+set xlabel "x, axial from the face centre [mm]"
+set ylabel "y from the gap end [mm]\n(one row per cell, graded: not to scale)"
+set autoscale xfix
+set tics out
+set grid front
+set mxtics 2
+$body
+unset title
+unset tics
+unset border
+unset colorbox
+unset grid
+unset xlabel
+unset ylabel
+set xrange [0:1]
+set yrange [0:1]
+set label 1 "One colour scale in every panel ($scale):\n$sym from $(awk -v a="$lo" -v b="$hi" 'BEGIN { if (a != 0 && b > 0 && a < b * 1e-6) print "~0"; else printf "%.3g", a }') to $(printf '%.3g' "$hi") $unit\n(min and max over all rings\nand snapshot angles of this run)\n\ny: circumferential position from one\nend of the gap (0) round to the other;\nthe cells are graded towards the gap.\n\nDiffers from the study (its Figs. 13, 15, 16):\n$notes" at 0.0,0.97 left front font ",12"
+plot -1 notitle
+unset multiplot
+GP
+            echo "$png"
+        done
+    done
+else
+    # axisymmetric: the fields over x, all rings in each panel
+    for deg in $degs; do
+        rings=$(rings_of "$deg")
+        png="$out/field_axial_$(tag_of "$deg").png"
+        pl() { # column, then the plot list
+            local s="" r
+            for r in $rings; do
+                s="$s${s:+, }\"$tmp/field_ring${r}_$deg.cells\" using 1:$1 with linespoints lw 2 pt 7 ps 0.5 lc $r title \"ring $r\""
+            done
+            echo "$s"
+        }
+        vnote=""
+        vrange=""
+        if [ "$rigid" = 1 ]; then
+            vnote=" (rigid run: zero)"
+            vrange="set yrange [-1:1]"
+        fi
+        gnuplot <<GP
+set datafile separator ","
+set terminal pngcairo size 1500,1000 font "DejaVu Sans,11" noenhanced
+set output "$png"
+load "$tmp/colours.gp"
+set multiplot layout 2,2 title "Ring faces at $(when_of "$deg") over the axial position (cf. study Figs. 13, 15, 16, there over the circumference too)\n$run; $study$warn"
+set grid
+set key top right
+set xlabel "x, axial from the face centre [mm]"
+set format y "%.3g"
+set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
+set title "film pressure p"
+set ylabel "p [MPa]"
+plot $(pl 7)
+set title "nominal film h (mean-plane gap; < 0: asperity contact)"
+set ylabel "h [um]"
+plot $(pl 8), 0 with lines dt 2 lc rgb "gray30" notitle
+set title "asperity contact pressure p_asp"
+set ylabel "p_asp [MPa]"
+plot $(pl 10)
+set title "elastic deformation v$vnote"
+set ylabel "v [um]"
+$vrange
+plot $(pl 9)
+unset multiplot
+GP
+        echo "$png"
+    done
+fi
