@@ -65,11 +65,11 @@ if [ -r "$dir/cycle.json" ]; then
     j_ny=$(jnum "$dir/cycle.json" ny)
     j_step=$(jnum "$dir/cycle.json" step_deg)
     j_nye=$(jnum "$dir/cycle.json" ny_elastic)
-    if [ "${j_nye:-0}" = 0 ]; then model="rigid ring (no elastic deformation)"; else model="elastic (deformation on ${j_nye} circumferential cells)"; fi
-    if [ "${j_ny:-1}" = 1 ]; then mesh="nx ${j_nx} axial cells, ny 1 (axisymmetric: the gap not resolved)"; else mesh="${j_nx}x${j_ny} cells (axial x circumferential, graded to the gap)"; fi
+    if [ "${j_nye:-0}" = 0 ]; then model="rigid ring (no elastic deformation)"; else model="elastic"; fi
+    if [ "${j_ny:-1}" = 1 ]; then mesh="${j_nx} axial cells, axisymmetric (ny 1: gap not resolved)"; else mesh="${j_nx}x${j_ny} cells (axial x circumferential)"; fi
     run="ringsim: $model, $mesh, ${j_step} deg steps"
 fi
-study="the study: 3D EHD with elastic deformation, gap resolved"
+study="the study: 3D EHD with elastic deformation, gap resolved (mesh not stated)"
 if [ "${j_nye:-0}" = 0 ]; then notes="- rigid ring: no elastic deformation\\n  (the study: elastic, Fig. 16)"; else notes="- elastic deformation as the study"; fi
 notes="$notes\\n- coarse mesh: ${j_nx:-?} axial x ${j_ny:-?} circumferential\\n  cells, ${j_step:-?} deg crank steps\\n  (the study's mesh is not stated)"
 warn=""
@@ -125,17 +125,19 @@ else
     hf_zoom=""
 fi
 
-# ---- friction
+# ---- friction; ring 1's mean |hydrodynamic| vs |asperity| friction against the study's finding
+read -r mfh mfa < <(awk -F, 'NR > 1 && NF > 1 { a += ($6 < 0 ? -$6 : $6); b += ($7 < 0 ? -$7 : $7); k++ } END { printf "%.0f %.0f\n", a / k, b / k }' "$dir/ring1.csv")
+if [ "$mfh" -ge "$mfa" ]; then fnote="as the study: hydrodynamic the larger"; else fnote="the study found hydrodynamic friction the larger"; fi
 gnuplot <<GP
 load "$tmp/common.gp"
 set output "$out/cycle_friction.png"
-set multiplot layout $fr_rows,1 title "Friction force per ring over the cycle, + toward BDC on the ring (cf. study Fig. 11)\n$run; $study$warn"
+set multiplot layout $fr_rows,1 title "Friction force per ring over the cycle, + toward BDC on the ring (cf. study Fig. 11)\n$run\n$study$warn"
 set ylabel "total friction [kN]"
 set title "total friction f_hydro + f_asp, all rings"
 plot for [i=1:$n] rf(i) using 1:((\$6 + \$7)/1e3) with lines lw 2 lc i title sprintf("ring %d", i)
 $fr_zoom
 set ylabel "friction [kN]"
-set title "ring 1: hydrodynamic vs asperity friction"
+set title "ring 1: hydrodynamic vs asperity friction (cycle means of |f|: $mfh N hydrodynamic, $mfa N asperity; $fnote)"
 plot rf(1) using 1:((\$6 + \$7)/1e3) with lines lw 1 lc rgb "gray40" dt 2 title "ring 1 total", \
      "" using 1:(\$6/1e3) with lines lw 2 lc rgb "#1f77b4" title "ring 1 hydrodynamic", \
      "" using 1:(\$7/1e3) with lines lw 2 lc rgb "#e6550d" title "ring 1 asperity"
@@ -148,7 +150,7 @@ gnuplot <<GP
 load "$tmp/common.gp"
 set terminal pngcairo size 1200,900 font "DejaVu Sans,11" noenhanced
 set output "$out/cycle_heat_flux.png"
-set multiplot layout $hf_rows,1 title "Friction heat flux per ring over the cycle: friction power / ring face area (cf. study Fig. 12)\n$run; $study$warn"
+set multiplot layout $hf_rows,1 title "Friction heat flux per ring over the cycle: friction power / ring face area (cf. study Fig. 12)\n$run\n$study$warn"
 set ylabel "heat flux [MW/m^2]"
 set title "all rings"
 plot for [i=1:$n] rf(i) using 1:(\$9/1e6) with lines lw 2 lc i title sprintf("ring %d", i)
@@ -171,7 +173,7 @@ gnuplot <<GP
 load "$tmp/common.gp"
 set terminal pngcairo size 1200,760 font "DejaVu Sans,11" noenhanced
 set output "$out/cycle_min_film.png"
-set title "Minimum nominal film per ring over the cycle, dots: minimum of each ring (cf. study Fig. 14)\nh_min = smallest gap between the mean planes of ring and liner roughness; below 0 the asperities overlap (contact)\n$run; $study$warn"
+set title "Minimum nominal film per ring over the cycle, dots: minimum of each ring (cf. study Fig. 14)\nh_min = smallest gap between the mean planes of ring and liner roughness; below 0 the asperities overlap (contact)\n$run\n$study$warn"
 set ylabel "minimum nominal film h_min [um] (mean-plane gap, < 0: asperity contact)"
 set rmargin at screen 0.70
 set offsets 0, 0, graph 0.06, graph 0.06
@@ -273,7 +275,7 @@ plot \"$c\" using 1:2:3:4:5:6:$val with boxxyerror fs solid 1.0 noborder lc pale
 set datafile separator ","
 set terminal pngcairo size 1800,$((rows * 470 + 90)) font "DejaVu Sans,11" noenhanced
 set output "$png"
-set multiplot layout $rows,$cols title "Ring faces at $(when_of "$deg"): $what, unrolled from the gap (cf. $fig); colour: $sym [$unit]\n$run; $study$warn"
+set multiplot layout $rows,$cols title "Ring faces at $(when_of "$deg"): $what, unrolled from the gap (cf. $fig); colour: $sym [$unit]\n$run\n$study$warn"
 set palette defined (0 "#30123b", 0.15 "#4662d7", 0.3 "#36aaf9", 0.45 "#1ae4b6", 0.6 "#72fe5e", 0.75 "#c7ef34", 0.87 "#faba39", 1 "#e4460a")
 $cbset
 set xlabel "x, axial from the face centre [mm]"
@@ -319,15 +321,15 @@ else
         fi
         gnuplot <<GP
 set datafile separator ","
-set terminal pngcairo size 1500,1000 font "DejaVu Sans,11" noenhanced
+set terminal pngcairo size 1500,1100 font "DejaVu Sans,11" noenhanced
 set output "$png"
 load "$tmp/colours.gp"
-set multiplot layout 2,2 title "Ring faces at $(when_of "$deg") over the axial position (cf. study Figs. 13, 15, 16, there over the circumference too)\n$run; $study$warn"
+set multiplot layout 2,2 title "Ring faces at $(when_of "$deg") over the axial position (cf. study Figs. 13, 15, 16, there over the circumference too)\n$run\n$study$warn"
 set grid
-set key top right
+set key below horizontal
 set xlabel "x, axial from the face centre [mm]"
 set format y "%.3g"
-set offsets graph 0.02, graph 0.02, graph 0.05, graph 0.05
+set offsets graph 0.02, graph 0.02, graph 0.05, 0
 set title "film pressure p"
 set ylabel "p [MPa]"
 plot $(pl 7)
