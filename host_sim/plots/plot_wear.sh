@@ -259,6 +259,11 @@ if [ -n "$cold" ]; then
     dur=$(jnum "$cold/wear.json" duration_s)
     eqm=$(jnum "$cold/wear.json" warm_equivalent_min)
     crun="ringsim: $(mesh_of "$cold/wear.json"), $(jnum "$cold/wear.json" stages) quasi-steady stages over the start"
+    cfail=$(grep -o '"failed_steps":[0-9]*' "$cold/wear.json" | awk -F: '{ s += $2 } END { print s + 0 }')
+    if [ "$cfail" -gt 0 ]; then
+        echo "plot_wear.sh: warning: $cold/wear.json reports $cfail failed steps in the start stages" >&2
+        crun="$crun\nWARNING: $cfail crank steps of the start stages failed the force balance (wear.json stage_rows)"
+    fi
     cmax=$(awk -F, -v d="$dur" 'NR == 1 { for (c = 1; c <= NF; c++) { if ($c == "wear_start_m") a = c; if ($c == "wear_warm_same_time_m") b = c } next }
         { if ($a > m) m = $a; if ($b * 13.8 * 60 / d > m) m = $b * 13.8 * 60 / d } END { printf "%.4g", (m > 0 ? m * 1e6 : 1) }' "$cold/liner_profile.csv")
     if awk -v e="$eqm" 'BEGIN { exit !(e < 13.8 / 3 || e > 13.8 * 3) }'; then
