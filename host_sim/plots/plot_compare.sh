@@ -37,10 +37,11 @@ set xrange [0:720]
 set xtics 90
 set xlabel "crank angle [deg] (firing TDC 360)"
 do for [q=1:3] {
-    if (q == 1) { set output "$out/compare_film.png"; col_e = 2; col_r = 3; sc = 1e6; yl = "minimum film [um]"; tt = "minimum film" }
+    if (q == 1) { set output "$out/compare_film.png"; col_e = 2; col_r = 3; sc = 1e6; yl = "h_min [um] (< 0: contact)"; tt = "minimum nominal film h_min (mean-plane gap)" }
     if (q == 2) { set output "$out/compare_asp.png"; col_e = 4; col_r = 5; sc = 1e-3; yl = "asperity load [kN]"; tt = "asperity load" }
     if (q == 3) { set output "$out/compare_friction.png"; col_e = 6; col_r = 7; sc = 1.0; yl = "friction (hydrodynamic + asperity) [N]"; tt = "friction" }
-    set multiplot layout 3,2 title "ECU estimator (float32, film maps) vs reference solver: ".tt
+    set multiplot layout 3,2 title "ECU estimator (float32, film maps) vs reference solver (ringsim cycle, 80 axial cells, 1 deg steps, elastic): ".tt
+    set key below horizontal
     do for [r=1:5] {
         set title sprintf("ring %d", r)
         set ylabel yl
@@ -48,15 +49,17 @@ do for [q=1:3] {
         plot f using 1:(column(col_r)*sc) skip 1 with lines lw 2 lc rgb "#1f77b4" title "reference", \
              f using 1:(column(col_e)*sc) skip 1 with lines lw 1 dt 2 lc rgb "#d62728" title "estimator"
     }
+    set multiplot next
     unset multiplot
 }
-set output "$out/compare_liner.png"
 set terminal pngcairo size 1000,600 font "DejaVu Sans,11" noenhanced
+set output "$out/compare_liner.png"
+set key inside top right
 unset xrange
 set xtics auto
 set xlabel "depth below the liner top [mm]"
 set ylabel "liner wear of one cycle [pm]"
-set title "liner wear per bin, one cycle (Archard, study Eq. 19)"
+set title "liner wear per bin, one cycle (Archard, study Eq. 19): ECU estimator vs reference (80 cells, 1 deg, elastic)"
 plot "$dir/compare_liner.csv" using (\$1*1e3):(\$3*1e12) skip 1 with steps lw 2 lc rgb "#1f77b4" title "reference", \
      "$dir/compare_liner.csv" using (\$1*1e3):(\$2*1e12) skip 1 with steps lw 1 lc rgb "#d62728" title "estimator"
 GP
