@@ -798,7 +798,7 @@ rw_status_t rw_app_poll(rw_app_t *app)
     supervise(app, now);
     schedule(app, now);
     if (app->svc != NULL) { /* periodic commit, timeouts, service answers */
-        rw_svc_poll(app->svc, now, app->est.diag.cycles);
+        rw_svc_poll(app->svc, now, app->est.cycles_total);
         for (i = 0u; i < RW_SVC_TXQ && app->txq_count < RW_APP_TXQ && rw_svc_next_tx(app->svc, app->cfg->sa, &f); ++i) {
             txq_push(app, &f);
         }

@@ -24,6 +24,7 @@ rw_status_t rw_est_init(rw_est_t *est, const rw_est_cal_t *cal)
     est->diag.rej_order = 0u;
     est->diag.gaps = 0u;
     est->diag.cycles = 0u;
+    est->cycles_total = 0u;
     est->diag.cycles_incomplete = 0u;
     est->last_deg = 0.0f;
     est->p_cyl_pa = 0.0f;
@@ -98,6 +99,7 @@ rw_status_t rw_est_push_sample(rw_est_t *est, float crank_deg, float p_cyl_pa, f
         }
         if (crank_deg < est->last_deg) { /* wrapped past 720 -> 0: one cycle done */
             rw_sat_inc_u16(&est->diag.cycles);
+            est->cycles_total++;
             if (est->cycle_gap) {
                 rw_sat_inc_u16(&est->diag.cycles_incomplete);
             }

@@ -154,6 +154,9 @@ typedef struct {
     const rw_est_cal_t *cal; /**< borrowed; must outlive the instance */
     rw_est_model_t *model;   /**< attached model (NULL: input stage only) */
     rw_est_diag_t diag;
+    /** completed 720-deg cycles since rw_est_init, never saturating (2^64 cycles: 5.6e10 years
+     *  at 1050 rpm); the clock of the wear record's periodic commit (diag.cycles saturates) */
+    uint64_t cycles_total;
     float last_deg;     /**< crank angle of the last accepted sample [deg] */
     float p_cyl_pa;     /**< last accepted cylinder pressure [Pa] */
     float speed_rpm;    /**< last accepted speed [rpm] */
@@ -163,7 +166,7 @@ typedef struct {
 } rw_est_t;
 
 RW_STATIC_ASSERT(sizeof(rw_est_diag_t) == 16, rw_est_diag_t_size);
-RW_STATIC_ASSERT(sizeof(rw_est_t) <= 64, rw_est_t_fits_budget);
+RW_STATIC_ASSERT(sizeof(rw_est_t) <= 80, rw_est_t_fits_budget);
 
 /**
  * Check the calibration's invariants and reset the instance.

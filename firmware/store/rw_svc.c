@@ -597,7 +597,7 @@ void rw_svc_rx(rw_svc_t *svc, const rw_can_frame_t *f, uint64_t now_us)
     }
 }
 
-void rw_svc_poll(rw_svc_t *svc, uint64_t now_us, uint16_t cycles16)
+void rw_svc_poll(rw_svc_t *svc, uint64_t now_us, uint64_t cycles_total)
 {
     const rw_svc_cfg_t *c;
     uint32_t k;
@@ -605,12 +605,14 @@ void rw_svc_poll(rw_svc_t *svc, uint64_t now_us, uint16_t cycles16)
         return;
     }
     c = svc->cfg;
-    if (svc->have_cycles) {
-        uint16_t d = (uint16_t)(cycles16 - svc->last_cycles);
+    if (svc->have_cycles && cycles_total >= svc->last_cycles) {
+        const uint64_t d = cycles_total - svc->last_cycles;
         svc->rec.cycles += d;
-        svc->since_commit += d;
+        /* saturating: since_commit only has to reach commit_every_cycles */
+        svc->since_commit = d >= (uint64_t)(UINT32_MAX - svc->since_commit) ? UINT32_MAX
+                                                                              : svc->since_commit + (uint32_t)d;
     }
-    svc->last_cycles = cycles16;
+    svc->last_cycles = cycles_total;
     svc->have_cycles = 1u;
     if (svc->chal_live && now_us - svc->chal_t_us > c->challenge_timeout_us) {
         svc->chal_live = 0u;

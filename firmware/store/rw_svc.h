@@ -151,6 +151,7 @@ typedef struct {
     uint64_t chal_t_us;         /**< when the live challenge was issued */
     uint64_t next_chal_us;      /**< no challenge before this (gap, delay or lockout end) */
     uint64_t lock_until_us;     /**< locked while now < this */
+    uint64_t last_cycles;       /**< the estimator's monotonic cycle count last seen (rw_est_t.cycles_total) */
     uint32_t chal_value_pm;
     uint32_t nonce_next;        /**< counter of the next challenge */
     uint32_t since_commit;      /**< engine cycles since the last commit */
@@ -159,7 +160,6 @@ typedef struct {
     uint32_t key_len;
     uint16_t tx_head, tx_count;
     uint16_t read_idx;          /**< next entry of a READ burst */
-    uint16_t last_cycles;       /**< the estimator's wrapping cycle counter last seen */
     uint8_t read_what;          /**< 0xFF: no burst */
     uint8_t chal_live;
     uint8_t chal_op_table, chal_index;
@@ -187,9 +187,11 @@ rw_status_t rw_svc_init(rw_svc_t *svc, const rw_svc_cfg_t *cfg, const rw_hal_nvm
 /** Handle one received frame of PGN RW_PGN_SVC_CMD (other frames are ignored, counted bad). */
 void rw_svc_rx(rw_svc_t *svc, const rw_can_frame_t *f, uint64_t now_us);
 
-/** Timeouts and the periodic commit; cycles16 is the estimator's wrapping cycle count
- *  (rw_est_diag_t.cycles), polled at least once per 65535 cycles. */
-void rw_svc_poll(rw_svc_t *svc, uint64_t now_us, uint16_t cycles16);
+/** Timeouts and the periodic commit.  cycles_total is the estimator's monotonic count of
+ *  completed engine cycles (rw_est_t.cycles_total, never saturates or wraps): each poll credits
+ *  the cycles since the last one to the record and to the commit schedule; a count below the
+ *  last one seen (the estimator was re-initialised) only resynchronises. */
+void rw_svc_poll(rw_svc_t *svc, uint64_t now_us, uint64_t cycles_total);
 
 /** Next frame to send (SVC_RSP from source address sa): 1 = *f filled, 0 = nothing pending. */
 int rw_svc_next_tx(rw_svc_t *svc, uint8_t sa, rw_can_frame_t *f);

@@ -407,11 +407,11 @@ static void test_svc_challenge_freshness(void)
 static void test_svc_periodic_commit(void)
 {
     uint32_t k;
-    uint16_t cyc = 65500u; /* the estimator's counter wraps */
+    uint64_t cyc = 0xFFFFFF80u; /* the estimator's monotonic count, crossing 2^32 */
     setup();
     rw_svc_poll(&g_svc, g_now, cyc);
     for (k = 0u; k < 250u; ++k) {
-        cyc = (uint16_t)(cyc + 1u);
+        cyc++;
         g_svc.rec.liner_fm[3] += 7u; /* the estimator accumulates */
         rw_svc_poll(&g_svc, g_now, cyc);
     }
@@ -546,6 +546,73 @@ static void test_svc_in_app(void)
     RW_CHECK(g_app.diag[RW_DIAG_UNKNOWN] == 1u);
 }
 
+/* The periodic commit over the product's life, through rw_app: commits go on past 65 535 engine
+ * cycles (2.08 h at 1050 rpm, where a 16-bit count saturates) and past 2^32.  The counts are
+ * preset just below each boundary (white box: 65 535 real cycles would take minutes on the
+ * emulated target); everything after is driven through the public calls. */
+static int life_boot(void)
+{
+    rw_hal_can_t ecu;
+    rw_hal_time_t tm;
+    setup();
+    g_cfg.commit_every_cycles = 4u;
+    rw_loopback_init(&g_bus);
+    (void)rw_loopback_port(&g_bus, 0u, &ecu);
+    rw_loopback_time(&g_bus, &tm);
+    rw_app_cfg_default(&g_app_cfg);
+    if (rw_app_init(&g_app, &g_app_cfg, &ecu, &tm) != RW_OK || svc_boot(g_key, 32u) != RW_OK) {
+        return 0;
+    }
+    rw_app_attach_svc(&g_app, &g_svc);
+    return 1;
+}
+
+/* n engine cycles of the input stage (4 samples a cycle: the estimator counts the wraps), the
+ * application polled after each sample; returns the number of commits done */
+static uint32_t life_run(uint32_t n)
+{
+    static const float deg[4] = {10.0f, 190.0f, 370.0f, 550.0f};
+    uint32_t c;
+    uint32_t j;
+    const uint32_t commits0 = g_svc.nvm.diag.commits;
+    for (c = 0u; c < n; ++c) {
+        for (j = 0u; j < 4u; ++j) {
+            (void)rw_est_push_sample(&g_app.est, deg[j], 2.0e5f, 1050.0f);
+            rw_loopback_advance_us(&g_bus, 28000u);
+            (void)rw_app_poll(&g_app);
+        }
+    }
+    return g_svc.nvm.diag.commits - commits0;
+}
+
+static void test_svc_commit_beyond_65535_cycles(void)
+{
+    RW_CHECK(life_boot());
+    RW_CHECK(life_run(9u) == 2u); /* 8 completed cycles (the first starts at 10 deg), a commit every 4 */
+    g_app.est.diag.cycles = 65530u;
+    g_app.est.cycles_total = 65530u;
+    (void)life_run(1u);
+    RW_CHECK(life_run(40u) == 10u); /* across 65 535 */
+    RW_CHECK(g_app.est.diag.cycles == 65535u && g_app.est.cycles_total == 65571u);
+    g_app.est.cycles_total = 0xFFFFFFF0u; /* a 32-bit count would wrap after 15.5 years at 1050 rpm */
+    (void)life_run(1u);
+    RW_CHECK(life_run(40u) == 10u);
+    RW_CHECK(g_app.est.cycles_total > 0x100000000u);
+}
+
+/* a count below the last one seen (estimator re-initialised) resynchronises without credit */
+static void test_svc_commit_count_restart(void)
+{
+    uint64_t cycles0;
+    RW_CHECK(life_boot());
+    rw_svc_poll(&g_svc, g_now, 1000u);
+    cycles0 = g_svc.rec.cycles;
+    rw_svc_poll(&g_svc, g_now, 3u);
+    RW_CHECK(g_svc.rec.cycles == cycles0);
+    rw_svc_poll(&g_svc, g_now, 5u);
+    RW_CHECK(g_svc.rec.cycles == cycles0 + 2u);
+}
+
 void rw_tests_svc(void)
 {
     RW_RUN(test_svc_blank_boot);
@@ -558,4 +625,6 @@ void rw_tests_svc(void)
     RW_RUN(test_svc_corrupt_nvm);
     RW_RUN(test_svc_read_open);
     RW_RUN(test_svc_in_app);
+    RW_RUN(test_svc_commit_beyond_65535_cycles);
+    RW_RUN(test_svc_commit_count_restart);
 }
