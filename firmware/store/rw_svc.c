@@ -31,6 +31,17 @@ static int cfg_ok(const rw_svc_cfg_t *c)
            c->lockout_after <= 100u && c->nonce_block >= 1u && c->nonce_block <= 4096u && c->sa < 0xFEu;
 }
 
+/* the back-off after `run` consecutive failures (run < lockout_after): base, 2 base, 4 base ... max */
+static uint64_t backoff_us(const rw_svc_cfg_t *c, uint32_t run)
+{
+    uint64_t d = c->delay_base_us;
+    uint32_t k;
+    for (k = 1u; k < run && d < c->delay_max_us; ++k) {
+        d *= 2u;
+    }
+    return d > c->delay_max_us ? c->delay_max_us : d;
+}
+
 static void bytes_zero(uint8_t *p, uint32_t n)
 {
     uint32_t i;
@@ -208,6 +219,8 @@ rw_status_t rw_svc_init(rw_svc_t *svc, const rw_svc_cfg_t *cfg, const rw_hal_nvm
         svc->locked = 1u;
         svc->lock_until_us = now_us + cfg->lockout_us;
         svc->next_chal_us = svc->lock_until_us;
+    } else if (svc->rec.auth_fail_run > 0u) { /* nor a back-off: it starts again from the power-up */
+        svc->next_chal_us = now_us + backoff_us(cfg, svc->rec.auth_fail_run);
     }
     return st;
 }
@@ -320,13 +333,13 @@ static void apply(rw_svc_t *svc)
     svc->generation++;
 }
 
-/* a failed authentication: delay, lockout; persisted at the first failure of a run and at lockout */
+/* a failed authentication: back-off or lockout, persisted (committed) before the answer is sent,
+ * so that a power cut between guesses costs as much as a guess (rw_svc_init re-applies both) */
 static void fail(rw_svc_t *svc, uint64_t now)
 {
     const rw_svc_cfg_t *c = svc->cfg;
     rw_wear_rec_t *r = &svc->rec;
     uint32_t run;
-    int persist = (r->auth_fail_run == 0u);
     rw_sat_inc_u16(&r->auth_fail_run);
     rw_sat_inc_u32(&r->auth_fail_total);
     run = r->auth_fail_run;
@@ -335,21 +348,10 @@ static void fail(rw_svc_t *svc, uint64_t now)
         svc->lock_until_us = now + c->lockout_us;
         svc->next_chal_us = svc->lock_until_us;
         rw_sat_inc_u16(&r->lockouts);
-        persist = 1;
     } else {
-        uint64_t d = c->delay_base_us;
-        uint32_t k;
-        for (k = 1u; k < run && d < c->delay_max_us; ++k) {
-            d *= 2u;
-        }
-        if (d > c->delay_max_us) {
-            d = c->delay_max_us;
-        }
-        svc->next_chal_us = now + d;
+        svc->next_chal_us = now + backoff_us(c, run);
     }
-    if (persist) {
-        (void)commit(svc);
-    }
+    (void)commit(svc); /* a failed commit is counted (commit_errors) and raises the NVM fault */
 }
 
 static void issue_challenge(rw_svc_t *svc, const uint8_t *b, uint64_t now)

@@ -265,8 +265,10 @@ static void test_svc_wrong_key_and_delay(void)
     RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_DELAY); /* 200 ms now */
     advance_ms(60u);
     RW_CHECK(table_intact() && g_svc.rec.auth_fail_total == 2u);
-    /* the failure count survives a reboot (persisted at the first failure) */
-    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.auth_fail_run >= 1u);
+    /* the failure run and its back-off survive a reboot (every failure is persisted) */
+    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.auth_fail_run == 2u);
+    RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_DELAY && t.have_chal == 0u);
+    advance_ms(200u);
     /* the right key then works and resets the count */
     RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_OK && t.fails == 0u && g_svc.rec.liner_fm[7] == 0u);
     /* a response with no key provisioned is refused, nothing changes */
@@ -358,8 +360,48 @@ static void test_svc_burst_lockout(void)
     advance_ms(5001u);
     RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_OK && !g_svc.locked && g_svc.rec.auth_fail_run == 0u);
     RW_CHECK(g_svc.rec.liner_fm[100] == 0u && g_svc.rec.ring_fm[0] == 0u);
-    /* flash wear of the burst: commits at the first failure and at each lockout only */
-    RW_CHECK(g_svc.cnt[RW_SVC_CNT_COMMITS] <= 4u);
+    /* flash wear since the reboot: the challenge-counter block of this power-up, the failure
+     * that locked again and the CLEAR; refusals while locked commit nothing (so guessing costs at
+     * most lockout_after commits per lockout_us) */
+    RW_CHECK(g_svc.cnt[RW_SVC_CNT_COMMITS] == 3u);
+}
+
+/* 10 wrong guesses over 5 boots (2 a boot, each after the back-off has run out): every
+ * failure and its back-off are persisted before the answer, so the run reaches the lockout
+ * and a reboot costs the attacker as much as a guess */
+static void test_svc_lockout_across_boots(void)
+{
+    tester_t t;
+    uint32_t boot;
+    uint32_t g;
+    uint32_t n_bad = 0u;
+    uint32_t n_locked = 0u;
+    setup();
+    fill_table();
+    for (boot = 0u; boot < 5u; ++boot) {
+        if (boot > 0u) {
+            RW_CHECK(svc_boot(g_key, 32u) == RW_OK);
+            /* the back-off of the persisted run holds after the power-up: no challenge at once */
+            RW_CHECK(!request(&t, CLEAR, 0u, 0u) &&
+                     (t.result == RW_SVC_R_DELAY || t.result == RW_SVC_R_LOCKED));
+        }
+        for (g = 0u; g < 2u; ++g) {
+            uint8_t r;
+            advance_ms(g_cfg.delay_max_us / MS + 1u); /* wait out any back-off (not a lockout) */
+            r = exchange(&t, g_bad_key, CLEAR, 0u, 0u);
+            n_bad += (r == RW_SVC_R_BAD_MAC);
+            n_locked += (r == RW_SVC_R_LOCKED);
+        }
+    }
+    rw_test_note("lockout_across_boots_bad_mac", (double)n_bad);
+    rw_test_note("lockout_across_boots_locked", (double)n_locked);
+    RW_CHECK(n_bad == g_cfg.lockout_after && n_locked == 10u - g_cfg.lockout_after);
+    RW_CHECK(g_svc.rec.auth_fail_total == g_cfg.lockout_after && g_svc.rec.lockouts == 1u && g_svc.locked);
+    /* the right key is refused until the lockout has run out, after one more power cut too */
+    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.locked);
+    RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_LOCKED && table_intact());
+    advance_ms(g_cfg.lockout_us / MS + 1u);
+    RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_OK && g_svc.rec.auth_fail_run == 0u);
 }
 
 /* challenges never repeat, across reboots too; counters are reserved in blocks */
@@ -620,6 +662,7 @@ void rw_tests_svc(void)
     RW_RUN(test_svc_wrong_key_and_delay);
     RW_RUN(test_svc_replay_rejected);
     RW_RUN(test_svc_burst_lockout);
+    RW_RUN(test_svc_lockout_across_boots);
     RW_RUN(test_svc_challenge_freshness);
     RW_RUN(test_svc_periodic_commit);
     RW_RUN(test_svc_corrupt_nvm);
