@@ -1,9 +1,11 @@
 /* File-backed NVM backend (host only).  See nvm_file.h. */
+#define _DEFAULT_SOURCE 1 /* flock() */
 #include "nvm_file.h"
 
 #include <errno.h>
 #include <fcntl.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -57,9 +59,51 @@ static int wr_all(rw_nvm_file_t *f, uint32_t addr, const uint8_t *buf, uint32_t 
         }
         done += (uint32_t)r;
     }
-    if (f->durable && fdatasync(f->fd) != 0) {
+    return RW_OK;
+}
+
+/* the end of a program / erase: the data is on the disk before the call returns */
+static int sync_data(rw_nvm_file_t *f)
+{
+    if (!f->durable) {
+        return RW_OK;
+    }
+    if (fdatasync(f->fd) != 0) {
         return io_fail(f);
     }
+    f->syncs++;
+    return RW_OK;
+}
+
+/* the directory entry of a file just created (rename / create are durable only then) */
+static int sync_dir(rw_nvm_file_t *f, const char *path)
+{
+    char dir[512];
+    const char *slash = strrchr(path, '/');
+    size_t n = slash == NULL ? 1u : (size_t)(slash - path);
+    int fd;
+    if (slash == NULL) {
+        dir[0] = '.';
+    } else if (n == 0u) {
+        dir[0] = '/';
+        n = 1u;
+    } else if (n < sizeof dir) {
+        memcpy(dir, path, n);
+    } else {
+        errno = ENAMETOOLONG;
+        return io_fail(f);
+    }
+    dir[n] = '\0';
+    fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) {
+        return io_fail(f);
+    }
+    if (fsync(fd) != 0) {
+        (void)close(fd);
+        return io_fail(f);
+    }
+    (void)close(fd);
+    f->dir_syncs++;
     return RW_OK;
 }
 
@@ -96,7 +140,7 @@ static int file_program(void *ctx, uint32_t addr, const uint8_t *buf, uint32_t l
             return r;
         }
     }
-    return RW_OK;
+    return sync_data(f);
 }
 
 static int file_erase(void *ctx, uint32_t page)
@@ -115,7 +159,7 @@ static int file_erase(void *ctx, uint32_t page)
             return r;
         }
     }
-    return RW_OK;
+    return sync_data(f);
 }
 
 rw_status_t rw_nvm_file_open(rw_nvm_file_t *f, const char *path, uint32_t page_bytes, uint32_t n_pages,
@@ -138,13 +182,27 @@ rw_status_t rw_nvm_file_open(rw_nvm_file_t *f, const char *path, uint32_t page_b
     f->page_bytes = page_bytes;
     f->n_pages = n_pages;
     f->write_bytes = write_bytes;
-    f->fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    f->durable = 1;
+    f->fd = open(path, O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600);
+    if (f->fd >= 0) {
+        f->created = 1;
+    } else if (errno == EEXIST) {
+        f->fd = open(path, O_RDWR | O_CLOEXEC);
+    }
     if (f->fd < 0) {
         f->last_errno = errno;
         return RW_E_IO;
     }
+    errno = 0;
     if (fstat(f->fd, &st) != 0 || !S_ISREG(st.st_mode)) {
         f->last_errno = errno != 0 ? errno : EINVAL;
+        close(f->fd);
+        f->fd = -1;
+        return RW_E_IO;
+    }
+    /* one user at a time: a second ECU process on the same record would interleave commits */
+    if (flock(f->fd, LOCK_EX | LOCK_NB) != 0) {
+        f->last_errno = errno;
         close(f->fd);
         f->fd = -1;
         return RW_E_IO;
@@ -161,6 +219,11 @@ rw_status_t rw_nvm_file_open(rw_nvm_file_t *f, const char *path, uint32_t page_b
         }
         have += n;
         f->extended_bytes += n;
+    }
+    if ((f->extended_bytes > 0u && sync_data(f) != RW_OK) || (f->created && sync_dir(f, path) != RW_OK)) {
+        close(f->fd);
+        f->fd = -1;
+        return RW_E_IO;
     }
     return RW_OK;
 }
