@@ -32,7 +32,7 @@ HAL_SIM_SRC   := $(sort $(wildcard hal/sim/*.c))
 HAL_POSIX_SRC := $(sort $(wildcard hal/posix/*.c))
 HAL_ARM_SRC   := $(sort $(wildcard hal/arm/*.c))
 RINGSIM_MAIN  := host_sim/cli/ringsim.c
-SOLVER_SRC    := $(sort $(wildcard host_sim/solver/*/*.c host_sim/calgen/rs_*.c host_sim/compare/*.c \
+SOLVER_SRC    := $(sort $(wildcard host_sim/solver/*/*.c host_sim/calgen/rs_*.c host_sim/compare/*.c host_sim/cli/common/*.c \
                    $(filter-out $(RINGSIM_MAIN),$(wildcard host_sim/cli/*.c))))
 BUS_SRC       := $(sort $(wildcard host_sim/bus/*.c))
 UNIT_SRC      := tests/rw_test.c $(sort $(wildcard tests/model/rw_*.c tests/model/test_*.c tests/firmware/test_*.c))

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "rs_cli.h"
 #include "rs_config.h"
 #include "rs_trace.h"
 #include "rw_app.h"
@@ -70,6 +71,7 @@ typedef struct {
     uint32_t wear_liner[256], wear_ring[RW_APP_MAX_RINGS];
     uint8_t wear_liner_seen[256], wear_ring_seen[RW_APP_MAX_RINGS];
     play_lb_t *lb; /* --can loopback */
+    const char *prog; /* "ringsim play": starts every message */
 } play_t;
 
 static uint64_t now_us(void)
@@ -304,9 +306,9 @@ static int schedule(int window, int *deg)
     return n;
 }
 
-static int parse_rate(const char *s, double *speedup)
+/* --rate realtime|max|ecu|xK: *speedup 1, 0 (as fast as possible), K; 0 or -1 after one line on stderr */
+static int parse_rate(const char *prog, const char *s, double *speedup)
 {
-    char *end;
     if (strcmp(s, "realtime") == 0) {
         *speedup = 1.0;
         return 0;
@@ -316,11 +318,9 @@ static int parse_rate(const char *s, double *speedup)
         return 0;
     }
     if (s[0] == 'x') {
-        *speedup = strtod(s + 1, &end);
-        if (*end == '\0' && *speedup > 0.0 && *speedup <= 1e6) {
-            return 0;
-        }
+        return rs_cli_num(prog, "--rate xK", s + 1, 0.0, 1e6, RS_CLI_LO_OPEN, speedup);
     }
+    fprintf(stderr, "%s: --rate: expected realtime, max, ecu or xK, got '%s'\n", prog, s);
     return -1;
 }
 
@@ -395,7 +395,7 @@ static int replay(play_t *p, const char *path, double speedup)
     uint64_t t0 = now_us();
     rw_can_frame_t f;
     if (in == NULL) {
-        fprintf(stderr, "ringsim play: %s: %s\n", path, strerror(errno));
+        fprintf(stderr, "%s: --replay %s: %s\n", p->prog, path, strerror(errno));
         return -1;
     }
     while (fgets(line, sizeof line, in) != NULL) {
@@ -504,7 +504,7 @@ static int lb_wait(void *ctx, uint32_t timeout_us)
     return 0;
 }
 
-static int lb_open(play_t *p, const char *timeouts)
+static int lb_open(play_t *p, const unsigned long *timeouts_ms)
 {
     play_lb_t *e = calloc(1, sizeof *e);
     if (e == NULL) {
@@ -517,17 +517,10 @@ static int lb_open(play_t *p, const char *timeouts)
     }
     rw_loopback_time(&e->bus, &e->tm);
     rw_app_cfg_default(&e->cfg);
-    if (timeouts != NULL) {
-        unsigned long tp, ts, te;
-        char extra;
-        if (sscanf(timeouts, "%lu,%lu,%lu%c", &tp, &ts, &te, &extra) != 3 || tp > 60000ul || ts > 60000ul ||
-            te > 60000ul) {
-            free(e);
-            return -1;
-        }
-        e->cfg.pcyl_timeout_us = (uint32_t)(tp * 1000ul);
-        e->cfg.speed_timeout_us = (uint32_t)(ts * 1000ul);
-        e->cfg.et1_timeout_us = (uint32_t)(te * 1000ul);
+    if (timeouts_ms != NULL) {
+        e->cfg.pcyl_timeout_us = (uint32_t)(timeouts_ms[0] * 1000ul);
+        e->cfg.speed_timeout_us = (uint32_t)(timeouts_ms[1] * 1000ul);
+        e->cfg.et1_timeout_us = (uint32_t)(timeouts_ms[2] * 1000ul);
     }
     if (rw_selftest_run() != 0u || rw_app_init(&e->app, &e->cfg, &e->port_ecu, &e->tm) != RW_OK ||
         rw_est_model_init(&e->model, &rw_cal_study) != RW_OK || rw_est_attach(&e->app.est, &e->model) != RW_OK) {
@@ -555,297 +548,332 @@ static void play_close(play_t *p)
     }
 }
 
-static int usage(void)
+static const char *const g_help =
+    "usage: ringsim play --can IFACE --engine FILE [--trace FILE] [--cycles N]\n"
+    "                    [--rate realtime|max|xK|ecu] [--layout classic|fd] [--schedule full|window]\n"
+    "                    [--load FRAC] [--log FILE] [--replay LOG] [--wait-ms N] [--burst N]\n"
+    "                    [--ecu-timeouts P,S,E]\n"
+    "Play cylinder pressure (PropB 0xFF10 / 0xFF11), EEC1 and ET1 of the engine onto a\n"
+    "SocketCAN bus for the ringwear ECU and report what it answers (docs/PROTOCOL.md).\n"
+    "--can loopback runs the ECU firmware in this process on the in-memory bus instead\n"
+    "(--ecu-timeouts P,S,E: its pressure, EEC1, ET1 timeouts [ms], as ringwear-ecu --timeouts).\n"
+    "Defaults: --cycles 10 (1..1000000) --rate realtime --layout classic --schedule window\n"
+    "(classic) or full (fd) --load 1 (0 < FRAC <= 1.2) --wait-ms 300 (0..60000).  --log writes\n"
+    "candump -L lines (sent and received); --replay sends a candump -L log instead of the\n"
+    "engine.  --rate xK: K times real time (0 < K <= 1e6); --rate ecu: as fast as the ECU takes\n"
+    "the frames (after every --burst frames, 1..4096, default 64, wait until its DIAG rx_frames\n"
+    "counter has seen them all): lossless whatever the CPU load.\n"
+    "Prints `play KEY VALUE...` lines on stdout (rs_play.h).\n"
+    "\n"
+    "exit status: 0 played, 1 bad input data (engine or trace file contents) or the in-process\n"
+    "ECU did not start, 2 usage error, 3 I/O error (a file or the CAN interface cannot be opened,\n"
+    "read or written); docs/CLI.md\n";
+
+/* The command line. */
+typedef struct {
+    const char *iface, *engine, *trace, *rate, *log, *replay, *ecu_timeouts;
+    int cycles, fd, window, wait_ms, burst;
+    double load, speedup;
+    unsigned long timeouts_ms[3];
+} play_args_t;
+
+static int parse(const char *prog, int argc, char **argv, play_args_t *a)
 {
-    fputs("usage: ringsim play --can IFACE --engine FILE [--trace FILE] [--cycles N]\n"
-          "                    [--rate realtime|max|xK|ecu] [--layout classic|fd] [--schedule full|window]\n"
-          "                    [--load FRAC] [--log FILE] [--replay LOG] [--wait-ms N] [--burst N]\n"
-          "Play cylinder pressure (PropB 0xFF10 / 0xFF11), EEC1 and ET1 of the engine onto a\n"
-          "SocketCAN bus for the ringwear ECU and report what it answers (docs/PROTOCOL.md).\n"
-          "--can loopback runs the ECU firmware in this process on the in-memory bus instead\n"
-          "(--ecu-timeouts P,S,E: its pressure, EEC1, ET1 timeouts [ms], as ringwear-ecu --timeouts).\n"
-          "Defaults: --cycles 10 --rate realtime --layout classic --schedule window (classic)\n"
-          "or full (fd) --load 1 --wait-ms 300.  --log writes candump -L lines (sent and\n"
-          "received); --replay sends a candump -L log instead of the engine.  --rate ecu: as fast\n"
-          "as the ECU takes the frames (after every --burst frames, default 64, wait until its\n"
-          "DIAG rx_frames counter has seen them all): lossless whatever the CPU load.\n",
-          stderr);
-    return 2;
+    static const unsigned long t_lo[3] = {0ul, 0ul, 0ul}, t_hi[3] = {60000ul, 60000ul, 60000ul};
+    int window = 0, r;
+    rs_cli_opt_t opts[] = {RS_OPT_STR("--can", &a->iface),
+                           RS_OPT_STR("--engine", &a->engine),
+                           RS_OPT_STR("--trace", &a->trace),
+                           RS_OPT_INT("--cycles", &a->cycles, 1, 1000000),
+                           RS_OPT_STR("--rate", &a->rate),
+                           RS_OPT_CHOICE("--layout", &a->fd, "classic|fd"),
+                           RS_OPT_CHOICE("--schedule", &window, "full|window"),
+                           RS_OPT_DBLB("--load", &a->load, 0.0, 1.2, RS_CLI_LO_OPEN),
+                           RS_OPT_STR("--log", &a->log),
+                           RS_OPT_STR("--replay", &a->replay),
+                           RS_OPT_STR("--ecu-timeouts", &a->ecu_timeouts),
+                           RS_OPT_INT("--burst", &a->burst, 1, 4096),
+                           RS_OPT_INT("--wait-ms", &a->wait_ms, 0, 60000),
+                           RS_OPT_END};
+    rs_cli_t cli = {prog, g_help, NULL, 0, 0};
+    memset(a, 0, sizeof *a);
+    a->rate = "realtime";
+    a->cycles = 10;
+    a->load = 1.0;
+    a->wait_ms = 300;
+    a->burst = 64;
+    if ((r = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
+        return r;
+    }
+    a->window = rs_cli_given(opts, "--schedule") ? window : !a->fd;
+    if (a->iface == NULL || (a->engine == NULL && a->replay == NULL)) {
+        return rs_cli_usage(prog, "missing %s", a->iface == NULL ? "--can IFACE" : "--engine FILE (or --replay LOG)");
+    }
+    if (parse_rate(prog, a->rate, &a->speedup) != 0) {
+        return RS_EXIT_USAGE;
+    }
+    if (a->ecu_timeouts != NULL && rs_cli_ulong_tuple(prog, "--ecu-timeouts", "P,S,E", a->ecu_timeouts, 3, t_lo,
+                                                      t_hi, a->timeouts_ms) != 0) {
+        return RS_EXIT_USAGE;
+    }
+    return RS_CLI_GO;
 }
 
-int rs_play_main(int argc, char **argv)
+/* the bus: SocketCAN, or the in-process ECU (--can loopback); and the --log file */
+static int open_bus(play_t *p, const play_args_t *a)
 {
-    const char *iface = NULL, *engine = NULL, *trace = NULL, *rate_s = "realtime", *layout = "classic";
-    const char *sched_s = NULL, *log_path = NULL, *replay_path = NULL, *ecu_timeouts = NULL;
-    long cycles = 10;
-    double load = 1.0;
-    double speedup = 1.0;
-    unsigned wait_ms = 300;
-    long burst = 64;
-    static play_t p;
-    static rs_config_t cfg;
-    rs_err_t err;
-    rs_trace_t tr;
-    rs_synth_info_t info;
-    int deg[PLAY_MAX_SAMPLES];
-    int nsched;
-    int fd;
-    int window;
-    double rpm;
-    int i;
     int rc;
-    uint64_t t_start, t_end;
-    memset(&p, 0, sizeof p);
-    memset(&tr, 0, sizeof tr);
-    for (i = 1; i < argc; ++i) {
-        const char *o = argv[i];
-        const char *v = (i + 1 < argc) ? argv[i + 1] : NULL;
-        if (strcmp(o, "--help") == 0 || strcmp(o, "-h") == 0) {
-            usage();
-            return 0;
-        }
-        if (v == NULL) {
-            return usage();
-        }
-        if (strcmp(o, "--can") == 0) {
-            iface = v;
-        } else if (strcmp(o, "--engine") == 0) {
-            engine = v;
-        } else if (strcmp(o, "--trace") == 0) {
-            trace = v;
-        } else if (strcmp(o, "--cycles") == 0) {
-            cycles = strtol(v, NULL, 10);
-        } else if (strcmp(o, "--rate") == 0) {
-            rate_s = v;
-        } else if (strcmp(o, "--layout") == 0) {
-            layout = v;
-        } else if (strcmp(o, "--schedule") == 0) {
-            sched_s = v;
-        } else if (strcmp(o, "--load") == 0) {
-            load = strtod(v, NULL);
-        } else if (strcmp(o, "--log") == 0) {
-            log_path = v;
-        } else if (strcmp(o, "--replay") == 0) {
-            replay_path = v;
-        } else if (strcmp(o, "--ecu-timeouts") == 0) {
-            ecu_timeouts = v;
-        } else if (strcmp(o, "--burst") == 0) {
-            burst = strtol(v, NULL, 10);
-        } else if (strcmp(o, "--wait-ms") == 0) {
-            wait_ms = (unsigned)strtoul(v, NULL, 10);
-        } else {
-            return usage();
-        }
-        ++i;
-    }
-    fd = strcmp(layout, "fd") == 0;
-    if (iface == NULL || (engine == NULL && replay_path == NULL) || cycles < 1 || cycles > 1000000 ||
-        parse_rate(rate_s, &speedup) != 0 || (!fd && strcmp(layout, "classic") != 0) || !(load > 0.0 && load <= 1.2) ||
-        wait_ms > 60000 || burst < 1 || burst > 4096) {
-        return usage();
-    }
-    p.pace = strcmp(rate_s, "ecu") == 0;
-    p.burst = (unsigned long)burst;
-    window = sched_s != NULL ? strcmp(sched_s, "window") == 0 : !fd;
-    if (sched_s != NULL && !window && strcmp(sched_s, "full") != 0) {
-        return usage();
-    }
-    p.iface = iface;
-    if (strcmp(iface, "loopback") == 0) {
-        if (lb_open(&p, ecu_timeouts) != 0) {
-            fprintf(stderr, "ringsim play: --can loopback: the in-process ECU did not start (self-test / rw_app_init)\n");
-            return 3;
+    p->iface = a->iface;
+    if (strcmp(a->iface, "loopback") == 0) {
+        if (lb_open(p, a->ecu_timeouts != NULL ? a->timeouts_ms : NULL) != 0) {
+            fprintf(stderr, "%s: --can loopback: the in-process ECU did not start (self-test / rw_app_init)\n",
+                    p->prog);
+            return RS_EXIT_FAIL;
         }
     } else {
-        rc = rw_socketcan_open(&p.sc, iface, fd);
+        rc = rw_socketcan_open(&p->sc, a->iface, a->fd);
         if (rc != 0) {
-            fprintf(stderr, "ringsim play: cannot open CAN interface '%s': %s\n", iface, strerror(-rc));
-            return 3;
+            fprintf(stderr, "%s: cannot open CAN interface '%s': %s\n", p->prog, a->iface, strerror(-rc));
+            return RS_EXIT_IO;
         }
-        if (fd && !p.sc.fd_frames) {
-            fprintf(stderr, "ringsim play: %s is not CAN FD capable (set mtu 72)\n", iface);
-            rw_socketcan_close(&p.sc);
-            return 3;
+        if (a->fd && !p->sc.fd_frames) {
+            fprintf(stderr, "%s: %s is not CAN FD capable (set mtu 72)\n", p->prog, a->iface);
+            rw_socketcan_close(&p->sc);
+            return RS_EXIT_IO;
         }
-        rw_socketcan_hal(&p.sc, &p.can);
+        rw_socketcan_hal(&p->sc, &p->can);
     }
-    if (log_path != NULL) {
-        p.log = fopen(log_path, "w");
-        if (p.log == NULL) {
-            fprintf(stderr, "ringsim play: %s: %s\n", log_path, strerror(errno));
-            play_close(&p);
-            return 3;
-        }
+    if (a->log != NULL && (p->log = fopen(a->log, "w")) == NULL) {
+        fprintf(stderr, "%s: --log %s: %s\n", p->prog, a->log, strerror(errno));
+        play_close(p);
+        return RS_EXIT_IO;
     }
-    t_start = now_us();
-    if (replay_path != NULL) {
-        if (replay(&p, replay_path, speedup) != 0) {
-            play_close(&p);
-            return 3;
+    return RS_EXIT_OK;
+}
+
+/* EEC1 every 20 ms and ET1 every 1 s of engine time up to t_engine_us */
+static void send_slow(play_t *p, const play_args_t *a, double rpm, double t_engine_us, uint64_t *t_eec1,
+                      uint64_t *t_et1)
+{
+    rw_can_frame_t f;
+    while ((double)*t_eec1 <= t_engine_us) {
+        rw_msg_eec1_t e = {(float)rpm, 1u, {0u, 0u, 0u}};
+        if (a->speedup > 0.0) {
+            sleep_until_us(p->t0_us + (uint64_t)((double)*t_eec1 / a->speedup));
         }
-    } else {
-        uint8_t ctr = 0;
-        uint64_t t_eec1 = 0, t_et1 = 0;
-        long c;
-        if (rs_config_load(engine, &cfg, &err) != RS_OK) {
-            fprintf(stderr, "%s\n", err.msg);
-            play_close(&p);
-            return 3;
+        (void)rw_proto_enc_eec1(&e, RW_SA_ENGINE, &f);
+        (void)send_frame(p, &f);
+        if (*t_et1 <= *t_eec1) {
+            rw_msg_et1_t t = {273.15f + 85.0f, 273.15f + 95.0f, 1u, 1u, {0u, 0u}};
+            (void)rw_proto_enc_et1(&t, RW_SA_ENGINE, &f);
+            (void)send_frame(p, &f);
+            *t_et1 += 1000000u;
         }
-        rpm = cfg.speed_rpm;
-        if (trace != NULL) {
-            if (rs_trace_load(trace, &tr, &err) != RS_OK) {
-                fprintf(stderr, "%s\n", err.msg);
-                play_close(&p);
-                return 3;
+        *t_eec1 += 20000u;
+    }
+}
+
+/* the engine: --cycles cycles of pressure frames on the schedule, with EEC1 and ET1 */
+static int play_engine(play_t *p, const play_args_t *a)
+{
+    static rs_config_t cfg;
+    static int deg[PLAY_MAX_SAMPLES];
+    rs_trace_t tr;
+    rs_err_t err;
+    rs_status_t st;
+    uint8_t ctr = 0;
+    uint64_t t_eec1 = 0, t_et1 = 0;
+    double rpm;
+    long c;
+    int nsched;
+    memset(&tr, 0, sizeof tr);
+    if ((st = rs_config_load(a->engine, &cfg, &err)) != RS_OK) {
+        return rs_cli_error(p->prog, st, &err);
+    }
+    rpm = cfg.speed_rpm;
+    if (a->trace != NULL) {
+        if ((st = rs_trace_load(a->trace, &tr, &err)) != RS_OK) {
+            return rs_cli_error(p->prog, st, &err);
+        }
+        if (tr.has_speed) {
+            rpm = tr.speed_rpm;
+        }
+    } else if ((st = rs_trace_synth(&cfg, a->load, rpm, 0.5, &tr, NULL, &err)) != RS_OK) {
+        return rs_cli_error(p->prog, st, &err);
+    }
+    nsched = schedule(a->window, deg);
+    p->t0_us = now_us();
+    for (c = 0; c < a->cycles; ++c) {
+        int k = 0;
+        while (k < nsched) {
+            rw_msg_pcyl_t m;
+            rw_can_frame_t f;
+            int slots = a->fd ? (int)RW_PROTO_PCYL_FD_SLOTS : (int)RW_PROTO_PCYL_SLOTS;
+            int step = (k + 1 < nsched) ? deg[k + 1] - deg[k] : 720 - deg[k] + deg[0];
+            int n = 1;
+            int j;
+            double t_engine_us;
+            if (step < 1 || step > 7) {
+                step = 1;
             }
-            if (tr.has_speed) {
-                rpm = tr.speed_rpm;
+            while (n < slots && k + n < nsched && deg[k + n] - deg[k + n - 1] == step) {
+                ++n;
             }
-        } else if (rs_trace_synth(&cfg, load, rpm, 0.5, &tr, &info, &err) != RS_OK) {
-            fprintf(stderr, "%s\n", err.msg);
-            play_close(&p);
-            return 3;
-        }
-        nsched = schedule(window, deg);
-        p.t0_us = now_us();
-        for (c = 0; c < cycles; ++c) {
-            int k = 0;
-            while (k < nsched) {
-                rw_msg_pcyl_t m;
-                rw_can_frame_t f;
-                int slots = fd ? (int)RW_PROTO_PCYL_FD_SLOTS : (int)RW_PROTO_PCYL_SLOTS;
-                int step = (k + 1 < nsched) ? deg[k + 1] - deg[k] : 720 - deg[k] + deg[0];
-                int n = 1;
-                int j;
-                double t_engine_us;
-                if (step < 1 || step > 7) {
-                    step = 1;
-                }
-                while (n < slots && k + n < nsched && deg[k + n] - deg[k + n - 1] == step) {
-                    ++n;
-                }
-                memset(&m, 0, sizeof m);
-                m.crank0_raw = (uint16_t)(deg[k] * 50);
-                m.step_code = (uint8_t)(step * 2);
-                m.n_slots = (uint8_t)n;
-                m.counter = ctr;
-                ctr = (uint8_t)((ctr + 1u) % 15u);
-                for (j = 0; j < n; ++j) {
-                    m.p_raw[j] = rw_proto_p_to_raw((float)rs_trace_p_pa(&tr, (double)deg[k + j]));
-                }
-                /* engine time of the frame's last sample */
-                t_engine_us = ((double)c * 720.0 + (double)deg[k + n - 1]) / (6.0 * rpm) * 1e6;
-                while ((double)t_eec1 <= t_engine_us) { /* EEC1 every 20 ms, ET1 every 1 s */
-                    rw_msg_eec1_t e = {(float)rpm, 1u, {0u, 0u, 0u}};
-                    if (speedup > 0.0) {
-                        sleep_until_us(p.t0_us + (uint64_t)((double)t_eec1 / speedup));
-                    }
-                    (void)rw_proto_enc_eec1(&e, RW_SA_ENGINE, &f);
-                    (void)send_frame(&p, &f);
-                    if (t_et1 <= t_eec1) {
-                        rw_msg_et1_t t = {273.15f + 85.0f, 273.15f + 95.0f, 1u, 1u, {0u, 0u}};
-                        (void)rw_proto_enc_et1(&t, RW_SA_ENGINE, &f);
-                        (void)send_frame(&p, &f);
-                        t_et1 += 1000000u;
-                    }
-                    t_eec1 += 20000u;
-                }
-                if (speedup > 0.0) {
-                    sleep_until_us(p.t0_us + (uint64_t)(t_engine_us / speedup));
-                }
-                (void)rw_proto_enc_pcyl(&m, fd, RW_SA_ENGINE, &f);
-                if (c > 0 && k == 0) { /* this frame's first sample wraps the crank: the ECU closes a cycle */
-                    p.wrap_sent_us = now_us(); /* before write(): the answer can beat its return */
-                    p.wrap_pending = 1;
-                }
-                if (send_frame(&p, &f) != 0) {
-                    break;
-                }
-                p.sent_pcyl++;
-                drain(&p);
-                k += n;
+            memset(&m, 0, sizeof m);
+            m.crank0_raw = (uint16_t)(deg[k] * 50);
+            m.step_code = (uint8_t)(step * 2);
+            m.n_slots = (uint8_t)n;
+            m.counter = ctr;
+            ctr = (uint8_t)((ctr + 1u) % 15u);
+            for (j = 0; j < n; ++j) {
+                m.p_raw[j] = rw_proto_p_to_raw((float)rs_trace_p_pa(&tr, (double)deg[k + j]));
             }
-        }
-        rs_trace_free(&tr);
-    }
-    if (p.pace) {
-        (void)sync_ecu(&p);
-    }
-    t_end = now_us();
-    {
-        uint64_t end = now_us() + (uint64_t)wait_ms * 1000u;
-        while (now_us() < end) {
-            drain(&p);
-            (void)p.can.wait(p.can.ctx, 2000u);
-        }
-    }
-    {
-        /* read the whole wear table out on request (it is otherwise multiplexed, one entry per
-         * wear period): the values after the last cycle, whatever the pacing was */
-        rw_can_frame_t rq;
-        if (rw_proto_enc_request(RW_PGN_WEAR, RW_SA_RINGWEAR, 0xF9u, &rq) == RW_OK) {
-            (void)send_frame_raw(&p, &rq);
-            p.requests++;
+            /* engine time of the frame's last sample */
+            t_engine_us = ((double)c * 720.0 + (double)deg[k + n - 1]) / (6.0 * rpm) * 1e6;
+            send_slow(p, a, rpm, t_engine_us, &t_eec1, &t_et1);
+            if (a->speedup > 0.0) {
+                sleep_until_us(p->t0_us + (uint64_t)(t_engine_us / a->speedup));
+            }
+            (void)rw_proto_enc_pcyl(&m, a->fd, RW_SA_ENGINE, &f);
+            if (c > 0 && k == 0) { /* this frame's first sample wraps the crank: the ECU closes a cycle */
+                p->wrap_sent_us = now_us(); /* before write(): the answer can beat its return */
+                p->wrap_pending = 1;
+            }
+            if (send_frame(p, &f) != 0) {
+                break;
+            }
+            p->sent_pcyl++;
+            drain(p);
+            k += n;
         }
     }
-    request_diag(&p, wait_ms > 1200 ? wait_ms : 1200);
-    printf("play sent %lu pcyl %lu busy %lu send_errors %lu layout %s schedule %s requests %lu\n", p.sent,
-           p.sent_pcyl, p.busy, p.send_err, fd ? "fd" : "classic", window ? "window" : "full", p.requests);
-    if (p.pace) {
-        printf("play pace ecu burst %lu syncs %lu retries %lu failed %lu\n", p.burst, p.syncs, p.sync_retries,
-               p.sync_fail);
+    rs_trace_free(&tr);
+    return RS_EXIT_OK;
+}
+
+/* after the run: the ECU's last frames, the whole wear table and its counters */
+static void collect(play_t *p, unsigned wait_ms)
+{
+    rw_can_frame_t rq;
+    const uint64_t end = now_us() + (uint64_t)wait_ms * 1000u;
+    while (now_us() < end) {
+        drain(p);
+        (void)p->can.wait(p->can.ctx, 2000u);
+    }
+    /* read the whole wear table out on request (it is otherwise multiplexed, one entry per
+     * wear period): the values after the last cycle, whatever the pacing was */
+    if (rw_proto_enc_request(RW_PGN_WEAR, RW_SA_RINGWEAR, 0xF9u, &rq) == RW_OK) {
+        (void)send_frame_raw(p, &rq);
+        p->requests++;
+    }
+    request_diag(p, wait_ms > 1200 ? wait_ms : 1200);
+}
+
+/* the `play KEY VALUE...` lines */
+static void report(const play_t *p, const play_args_t *a, uint64_t t_start, uint64_t t_end)
+{
+    int i;
+    unsigned long nl = 0, digest = 5381u;
+    printf("play sent %lu pcyl %lu busy %lu send_errors %lu layout %s schedule %s requests %lu\n", p->sent,
+           p->sent_pcyl, p->busy, p->send_err, a->fd ? "fd" : "classic", a->window ? "window" : "full", p->requests);
+    if (p->pace) {
+        printf("play pace ecu burst %lu syncs %lu retries %lu failed %lu\n", p->burst, p->syncs, p->sync_retries,
+               p->sync_fail);
     }
     printf("play duration_s %.6f pcyl_frames_per_s %.1f\n", (double)(t_end - t_start) * 1e-6,
-           t_end > t_start ? (double)p.sent_pcyl / ((double)(t_end - t_start) * 1e-6) : 0.0);
+           t_end > t_start ? (double)p->sent_pcyl / ((double)(t_end - t_start) * 1e-6) : 0.0);
     printf("play rx total %lu status %lu cycle %lu diag %lu dm1 %lu ring %lu wear %lu bad %lu other %lu\n",
-           p.rx_total, p.rx_status, p.rx_cycle, p.rx_diag, p.rx_dm1, p.rx_ring, p.rx_wear, p.rx_bad, p.rx_other);
-    printf("play cycle n %u p_max_pa %.0f p_max_deg %.2f flags %u\n", (unsigned)p.cycle.cycle,
-           (double)rw_proto_p_from_raw(p.cycle.p_max_raw), (double)rw_proto_crank_from_raw(p.cycle.p_max_crank_raw),
-           (unsigned)p.cycle.flags);
-    printf("play status state %u flags 0x%02X faults %u speed_rpm %.3f\n", (unsigned)p.status.state,
-           (unsigned)p.status.flags, (unsigned)p.status.n_faults, (double)p.status.speed_raw * 0.125);
-    printf("play dm1 spn %lu fmi %u oc %u\n", (unsigned long)p.dm1.spn, (unsigned)p.dm1.fmi, (unsigned)p.dm1.oc);
-    if (p.lat_n > 0) {
-        printf("play latency_us n %lu min %.0f mean %.0f max %.0f\n", p.lat_n, p.lat_min_us,
-               p.lat_sum_us / (double)p.lat_n, p.lat_max_us);
+           p->rx_total, p->rx_status, p->rx_cycle, p->rx_diag, p->rx_dm1, p->rx_ring, p->rx_wear, p->rx_bad,
+           p->rx_other);
+    printf("play cycle n %u p_max_pa %.0f p_max_deg %.2f flags %u\n", (unsigned)p->cycle.cycle,
+           (double)rw_proto_p_from_raw(p->cycle.p_max_raw), (double)rw_proto_crank_from_raw(p->cycle.p_max_crank_raw),
+           (unsigned)p->cycle.flags);
+    printf("play status state %u flags 0x%02X faults %u speed_rpm %.3f\n", (unsigned)p->status.state,
+           (unsigned)p->status.flags, (unsigned)p->status.n_faults, (double)p->status.speed_raw * 0.125);
+    printf("play dm1 spn %lu fmi %u oc %u\n", (unsigned long)p->dm1.spn, (unsigned)p->dm1.fmi, (unsigned)p->dm1.oc);
+    if (p->lat_n > 0) {
+        printf("play latency_us n %lu min %.0f mean %.0f max %.0f\n", p->lat_n, p->lat_min_us,
+               p->lat_sum_us / (double)p->lat_n, p->lat_max_us);
     } else {
         printf("play latency_us n 0\n");
     }
     for (i = 0; i < RW_DIAG_N_ALL; ++i) {
         const char *name = rw_app_diag_name((uint32_t)i);
-        if (name != NULL && p.diag_seen[i]) {
-            printf("play diag %s %lu\n", name, (unsigned long)p.diag[i]);
+        if (name != NULL && p->diag_seen[i]) {
+            printf("play diag %s %lu\n", name, (unsigned long)p->diag[i]);
         }
     }
     for (i = 0; i < (int)RW_APP_MAX_RINGS; ++i) {
-        if (p.ring_seen[i]) {
-            printf("play ring %d h_min_m %.6e w_asp_max_n %.6e p_fric_mean_w %.6e\n", i + 1, (double)p.ring[i].h_min_m,
-                   (double)p.ring[i].w_asp_max_n, (double)p.ring[i].p_fric_mean_w);
+        if (p->ring_seen[i]) {
+            printf("play ring %d h_min_m %.6e w_asp_max_n %.6e p_fric_mean_w %.6e\n", i + 1, (double)p->ring[i].h_min_m,
+                   (double)p->ring[i].w_asp_max_n, (double)p->ring[i].p_fric_mean_w);
         }
     }
-    {
-        unsigned long nl = 0, digest = 5381u;
-        for (i = 0; i < 256; ++i) {
-            if (p.wear_liner_seen[i]) {
-                printf("play wear liner %d raw_pm %lu\n", i, (unsigned long)p.wear_liner[i]);
-                digest = (digest * 33u + (unsigned long)i * 7919u + p.wear_liner[i]) & 0xFFFFFFFFul;
-                nl++;
-            }
+    for (i = 0; i < 256; ++i) {
+        if (p->wear_liner_seen[i]) {
+            printf("play wear liner %d raw_pm %lu\n", i, (unsigned long)p->wear_liner[i]);
+            digest = (digest * 33u + (unsigned long)i * 7919u + p->wear_liner[i]) & 0xFFFFFFFFul;
+            nl++;
         }
-        for (i = 0; i < (int)RW_APP_MAX_RINGS; ++i) {
-            if (p.wear_ring_seen[i]) {
-                printf("play wear ring %d raw_pm %lu\n", i + 1, (unsigned long)p.wear_ring[i]);
-            }
+    }
+    for (i = 0; i < (int)RW_APP_MAX_RINGS; ++i) {
+        if (p->wear_ring_seen[i]) {
+            printf("play wear ring %d raw_pm %lu\n", i + 1, (unsigned long)p->wear_ring[i]);
         }
-        printf("play wear_table bins %lu digest %08lX\n", nl, digest);
     }
-    if (p.lb != NULL) {
-        printf("play loopback fifo_dropped %lu\n", p.lb->fifo_dropped);
+    printf("play wear_table bins %lu digest %08lX\n", nl, digest);
+    if (p->lb != NULL) {
+        printf("play loopback fifo_dropped %lu\n", p->lb->fifo_dropped);
     }
-    if (p.log != NULL) {
-        fclose(p.log);
+}
+
+int rs_play_cmd(const char *prog, int argc, char **argv)
+{
+    static play_t p;
+    play_args_t a;
+    uint64_t t_start, t_end;
+    int rc;
+    memset(&p, 0, sizeof p);
+    p.prog = prog;
+    if ((rc = parse(prog, argc, argv, &a)) != RS_CLI_GO) {
+        return rc;
+    }
+    p.pace = strcmp(a.rate, "ecu") == 0;
+    p.burst = (unsigned long)a.burst;
+    if ((rc = open_bus(&p, &a)) != RS_EXIT_OK) {
+        return rc;
+    }
+    t_start = now_us();
+    if (a.replay != NULL) {
+        rc = replay(&p, a.replay, a.speedup) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+    } else {
+        rc = play_engine(&p, &a);
+    }
+    if (rc != RS_EXIT_OK) {
+        if (p.log != NULL) {
+            fclose(p.log);
+        }
+        play_close(&p);
+        return rc;
+    }
+    if (p.pace) {
+        (void)sync_ecu(&p);
+    }
+    t_end = now_us();
+    collect(&p, (unsigned)a.wait_ms);
+    report(&p, &a, t_start, t_end);
+    if (p.log != NULL && fclose(p.log) != 0) {
+        fprintf(stderr, "%s: --log %s: write error\n", prog, a.log);
+        rc = RS_EXIT_IO;
     }
     play_close(&p);
-    return 0;
+    if (fflush(stdout) != 0) {
+        rc = RS_EXIT_IO;
+    }
+    return rc;
+}
+
+int rs_play_main(int argc, char **argv)
+{
+    return rs_play_cmd("ringsim play", argc, argv);
 }

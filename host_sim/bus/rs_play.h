@@ -6,7 +6,7 @@
  *   ringsim play --can IFACE --engine FILE [--trace FILE] [--cycles N]
  *                [--rate realtime|max|xK|ecu] [--layout classic|fd]
  *                [--schedule full|window] [--load FRAC] [--log FILE]
- *                [--replay LOG] [--wait-ms N] [--burst N]
+ *                [--replay LOG] [--wait-ms N] [--burst N] [--ecu-timeouts P,S,E]
  *
  * Pressure comes from --trace (CSV, rs_trace.h) or the synthetic trace of
  * the engine (rs_trace_synth at the engine's speed); frames are encoded by
@@ -27,12 +27,16 @@
  * frames received per PGN, the last CYCLE and STATUS contents, the latency
  * from the pressure frame that completes a cycle to the ECU's CYCLE frame
  * (min / mean / max), and `play diag NAME VALUE` for every counter.
- * Exit status 0, 2 usage, 3 input / interface error.
+ * Exit codes (rs_cli.h): 0 played, 1 bad engine / trace contents or the
+ * in-process ECU did not start, 2 usage, 3 I/O (a file or the interface).
  */
 #ifndef RS_PLAY_H
 #define RS_PLAY_H
 
 /** The `play` verb: argv[0] is the verb name, options follow. */
 int rs_play_main(int argc, char **argv);
+
+/** The same tool under another name (prog starts every message, e.g. "rw_hil play"). */
+int rs_play_cmd(const char *prog, int argc, char **argv);
 
 #endif /* RS_PLAY_H */

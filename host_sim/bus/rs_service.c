@@ -3,11 +3,14 @@
 #include "rs_service.h"
 
 #include <ctype.h>
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
 
+#include "rs_cli.h"
+#include "rs_keyfile.h"
 #include "rw_proto.h"
 #include "rw_svc.h"
 #include "socketcan.h"
@@ -21,6 +24,7 @@ typedef struct {
     uint8_t key[RW_SVC_KEY_MAX];
     size_t key_len;
     FILE *save;
+    const char *prog; /* "ringsim service": starts every message */
 } svc_tool_t;
 
 static const char *const g_codes[] = {"ok", "bad_mac", "no_challenge", "delay", "locked",
@@ -34,44 +38,6 @@ static uint64_t now_ms(void)
     struct timespec ts;
     clock_gettime(CLOCK_MONOTONIC, &ts);
     return (uint64_t)ts.tv_sec * 1000u + (uint64_t)ts.tv_nsec / 1000000u;
-}
-
-int rs_service_read_key(const char *path, uint8_t *key, size_t cap, size_t *len)
-{
-    FILE *f = fopen(path, "r");
-    int c;
-    int half = -1;
-    size_t n = 0;
-    if (f == NULL) {
-        fprintf(stderr, "service: cannot open key file '%s'\n", path);
-        return -1;
-    }
-    while ((c = fgetc(f)) != EOF) {
-        int v;
-        if (isspace(c)) {
-            continue;
-        }
-        if (!isxdigit(c) || n >= cap) {
-            fclose(f);
-            fprintf(stderr, "service: key file '%s': hex digits only, at most %zu bytes\n", path, cap);
-            return -1;
-        }
-        v = isdigit(c) ? c - '0' : tolower(c) - 'a' + 10;
-        if (half < 0) {
-            half = v;
-        } else {
-            key[n++] = (uint8_t)(half * 16 + v);
-            half = -1;
-        }
-    }
-    fclose(f);
-    if (half >= 0 || n < RW_SVC_KEY_MIN || n > RW_SVC_KEY_MAX) {
-        fprintf(stderr, "service: key file '%s': %zu bytes, need %u..%u (an even number of hex digits)\n", path, n,
-                RW_SVC_KEY_MIN, RW_SVC_KEY_MAX);
-        return -1;
-    }
-    *len = n;
-    return 0;
 }
 
 static void save_frame(svc_tool_t *t, const rw_can_frame_t *f)
@@ -100,7 +66,7 @@ static int send_frame(svc_tool_t *t, const rw_can_frame_t *f)
         }
         (void)t->can.wait(t->can.ctx, 1000u);
     }
-    fprintf(stderr, "service: send failed (%d)\n", t->sc.last_errno);
+    fprintf(stderr, "%s: send failed (%d)\n", t->prog, t->sc.last_errno);
     return -1;
 }
 
@@ -160,7 +126,7 @@ static int send_mac(svc_tool_t *t, const uint8_t mac[16], int wait)
         return 0;
     }
     if (!wait_rsp(t, 1u << RW_SVC_RSP_RESULT, &type, b, t->timeout_ms)) {
-        fprintf(stderr, "service: no RESULT from the ECU\n");
+        fprintf(stderr, "%s: no RESULT from the ECU\n", t->prog);
         return -1;
     }
     print_result(b);
@@ -180,7 +146,7 @@ static int get_challenge(svc_tool_t *t, uint8_t op_table, uint8_t index, uint32_
     while (have != 3) {
         if (!wait_rsp(t, (1u << RW_SVC_RSP_CHAL0) | (1u << RW_SVC_RSP_CHAL1) | (1u << RW_SVC_RSP_RESULT), &type, b,
                       t->timeout_ms)) {
-            fprintf(stderr, "service: no challenge from the ECU\n");
+            fprintf(stderr, "%s: no challenge from the ECU\n", t->prog);
             return -1;
         }
         if (type == RW_SVC_RSP_RESULT) {
@@ -199,16 +165,16 @@ static int do_op(svc_tool_t *t, uint8_t op_table, uint8_t index, uint32_t value_
     uint8_t mac[16];
     int r;
     if (t->key_len == 0) {
-        fprintf(stderr, "service: this operation needs --key-file\n");
-        return 3;
+        fprintf(stderr, "%s: this operation needs --key-file (see '%s --help')\n", t->prog, t->prog);
+        return RS_EXIT_USAGE;
     }
     r = get_challenge(t, op_table, index, value_pm, chal);
     if (r <= 0) {
-        return r < 0 ? 3 : 1;
+        return RS_EXIT_FAIL; /* refused, or no answer */
     }
     rw_svc_mac(t->key, (uint32_t)t->key_len, t->ecu, chal, op_table, index, value_pm, mac);
     r = send_mac(t, mac, 1);
-    return r < 0 ? 3 : (r == RW_SVC_R_OK ? 0 : 1);
+    return r == RW_SVC_R_OK ? RS_EXIT_OK : RS_EXIT_FAIL;
 }
 
 static int parse_frame(const char *s, rw_can_frame_t *f)
@@ -241,8 +207,8 @@ static int do_replay(svc_tool_t *t, const char *path, int challenge)
     uint8_t b[6];
     int i;
     if (fp == NULL) {
-        fprintf(stderr, "service: cannot open '%s'\n", path);
-        return 3;
+        fprintf(stderr, "%s: cannot open '%s': %s\n", t->prog, path, strerror(errno));
+        return RS_EXIT_IO;
     }
     while (n < 4 && fgets(line, sizeof line, fp) != NULL) {
         if (parse_frame(line, &fr[n]) == 0) {
@@ -251,32 +217,33 @@ static int do_replay(svc_tool_t *t, const char *path, int challenge)
     }
     fclose(fp);
     if (n != 4) {
-        fprintf(stderr, "service: '%s' does not hold a challenge request and three response frames\n", path);
-        return 3;
+        fprintf(stderr, "%s: '%s' does not hold a challenge request and three response frames\n", t->prog, path);
+        return RS_EXIT_FAIL;
     }
     if (challenge) { /* the same request again: a fresh challenge; then the old response */
         uint8_t chal[12];
         int r;
         if (rw_svc_parse(&fr[0], RW_PGN_SVC_CMD, &type, b) != RW_OK) {
-            return 3;
+            fprintf(stderr, "%s: '%s': the first frame is not a service command\n", t->prog, path);
+            return RS_EXIT_FAIL;
         }
         r = get_challenge(t, b[0], b[1], (uint32_t)b[2] | ((uint32_t)b[3] << 8) | ((uint32_t)b[4] << 16) |
                                                ((uint32_t)b[5] << 24), chal);
         if (r <= 0) {
-            return r < 0 ? 3 : 1;
+            return RS_EXIT_FAIL; /* refused, or no answer */
         }
     }
     for (i = 1; i < 4; ++i) {
         if (send_frame(t, &fr[i]) != 0) {
-            return 3;
+            return RS_EXIT_IO;
         }
     }
     if (!wait_rsp(t, 1u << RW_SVC_RSP_RESULT, &type, b, t->timeout_ms)) {
-        fprintf(stderr, "service: no RESULT from the ECU\n");
-        return 3;
+        fprintf(stderr, "%s: no RESULT from the ECU\n", t->prog);
+        return RS_EXIT_FAIL;
     }
     print_result(b);
-    return b[1] == RW_SVC_R_OK ? 0 : 1;
+    return b[1] == RW_SVC_R_OK ? RS_EXIT_OK : RS_EXIT_FAIL;
 }
 
 static int do_guess(svc_tool_t *t, long n)
@@ -289,7 +256,7 @@ static int do_guess(svc_tool_t *t, long n)
     uint32_t x = (uint32_t)now_ms() | 1u;
     int r = get_challenge(t, RW_SVC_OP_CLEAR, 0, 0, chal);
     if (r < 0) {
-        return 3;
+        return RS_EXIT_FAIL;
     }
     for (i = 0; i < n; ++i) {
         int k;
@@ -302,7 +269,7 @@ static int do_guess(svc_tool_t *t, long n)
             mac[k] = (uint8_t)x;
         }
         if (send_mac(t, mac, 0) != 0) {
-            return 3;
+            return RS_EXIT_IO;
         }
         if (wait_rsp(t, 1u << RW_SVC_RSP_RESULT, &type, b, t->timeout_ms)) {
             answered++;
@@ -316,7 +283,7 @@ static int do_guess(svc_tool_t *t, long n)
         printf(" %s %u", g_codes[i], counts[i]);
     }
     printf("\n");
-    return counts[RW_SVC_R_OK] == 0 ? 1 : 0;
+    return counts[RW_SVC_R_OK] == 0 ? RS_EXIT_FAIL : RS_EXIT_OK; /* every guess refused: 1 */
 }
 
 static int do_read(svc_tool_t *t)
@@ -329,7 +296,7 @@ static int do_read(svc_tool_t *t)
     unsigned nonzero = 0;
     /* status and counters */
     if (send_cmd(t, RW_SVC_CMD_READ, b) != 0) {
-        return 3;
+        return RS_EXIT_IO;
     }
     need = 1 + RW_SVC_CNT_N;
     while (got < need && wait_rsp(t, (1u << RW_SVC_RSP_STATUS) | (1u << RW_SVC_RSP_COUNTER), &type, b, t->timeout_ms)) {
@@ -345,13 +312,13 @@ static int do_read(svc_tool_t *t)
         }
     }
     if (got < need) {
-        fprintf(stderr, "service: status incomplete (%u of %u frames)\n", got, need);
-        return 3;
+        fprintf(stderr, "%s: status incomplete (%u of %u frames)\n", t->prog, got, need);
+        return RS_EXIT_FAIL;
     }
     /* the table */
     b[0] = RW_SVC_READ_TABLE;
     if (send_cmd(t, RW_SVC_CMD_READ, b) != 0) {
-        return 3;
+        return RS_EXIT_IO;
     }
     got = 0;
     need = RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS + RW_WEAR_REC_RINGS;
@@ -366,25 +333,25 @@ static int do_read(svc_tool_t *t)
     }
     printf("service table entries %u nonzero %u sum_pm %llu\n", got, nonzero, sum);
     if (got < need) {
-        fprintf(stderr, "service: table incomplete\n");
-        return 3;
+        fprintf(stderr, "%s: table incomplete\n", t->prog);
+        return RS_EXIT_FAIL;
     }
     /* the log, newest first */
     b[0] = RW_SVC_READ_LOG;
     if (send_cmd(t, RW_SVC_CMD_READ, b) != 0) {
-        return 3;
+        return RS_EXIT_IO;
     }
     for (;;) {
         uint8_t b2[6];
         if (!wait_rsp(t, 1u << RW_SVC_RSP_LOG, &type, b, t->timeout_ms)) {
-            return 3;
+            return RS_EXIT_FAIL;
         }
         if (b[0] == 0xFF) {
             printf("service log entries 0\n");
             break;
         }
         if (!wait_rsp(t, 1u << RW_SVC_RSP_LOG2, &type, b2, t->timeout_ms)) {
-            return 3;
+            return RS_EXIT_FAIL;
         }
         printf("service log age %u op %s table %u index %u seq %u cycles %lu entries %u\n", b[0],
                (b[1] & 15) == RW_SVC_OP_CLEAR ? "clear" : (b[1] & 15) == RW_SVC_OP_WRITE ? "write" : "rebase", b[1] >> 4,
@@ -395,96 +362,138 @@ static int do_read(svc_tool_t *t)
             break;
         }
     }
-    return 0;
+    return RS_EXIT_OK;
 }
 
-static int usage(void)
+static const char *const g_help =
+    "usage: ringsim service --can IFACE [--key-file F] [--sa N] [--ecu N] [--timeout-ms N] OPERATION\n"
+    "  read                          status, counters, the wear table and the log\n"
+    "  clear                         CLEAR the table (needs the key)\n"
+    "  write liner|ring INDEX PM     WRITE one entry (liner index = bin * 4 + sector) [--save FILE]\n"
+    "  rebase liner|ring INDEX PM    REBASE a replaced part [--save FILE]\n"
+    "  replay FILE [--challenge]     send saved response frames again (after a fresh challenge\n"
+    "                                for the same operation with --challenge)\n"
+    "  guess N                       a burst of N responses with random MACs (after one challenge)\n"
+    "\n"
+    "Authenticated wear-table service of the ringwear ECU (docs/NVM.md, docs/PROTOCOL.md).\n"
+    "  --can IFACE     SocketCAN interface (vcan0, can0)\n"
+    "  --key-file F    the ECU's service key, hex (16..64 bytes); clear / write / rebase need it\n"
+    "  --sa N          this tool's source address, 0..255 (default 0xF9)\n"
+    "  --ecu N         the ECU's source address, 0..255 (default the ringwear ECU's)\n"
+    "  --timeout-ms N  wait for each answer, 1..3600000 ms (default 3000)\n"
+    "  --save FILE     write the frames of the exchange (cansend format, challenge request first)\n"
+    "Prints `service KEY VALUE...` lines (result, status, counter, liner, ring, table_sum, log).\n"
+    "\n"
+    "exit status: 0 the operation was done (read: answered), 1 refused by the ECU or no answer,\n"
+    "2 usage error, 3 I/O error (key file, CAN interface, --save file cannot be opened,\n"
+    "read or written; a frame cannot be sent); docs/CLI.md\n";
+
+#define SVC_PM_MAX 4294967295.0 /* uint32 wear entries [pm] */
+
+/* OPERATION and its arguments: with t NULL only checked (RS_CLI_GO or RS_EXIT_USAGE, before the
+ * interface is opened), else done (the operation's exit code) */
+static int run_op(svc_tool_t *t, const char *prog, char **pos, int n, int challenge)
 {
-    fputs("usage: service --can IFACE [--key-file F] [--sa N] [--ecu N] [--timeout-ms N] VERB\n"
-          "  read | clear | write liner|ring INDEX PM | rebase liner|ring INDEX PM  [--save FILE]\n"
-          "  replay FILE [--challenge] | guess N\n"
-          "Authenticated wear-table service of the ringwear ECU (docs/NVM.md).\n",
-          stderr);
-    return 2;
+    if (strcmp(pos[0], "read") == 0 && n == 1) {
+        return t == NULL ? RS_CLI_GO : do_read(t);
+    }
+    if (strcmp(pos[0], "clear") == 0 && n == 1) {
+        return t == NULL ? RS_CLI_GO : do_op(t, RW_SVC_OP_CLEAR, 0, 0);
+    }
+    if ((strcmp(pos[0], "write") == 0 || strcmp(pos[0], "rebase") == 0) && n == 4) {
+        const uint8_t op = strcmp(pos[0], "write") == 0 ? RW_SVC_OP_WRITE : RW_SVC_OP_REBASE;
+        long index;
+        double pm;
+        int ring = strcmp(pos[1], "ring") == 0;
+        if (!ring && strcmp(pos[1], "liner") != 0) {
+            fprintf(stderr, "%s: %s: expected liner or ring, got '%s'\n", prog, pos[0], pos[1]);
+            return RS_EXIT_USAGE;
+        }
+        if (rs_cli_long(prog, "INDEX", pos[2], 0, 255, &index) != 0 ||
+            rs_cli_num(prog, "PM", pos[3], 0.0, SVC_PM_MAX, 0u, &pm) != 0) {
+            return RS_EXIT_USAGE;
+        }
+        if (pm != (double)(uint32_t)pm) {
+            fprintf(stderr, "%s: PM: expected an integer in [0, 4294967295], got '%s'\n", prog, pos[3]);
+            return RS_EXIT_USAGE;
+        }
+        return t == NULL ? RS_CLI_GO
+                         : do_op(t, (uint8_t)(op | ((ring ? RW_SVC_TABLE_RING : RW_SVC_TABLE_LINER) << 4)),
+                                 (uint8_t)index, (uint32_t)pm);
+    }
+    if (strcmp(pos[0], "replay") == 0 && n == 2) {
+        return t == NULL ? RS_CLI_GO : do_replay(t, pos[1], challenge);
+    }
+    if (strcmp(pos[0], "guess") == 0 && n == 2) {
+        long k;
+        if (rs_cli_long(prog, "N", pos[1], 1, 1000000, &k) != 0) {
+            return RS_EXIT_USAGE;
+        }
+        return t == NULL ? RS_CLI_GO : do_guess(t, k);
+    }
+    return rs_cli_usage(prog, "bad operation '%s' (%d argument%s)", pos[0], n - 1, n == 2 ? "" : "s");
+}
+
+int rs_service_cmd(const char *prog, int argc, char **argv)
+{
+    static svc_tool_t t;
+    const char *iface = NULL, *keyf = NULL, *savef = NULL;
+    int sa = 0xF9, ecu = RW_SA_RINGWEAR, timeout_ms = 3000, challenge = 0, rc;
+    char *pos[4];
+    rs_cli_opt_t opts[] = {RS_OPT_STR("--can", &iface),
+                           RS_OPT_STR("--key-file", &keyf),
+                           RS_OPT_STR("--save", &savef),
+                           RS_OPT_INT("--sa", &sa, 0, 255),
+                           RS_OPT_INT("--ecu", &ecu, 0, 255),
+                           RS_OPT_INT("--timeout-ms", &timeout_ms, 1, 3600000),
+                           RS_OPT_FLAG("--challenge", &challenge),
+                           RS_OPT_END};
+    rs_cli_t cli = {prog, g_help, (const char **)pos, 4, 0};
+    rs_err_t err;
+    rs_status_t st;
+    memset(&t, 0, sizeof t);
+    t.prog = prog;
+    if ((rc = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
+        return rc;
+    }
+    if (iface == NULL || cli.n_pos == 0) {
+        return rs_cli_usage(prog, "missing %s", iface == NULL ? "--can IFACE" : "the OPERATION");
+    }
+    if ((rc = run_op(NULL, prog, pos, cli.n_pos, challenge)) != RS_CLI_GO) {
+        return rc;
+    }
+    t.sa = (uint8_t)sa; /* 0..255: checked by the parser */
+    t.ecu = (uint8_t)ecu;
+    t.timeout_ms = (uint32_t)timeout_ms;
+    if (keyf != NULL && (st = rs_keyfile_read(keyf, t.key, sizeof t.key, &t.key_len, &err)) != RS_OK) {
+        return rs_cli_error(prog, st, &err);
+    }
+    if ((rc = rw_socketcan_open(&t.sc, iface, 0)) != 0) {
+        fprintf(stderr, "%s: cannot open CAN interface '%s': %s\n", prog, iface, strerror(-rc));
+        memset(t.key, 0, sizeof t.key);
+        return RS_EXIT_IO;
+    }
+    rw_socketcan_hal(&t.sc, &t.can);
+    if (savef != NULL && (t.save = fopen(savef, "w")) == NULL) {
+        fprintf(stderr, "%s: --save %s: cannot write: %s\n", prog, savef, strerror(errno));
+        rw_socketcan_close(&t.sc);
+        memset(t.key, 0, sizeof t.key);
+        return RS_EXIT_IO;
+    }
+    rc = run_op(&t, prog, pos, cli.n_pos, challenge);
+    if (t.save != NULL && fclose(t.save) != 0 && rc == RS_EXIT_OK) {
+        fprintf(stderr, "%s: --save %s: write error\n", prog, savef);
+        rc = RS_EXIT_IO;
+    }
+    rw_socketcan_close(&t.sc);
+    memset(t.key, 0, sizeof t.key);
+    if (fflush(stdout) != 0 && rc == RS_EXIT_OK) {
+        rc = RS_EXIT_IO;
+    }
+    return rc;
 }
 
 int rs_service_main(int argc, char **argv)
 {
-    static svc_tool_t t;
-    const char *iface = NULL;
-    const char *keyf = NULL;
-    const char *savef = NULL;
-    int i;
-    int rc;
-    int challenge = 0;
-    char *verb[4] = {NULL, NULL, NULL, NULL};
-    int nv = 0;
-    memset(&t, 0, sizeof t);
-    t.sa = 0xF9u; /* off-board diagnostic tool #1 */
-    t.ecu = RW_SA_RINGWEAR;
-    t.timeout_ms = 3000u;
-    for (i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--can") == 0 && i + 1 < argc) {
-            iface = argv[++i];
-        } else if (strcmp(argv[i], "--key-file") == 0 && i + 1 < argc) {
-            keyf = argv[++i];
-        } else if (strcmp(argv[i], "--save") == 0 && i + 1 < argc) {
-            savef = argv[++i];
-        } else if (strcmp(argv[i], "--sa") == 0 && i + 1 < argc) {
-            t.sa = (uint8_t)strtoul(argv[++i], NULL, 0);
-        } else if (strcmp(argv[i], "--ecu") == 0 && i + 1 < argc) {
-            t.ecu = (uint8_t)strtoul(argv[++i], NULL, 0);
-        } else if (strcmp(argv[i], "--timeout-ms") == 0 && i + 1 < argc) {
-            t.timeout_ms = (uint32_t)strtoul(argv[++i], NULL, 10);
-        } else if (strcmp(argv[i], "--challenge") == 0) {
-            challenge = 1;
-        } else if (strcmp(argv[i], "--help") == 0) {
-            usage();
-            return 0;
-        } else if (argv[i][0] != '-' && nv < 4) {
-            verb[nv++] = argv[i];
-        } else {
-            return usage();
-        }
-    }
-    if (iface == NULL || nv == 0) {
-        return usage();
-    }
-    if (keyf != NULL && rs_service_read_key(keyf, t.key, sizeof t.key, &t.key_len) != 0) {
-        return 3;
-    }
-    if (rw_socketcan_open(&t.sc, iface, 0) != 0) {
-        fprintf(stderr, "service: cannot open '%s'\n", iface);
-        return 3;
-    }
-    rw_socketcan_hal(&t.sc, &t.can);
-    if (savef != NULL && (t.save = fopen(savef, "w")) == NULL) {
-        fprintf(stderr, "service: cannot write '%s'\n", savef);
-        rw_socketcan_close(&t.sc);
-        return 3;
-    }
-    if (strcmp(verb[0], "read") == 0 && nv == 1) {
-        rc = do_read(&t);
-    } else if (strcmp(verb[0], "clear") == 0 && nv == 1) {
-        rc = do_op(&t, RW_SVC_OP_CLEAR, 0, 0);
-    } else if ((strcmp(verb[0], "write") == 0 || strcmp(verb[0], "rebase") == 0) && nv == 4 &&
-               (strcmp(verb[1], "liner") == 0 || strcmp(verb[1], "ring") == 0)) {
-        uint8_t op = strcmp(verb[0], "write") == 0 ? RW_SVC_OP_WRITE : RW_SVC_OP_REBASE;
-        uint8_t table = strcmp(verb[1], "ring") == 0 ? RW_SVC_TABLE_RING : RW_SVC_TABLE_LINER;
-        rc = do_op(&t, (uint8_t)(op | (table << 4)), (uint8_t)strtoul(verb[2], NULL, 0),
-                   (uint32_t)strtoul(verb[3], NULL, 0));
-    } else if (strcmp(verb[0], "replay") == 0 && nv == 2) {
-        rc = do_replay(&t, verb[1], challenge);
-    } else if (strcmp(verb[0], "guess") == 0 && nv == 2) {
-        rc = do_guess(&t, strtol(verb[1], NULL, 10));
-    } else {
-        rc = usage();
-    }
-    if (t.save != NULL) {
-        fclose(t.save);
-    }
-    rw_socketcan_close(&t.sc);
-    memset(t.key, 0, sizeof t.key);
-    fflush(stdout);
-    return rc;
+    return rs_service_cmd("ringsim service", argc, argv);
 }

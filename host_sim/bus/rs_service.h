@@ -16,18 +16,17 @@
  *     guess N                       a burst of N responses with random MACs (after one challenge)
  *
  * Prints `service KEY VALUE...` lines (result, status, counter, liner, ring,
- * table_sum, log).  Exit status: 0 the operation was done (read: answered),
- * 1 refused by the ECU, 2 usage, 3 interface / timeout / key file error.
+ * table_sum, log).  Exit codes (rs_cli.h): 0 the operation was done (read:
+ * answered), 1 refused by the ECU or no answer, 2 usage, 3 I/O (key file,
+ * interface, --save file, a frame that cannot be sent).
  */
 #ifndef RS_SERVICE_H
 #define RS_SERVICE_H
 
-#include <stddef.h>
-#include <stdint.h>
-
+/** The `ringsim service` verb: argv[0] is the verb name, options follow. */
 int rs_service_main(int argc, char **argv);
 
-/** Read a key file: hex digits (whitespace ignored), 16..64 bytes.  0 ok, -1 error (message on stderr). */
-int rs_service_read_key(const char *path, uint8_t *key, size_t cap, size_t *len);
+/** The same tool under another name (prog starts every message, e.g. "rw_hil service"). */
+int rs_service_cmd(const char *prog, int argc, char **argv);
 
 #endif /* RS_SERVICE_H */

@@ -1,14 +1,17 @@
 /* ringsim cycle.  See rs_cycle_cli.h. */
 #include "rs_cycle_cli.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 
+#include "rs_cli.h"
+#include "rs_cli_progress.h"
+#include "rs_json.h"
 #include "rs_util.h"
+
+#define PROG "ringsim cycle"
 
 static const char *const g_help_cycle =
     "usage: ringsim cycle --engine FILE [--trace FILE | --load FRAC] [--rpm N] --out DIR [options]\n"
@@ -36,13 +39,14 @@ static const char *const g_help_cycle =
     "  --cavitation reynolds|jfo   cavitation model (default reynolds, as the study)\n"
     "  --smooth             flow factors off (smooth surfaces)\n"
     "  --snap-deg D[,D...]  crank angles of field snapshots (default 360)\n"
-    "  --quiet              no progress on stderr\n"
+    "  --quiet              no progress on stderr (docs/CLI.md)\n"
     "\n"
     "writes: DIR/ring<i>.csv  crank_deg,h_min_m,h0_m,w_hydro_n,w_asp_n,f_hydro_n,f_asp_n,power_w,\n"
     "                         heat_flux_wpm2,p_back_pa,t_film_k,p_max_pa,residual_rel,flank\n"
     "        DIR/field_ring<i>_<deg>.csv  x_m,y_m,p_pa,h_m,v_m,p_asp_pa\n"
     "        DIR/cycle.json  the summary that is also printed on stdout\n"
-    "units: SI; forces per ring (whole circumference); friction + toward BDC on the ring.\n";
+    "units: SI; forces per ring (whole circumference); friction + toward BDC on the ring.\n"
+    "\n" RS_CLI_HELP_EXIT;
 
 rs_status_t rs_cycle_shapes_init(rs_cycle_shapes_t *s, const rs_config_t *cfg, int with_bore, rs_err_t *err)
 {
@@ -128,20 +132,31 @@ rs_status_t rs_cycle_write(const char *dir, const rs_cycle_res_t *res, rs_err_t 
 void rs_cycle_summary_json(FILE *f, const rs_pipeline_t *pl, const rs_cycle_opt_t *opt, const rs_cycle_res_t *res,
                            const char *out_dir)
 {
+    rs_json_t j;
     int r;
-    fprintf(f, "{\"verb\":\"cycle\",\"speed_rpm\":%.6g,", pl->rpm);
+    rs_json_open(&j, f);
+    rs_json_str(&j, "verb", "cycle");
+    rs_json_num(&j, "speed_rpm", "%.6g", pl->rpm);
     if (!isnan(pl->load)) {
-        fprintf(f, "\"load\":%.6g,", pl->load);
+        rs_json_num(&j, "load", "%.6g", pl->load);
     }
-    fprintf(f, "\"step_deg\":%.6g,\"nx\":%d,\"ny\":%d,\"ny_elastic\":%d,\"max_cycles\":%d,\"periodic_tol\":%.3g,\"cavitation\":\"%s\",",
-            opt->step_deg, opt->nx, opt->ny, opt->ny_elastic, opt->cycles, opt->periodic_tol, opt->cav == RS_CAV_JFO ? "jfo" : "reynolds");
-    fprintf(f, "\"run_time_s\":%.3f,\"rings\":[", res->run_time_s);
+    rs_json_num(&j, "step_deg", "%.6g", opt->step_deg);
+    rs_json_int(&j, "nx", opt->nx);
+    rs_json_int(&j, "ny", opt->ny);
+    rs_json_int(&j, "ny_elastic", opt->ny_elastic);
+    rs_json_int(&j, "max_cycles", opt->cycles);
+    rs_json_num(&j, "periodic_tol", "%.3g", opt->periodic_tol);
+    rs_json_str(&j, "cavitation", opt->cav == RS_CAV_JFO ? "jfo" : "reynolds");
+    rs_json_num(&j, "run_time_s", "%.3f", res->run_time_s);
+    rs_json_arr(&j, "rings");
     for (r = 0; r < res->rings; ++r) {
         size_t k, kmin = 0;
         double fh = 0.0, fa = 0.0, pw = 0.0, wa_int = 0.0, fa_nonzero_far = 0.0;
         int n_bdf1 = 0, n_coll = 0;
         for (k = 0; k < res->n; ++k) {
             const rs_ringdyn_out_t *o = &res->out[r][k];
+            /* asperity friction away from the dead centres (60..120 deg from any TDC) */
+            const double th = fmod(res->crank_deg[k], 180.0);
             if (o->h_min_m < res->out[r][kmin].h_min_m) {
                 kmin = k;
             }
@@ -151,168 +166,158 @@ void rs_cycle_summary_json(FILE *f, const rs_pipeline_t *pl, const rs_cycle_opt_
             wa_int += o->w_asp_n;
             n_bdf1 += o->bdf1;
             n_coll += o->collapsed;
-            {
-                /* asperity friction away from the dead centres (60..120 deg from any TDC) */
-                const double th = fmod(res->crank_deg[k], 180.0);
-                if (th > 60.0 && th < 120.0) {
-                    fa_nonzero_far = fmax(fa_nonzero_far, fabs(o->f_asp_n));
-                }
+            if (th > 60.0 && th < 120.0) {
+                fa_nonzero_far = fmax(fa_nonzero_far, fabs(o->f_asp_n));
             }
         }
-        fprintf(f,
-                "%s{\"ring\":%d,\"h_min_m\":%.4e,\"h_min_deg\":%.6g,\"mean_abs_f_hydro_n\":%.4e,"
-                "\"mean_abs_f_asp_n\":%.4e,\"mean_power_w\":%.4e,\"mean_w_asp_n\":%.4e,"
-                "\"max_abs_f_asp_mid_stroke_n\":%.4e,\"max_residual_rel\":%.3e,\"failed_steps\":%d,"
-                "\"periodic_change\":%.3e,\"cycles_run\":%d,\"steps_backward_euler\":%d,\"steps_collapsed\":%d}",
-                r ? "," : "", r + 1, res->out[r][kmin].h_min_m, res->crank_deg[kmin], fh / (double)res->n,
-                fa / (double)res->n, pw / (double)res->n, wa_int / (double)res->n, fa_nonzero_far,
-                res->max_residual[r], res->failed_steps[r], res->periodic_change[r], res->cycles_run[r], n_bdf1, n_coll);
+        rs_json_obj(&j, NULL);
+        rs_json_int(&j, "ring", r + 1);
+        rs_json_num(&j, "h_min_m", "%.4e", res->out[r][kmin].h_min_m);
+        rs_json_num(&j, "h_min_deg", "%.6g", res->crank_deg[kmin]);
+        rs_json_num(&j, "mean_abs_f_hydro_n", "%.4e", fh / (double)res->n);
+        rs_json_num(&j, "mean_abs_f_asp_n", "%.4e", fa / (double)res->n);
+        rs_json_num(&j, "mean_power_w", "%.4e", pw / (double)res->n);
+        rs_json_num(&j, "mean_w_asp_n", "%.4e", wa_int / (double)res->n);
+        rs_json_num(&j, "max_abs_f_asp_mid_stroke_n", "%.4e", fa_nonzero_far);
+        rs_json_num(&j, "max_residual_rel", "%.3e", res->max_residual[r]);
+        rs_json_int(&j, "failed_steps", res->failed_steps[r]);
+        rs_json_num(&j, "periodic_change", "%.3e", res->periodic_change[r]);
+        rs_json_int(&j, "cycles_run", res->cycles_run[r]);
+        rs_json_int(&j, "steps_backward_euler", n_bdf1);
+        rs_json_int(&j, "steps_collapsed", n_coll);
+        rs_json_obj_end(&j);
     }
-    fprintf(f, "],\"out\":\"%s\"}\n", out_dir);
+    rs_json_arr_end(&j);
+    rs_json_str(&j, "out", out_dir);
+    rs_json_close(&j);
 }
 
-static int cli_num(const char *opt, const char *s, double lo, double hi, double *v)
+rs_status_t rs_cycle_check_step(const char *prog, double step_deg)
 {
-    return rs_cli_num("cycle", opt, s, lo, hi, v);
+    const long n = lround(720.0 / step_deg);
+    if (fabs((double)n * step_deg - 720.0) > 1e-9) {
+        fprintf(stderr, "%s: --step-deg %g does not divide 720\n", prog, step_deg);
+        return RS_E_ARG;
+    }
+    return RS_OK;
+}
+
+typedef struct {
+    const char *engine, *trace, *out, *snap;
+    double load, rpm;
+    int quiet;
+    rs_cycle_opt_t opt;
+} cycle_args_t;
+
+static int parse(int argc, char **argv, cycle_args_t *a)
+{
+    int rigid = 0, jfo = 0, r;
+    rs_cycle_opt_t *o = &a->opt;
+    rs_cli_opt_t opts[] = {RS_OPT_STR("--engine", &a->engine),
+                           RS_OPT_STR("--trace", &a->trace),
+                           RS_OPT_STR("--out", &a->out),
+                           RS_OPT_DBL("--load", &a->load, 1e-3, 1.2),
+                           RS_OPT_DBL("--rpm", &a->rpm, 1.0, 20000.0),
+                           RS_OPT_DBL("--step-deg", &o->step_deg, 0.01, 10.0),
+                           RS_OPT_INT("--nx", &o->nx, 4, 4000),
+                           RS_OPT_INT("--ny", &o->ny, 1, 400),
+                           RS_OPT_INT("--ny-elastic", &o->ny_elastic, 1, 4096),
+                           RS_OPT_FLAG("--rigid", &rigid),
+                           RS_OPT_INT("--cycles", &o->cycles, 2, 50),
+                           RS_OPT_DBL("--periodic-tol", &o->periodic_tol, 0.0, 1.0),
+                           RS_OPT_CHOICE("--cavitation", &jfo, "reynolds|jfo"),
+                           RS_OPT_FLAG("--smooth", &o->smooth),
+                           RS_OPT_STR("--snap-deg", &a->snap),
+                           RS_OPT_FLAG("--quiet", &a->quiet),
+                           RS_OPT_END};
+    rs_cli_t cli = {PROG, g_help_cycle, NULL, 0, 0};
+    memset(a, 0, sizeof *a);
+    a->load = 1.0;
+    rs_cycle_opt_default(o);
+    o->nx = 80;
+    o->ny = 1;
+    o->cycles = 6;
+    o->ny_elastic = 16;
+    if ((r = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
+        return r;
+    }
+    if (rigid) {
+        o->ny_elastic = 0;
+    }
+    o->cav = jfo ? RS_CAV_JFO : RS_CAV_REYNOLDS;
+    if (a->snap != NULL && rs_cli_num_list(PROG, "--snap-deg", a->snap, 0.0, 720.0, o->snap_deg, RS_CYCLE_MAX_SNAP,
+                                           &o->n_snap) != 0) {
+        return RS_EXIT_USAGE;
+    }
+    if (a->engine == NULL || a->out == NULL) {
+        return rs_cli_usage(PROG, "missing %s", a->engine == NULL ? "--engine FILE" : "--out DIR");
+    }
+    if (a->trace != NULL && rs_cli_given(opts, "--load")) {
+        fprintf(stderr, PROG ": --load applies to the synthetic trace only, not with --trace\n");
+        return RS_EXIT_USAGE;
+    }
+    return rs_cycle_check_step(PROG, o->step_deg) == RS_OK ? RS_CLI_GO : RS_EXIT_USAGE;
+}
+
+/* DIR/ring<i>.csv, fields, DIR/cycle.json and the summary on stdout */
+static int emit(const cycle_args_t *a, const rs_pipeline_t *pl, const rs_cycle_res_t *res)
+{
+    char path[4200];
+    rs_atomic_t f;
+    rs_err_t err;
+    rs_status_t st;
+    err.msg[0] = '\0';
+    if (rs_mkdir1(a->out) != 0 || (st = rs_cycle_write(a->out, res, &err)) != RS_OK) {
+        fprintf(stderr, "ringsim: cycle: cannot write to '%s'%s%s\n", a->out, err.msg[0] ? ": " : "", err.msg);
+        return RS_EXIT_IO;
+    }
+    snprintf(path, sizeof path, "%s/cycle.json", a->out);
+    if ((st = rs_atomic_open(&f, path, &err)) == RS_OK) {
+        rs_cycle_summary_json(f.f, pl, &a->opt, res, a->out);
+        st = rs_atomic_commit(&f, &err);
+    }
+    if (st != RS_OK) {
+        return rs_cli_error("ringsim", st, &err);
+    }
+    rs_cycle_summary_json(stdout, pl, &a->opt, res, a->out);
+    return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
 }
 
 int rs_cycle_main(int argc, char **argv)
 {
-    const char *engine = NULL, *trace = NULL, *out = NULL;
-    double load = 1.0, rpm = 0.0, v;
-    int quiet = 0, i, have_load = 0;
-    rs_cycle_opt_t opt;
-    rs_pipeline_t pl;
+    static cycle_args_t a;
+    static rs_pipeline_t pl; /* large; one per process */
     rs_cycle_shapes_t shapes;
     rs_cycle_res_t res;
+    rs_cli_progress_t prog;
     rs_err_t err;
-    rs_cycle_opt_default(&opt);
-    opt.nx = 80;
-    opt.ny = 1;
-    opt.cycles = 6;
-    opt.ny_elastic = 16;
-    for (i = 1; i < argc; ++i) {
-        const char *a = argv[i];
-        const char *val = (i + 1 < argc) ? argv[i + 1] : NULL;
-        int takes = 1;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(g_help_cycle, stdout);
-            return 0;
-        } else if (strcmp(a, "--quiet") == 0) {
-            quiet = 1;
-            takes = 0;
-        } else if (strcmp(a, "--rigid") == 0) {
-            opt.ny_elastic = 0;
-            takes = 0;
-        } else if (strcmp(a, "--smooth") == 0) {
-            opt.smooth = 1;
-            takes = 0;
-        } else if (val == NULL) {
-            fprintf(stderr, "ringsim cycle: %s needs a value (see 'ringsim cycle --help')\n", a);
-            return 2;
-        } else if (strcmp(a, "--engine") == 0) {
-            engine = val;
-        } else if (strcmp(a, "--trace") == 0) {
-            trace = val;
-        } else if (strcmp(a, "--out") == 0) {
-            out = val;
-        } else if (strcmp(a, "--load") == 0) {
-            if (cli_num(a, val, 1e-3, 1.2, &load) != 0) return 2;
-            have_load = 1;
-        } else if (strcmp(a, "--rpm") == 0) {
-            if (cli_num(a, val, 1.0, 20000.0, &rpm) != 0) return 2;
-        } else if (strcmp(a, "--step-deg") == 0) {
-            if (cli_num(a, val, 0.01, 10.0, &opt.step_deg) != 0) return 2;
-        } else if (strcmp(a, "--nx") == 0) {
-            if (cli_num(a, val, 4, 4000, &v) != 0) return 2;
-            opt.nx = (int)v;
-        } else if (strcmp(a, "--ny") == 0) {
-            if (cli_num(a, val, 1, 400, &v) != 0) return 2;
-            opt.ny = (int)v;
-        } else if (strcmp(a, "--ny-elastic") == 0) {
-            if (cli_num(a, val, 1, 4096, &v) != 0) return 2;
-            opt.ny_elastic = (int)v;
-        } else if (strcmp(a, "--cycles") == 0) {
-            if (cli_num(a, val, 2, 50, &v) != 0) return 2;
-            opt.cycles = (int)v;
-        } else if (strcmp(a, "--periodic-tol") == 0) {
-            if (cli_num(a, val, 0.0, 1.0, &opt.periodic_tol) != 0) return 2;
-        } else if (strcmp(a, "--cavitation") == 0) {
-            if (strcmp(val, "reynolds") == 0) {
-                opt.cav = RS_CAV_REYNOLDS;
-            } else if (strcmp(val, "jfo") == 0) {
-                opt.cav = RS_CAV_JFO;
-            } else {
-                fprintf(stderr, "ringsim cycle: --cavitation: expected reynolds or jfo, got '%s'\n", val);
-                return 2;
-            }
-        } else if (strcmp(a, "--snap-deg") == 0) {
-            char buf[256], *tok, *save = NULL;
-            opt.n_snap = 0;
-            snprintf(buf, sizeof buf, "%s", val);
-            for (tok = strtok_r(buf, ",", &save); tok != NULL; tok = strtok_r(NULL, ",", &save)) {
-                if (opt.n_snap >= RS_CYCLE_MAX_SNAP || cli_num(a, tok, 0.0, 720.0, &opt.snap_deg[opt.n_snap]) != 0) {
-                    fprintf(stderr, "ringsim cycle: --snap-deg: at most %d angles in [0, 720]\n", RS_CYCLE_MAX_SNAP);
-                    return 2;
-                }
-                ++opt.n_snap;
-            }
-        } else {
-            fprintf(stderr, "ringsim cycle: unknown option '%s' (see 'ringsim cycle --help')\n", a);
-            return 2;
-        }
-        i += takes;
+    rs_status_t st;
+    int rc = parse(argc, argv, &a);
+    if (rc != RS_CLI_GO) {
+        return rc;
     }
-    if (engine == NULL || out == NULL) {
-        fprintf(stderr, "ringsim cycle: missing %s (see 'ringsim cycle --help')\n", engine == NULL ? "--engine FILE" : "--out DIR");
-        return 2;
+    rs_cli_progress_init(&prog, PROG, a.quiet, 1);
+    rs_cli_progress_stage(&prog, "gas network", 0.0, 0.02);
+    if ((st = rs_pipeline_run(a.engine, a.trace, a.load, a.rpm, &prog.cb, &pl, &err)) != RS_OK) {
+        rs_cli_progress_done(&prog);
+        return rs_cli_error("ringsim", st, &err);
     }
-    if (trace != NULL && have_load) {
-        fprintf(stderr, "ringsim cycle: --load applies to the synthetic trace only, not with --trace\n");
-        return 2;
-    }
-    {
-        const long n = lround(720.0 / opt.step_deg);
-        if (fabs((double)n * opt.step_deg - 720.0) > 1e-9) {
-            fprintf(stderr, "ringsim cycle: --step-deg %g does not divide 720\n", opt.step_deg);
-            return 2;
-        }
-    }
-    opt.progress = !quiet;
-    if (rs_pipeline_run(engine, trace, load, rpm, quiet, &pl, &err) != RS_OK) {
-        fprintf(stderr, "ringsim: %s\n", err.msg);
-        return 1;
-    }
-    if (rs_cycle_shapes_init(&shapes, &pl.cfg, opt.ny > 1, &err) != RS_OK) {
-        fprintf(stderr, "ringsim: %s\n", err.msg);
+    if ((st = rs_cycle_shapes_init(&shapes, &pl.cfg, a.opt.ny > 1, &err)) != RS_OK) {
+        rs_cli_progress_done(&prog);
         rs_pipeline_free(&pl);
-        return 1;
+        return rs_cli_error("ringsim", st, &err);
     }
-    if (rs_cycle_run(&pl.cfg, &pl.gas, &opt, &shapes.cg, &res, &err) != RS_OK) {
-        fprintf(stderr, "ringsim: %s\n", err.msg);
-        rs_cycle_shapes_free(&shapes);
-        rs_pipeline_free(&pl);
-        return 1;
-    }
-    if (rs_mkdir1(out) != 0 || rs_cycle_write(out, &res, &err) != RS_OK) {
-        fprintf(stderr, "ringsim: cycle: cannot write to '%s'%s%s\n", out, err.msg[0] ? ": " : "", err.msg);
+    rs_cli_progress_stage(&prog, "ring cycles", 0.02, 0.98);
+    a.opt.progress = prog.cb;
+    st = rs_cycle_run(&pl.cfg, &pl.gas, &a.opt, &shapes.cg, &res, &err);
+    rs_cli_progress_done(&prog);
+    if (st != RS_OK) {
+        rc = rs_cli_error("ringsim", st, &err);
+    } else {
+        rc = emit(&a, &pl, &res);
         rs_cycle_res_free(&res);
-        rs_cycle_shapes_free(&shapes);
-        rs_pipeline_free(&pl);
-        return 1;
     }
-    {
-        char path[4200];
-        rs_atomic_t a;
-        snprintf(path, sizeof path, "%s/cycle.json", out);
-        if (rs_atomic_open(&a, path, &err) == RS_OK) {
-            rs_cycle_summary_json(a.f, &pl, &opt, &res, out);
-            (void)rs_atomic_commit(&a, &err);
-        }
-    }
-    rs_cycle_summary_json(stdout, &pl, &opt, &res, out);
-    rs_cycle_res_free(&res);
     rs_cycle_shapes_free(&shapes);
     rs_pipeline_free(&pl);
-    return fflush(stdout) == 0 ? 0 : 1;
+    return rc;
 }

@@ -2,16 +2,18 @@
  * @file rs_cycle_cli.h
  * @brief `ringsim cycle`: the five rings coupled to the gas network over a
  *        periodic cycle; writes per-ring CSV, field snapshots and a JSON
- *        summary (issue 4).
+ *        summary.
  */
 #ifndef RS_CYCLE_CLI_H
 #define RS_CYCLE_CLI_H
+
+#include <stdio.h>
 
 #include "rs_cycle.h"
 #include "rs_pipeline.h"
 #include "rs_profile.h"
 
-/** Entry of the verb: argv[0] = "cycle".  Exit codes 0, 1 (input/solver), 2 (usage). */
+/** Entry of the verb: argv[0] = "cycle".  Exit codes of rs_cli.h. */
 int rs_cycle_main(int argc, char **argv);
 
 /** Ring shapes from the configuration (faces and bores). */
@@ -33,5 +35,8 @@ rs_status_t rs_cycle_write(const char *dir, const rs_cycle_res_t *res, rs_err_t 
 /** Print the JSON summary of a run on f. */
 void rs_cycle_summary_json(FILE *f, const rs_pipeline_t *pl, const rs_cycle_opt_t *opt, const rs_cycle_res_t *res,
                            const char *out_dir);
+
+/** --step-deg must divide 720: RS_OK, or RS_E_ARG after "PROG: --step-deg S does not divide 720" on stderr. */
+rs_status_t rs_cycle_check_step(const char *prog, double step_deg);
 
 #endif

@@ -1,17 +1,19 @@
 /* ringsim wear.  See rs_wear_cli.h and rs_wear.h. */
 #include "rs_wear_cli.h"
 
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <time.h>
 
+#include "rs_cli.h"
+#include "rs_cli_progress.h"
 #include "rs_cycle_cli.h"
+#include "rs_json.h"
 #include "rs_pipeline.h"
 #include "rs_util.h"
+
+#define PROG "ringsim wear"
 
 /* The study's calibration point (Table 2, "simulated result"): 0.030 mm at 160 mm after 400 h warm. */
 #define FIT_DEPTH_M 0.160
@@ -57,7 +59,7 @@ static const char *const g_help_wear =
     "                       and its warm reference, since cold starved films make the EHL iteration slow)\n"
     "  --dz-m D             liner depth bin [m] (default 1e-3)\n"
     "  --ntheta N           liner circumferential bins (default 36)\n"
-    "  --quiet              no progress on stderr\n"
+    "  --quiet              no progress on stderr (docs/CLI.md)\n"
     "\n"
     "cold-start model: liner T(z,t) = T_amb + (T_warm(z) - T_cool) a(t) + (T_cool - T_amb) c(t),\n"
     "a = 1 - exp(-t/tau_wall), c = 1 - exp(-t/tau_coolant) (lumped capacitance: liner wall\n"
@@ -72,7 +74,8 @@ static const char *const g_help_wear =
     "        DIR/ring<i>_wear.csv  x_m,y_m,wear_m (ring face, x from the face centre, + down)\n"
     "        DIR/start_stages.csv  (cold) stage,t0_s,t1_s,fill_in,t_liner_top_k,t_liner_bottom_k,\n"
     "                              max_liner_wear_per_cycle_m,liner_volume_per_cycle_m3\n"
-    "        DIR/wear.json         the summary that is also printed on stdout\n";
+    "        DIR/wear.json         the summary that is also printed on stdout\n"
+    "\n" RS_CLI_HELP_EXIT;
 
 void rs_wear_cold_default(rs_wear_cold_t *c)
 {
@@ -113,54 +116,41 @@ void rs_wear_cold_stage(const rs_wear_cold_t *c, int s, rs_cycle_opt_t *opt, dou
     *t1_s = t1;
 }
 
-static int num_arg(const char *opt, const char *s, double lo, double hi, double *v)
-{
-    return rs_cli_num("wear", opt, s, lo, hi, v);
-}
-
-static int int_arg(const char *opt, const char *s, int lo, int hi, int *v)
-{
-    double x;
-    if (num_arg(opt, s, lo, hi, &x) != 0) {
-        return -1;
-    }
-    if (x != floor(x)) {
-        fprintf(stderr, "ringsim wear: %s: expected an integer in [%d, %d], got '%s'\n", opt, lo, hi, s);
-        return -1;
-    }
-    *v = (int)x;
-    return 0;
-}
-
+/* the run: pipeline, shapes and cycle options shared by every cycle of it */
 typedef struct {
     rs_pipeline_t pl;
     rs_cycle_shapes_t shapes;
     rs_cycle_opt_t base;
     int quiet;
+    rs_cli_progress_t prog;
 } wear_ctx_t;
 
-/* one periodic cycle at opt; res owned by the caller on success */
-static rs_status_t run_cycle(wear_ctx_t *c, const rs_cycle_opt_t *opt, const char *what, rs_cycle_res_t *res,
-                             rs_err_t *err)
+/* one periodic cycle at opt, the stage [base, base + span] of the run; res owned by the caller on success */
+static rs_status_t run_cycle(wear_ctx_t *c, const rs_cycle_opt_t *opt, const char *what, double base, double span,
+                             rs_cycle_res_t *res, rs_err_t *err)
 {
+    rs_cycle_opt_t o = *opt;
     rs_status_t st;
     int r;
-    if (!c->quiet) {
-        fprintf(stderr, "ringsim wear: %s: cycle (fill %.3g, liner %.1f..%.1f K)\n", what, opt->fill_in,
+    const int log = c->prog.mode == RS_CLI_PROGRESS_LOG;
+    if (log) {
+        fprintf(stderr, PROG ": %s: cycle (fill %.3g, liner %.1f..%.1f K)\n", what, opt->fill_in,
                 opt->t_liner_offset_k + opt->t_liner_scale * c->pl.cfg.liner_t_top_k,
                 opt->t_liner_offset_k + opt->t_liner_scale * c->pl.cfg.liner_t_bottom_k);
     }
-    if ((st = rs_cycle_run(&c->pl.cfg, &c->pl.gas, opt, &c->shapes.cg, res, err)) != RS_OK) {
+    rs_cli_progress_stage(&c->prog, what, base, span);
+    o.progress = c->prog.cb;
+    if ((st = rs_cycle_run(&c->pl.cfg, &c->pl.gas, &o, &c->shapes.cg, res, err)) != RS_OK) {
         return st;
     }
     for (r = 0; r < res->rings; ++r) {
         if (res->failed_steps[r] > 0 && !c->quiet) {
-            fprintf(stderr, "ringsim wear: %s: warning: ring %d has %d steps whose force balance did not converge\n",
-                    what, r + 1, res->failed_steps[r]);
+            rs_cli_progress_note(&c->prog, PROG ": %s: warning: ring %d has %d steps whose force balance did not converge",
+                                 what, r + 1, res->failed_steps[r]);
         }
     }
-    if (!c->quiet) {
-        fprintf(stderr, "ringsim wear: %s: done in %.1f s\n", what, res->run_time_s);
+    if (log) {
+        fprintf(stderr, PROG ": %s: done in %.1f s\n", what, res->run_time_s);
     }
     return RS_OK;
 }
@@ -297,404 +287,459 @@ static double sum_vol(const rs_wear_t *w)
     return s;
 }
 
-static void summary_json(FILE *f, const wear_ctx_t *c, const rs_wear_t *w, double hours, double kappa, int cold,
-                         const rs_wear_cold_t *cs, const rs_wear_t *start, const rs_wear_t *warm1, const stage_row_t *sr,
-                         double run_s, const char *out)
+#define WEAR_MAX_STAGES 64
+
+/* The command line. */
+typedef struct {
+    const char *engine, *trace, *out;
+    double load, rpm, hours, kappa, dz;
+    int ntheta, cold, fit, mesh_set;
+    rs_wear_cold_t cs;
+} wear_args_t;
+
+/* The results of a run. */
+typedef struct {
+    rs_wear_t total, warm1, start;
+    int have_total, have_warm1, have_start;
+    stage_row_t sr[WEAR_MAX_STAGES];
+} wear_res_t;
+
+/* per ring: liner share and volume, liner and face wear figures */
+static void summary_ring(rs_json_t *j, const rs_wear_t *w, const rs_config_t *cfg, int r, double vtot)
 {
-    const rs_config_t *cfg = &c->pl.cfg;
-    const double vtot = sum_vol(w), vgrid = rs_wear_liner_grid_volume_m3(w, cfg, -1);
-    double zmax, thmax, wmax;
-    int r, i;
-    wmax = rs_wear_liner_max_m(w, &zmax, &thmax);
-    fprintf(f, "{\"verb\":\"wear\",\"start\":\"%s\",\"hours\":%.6g,\"speed_rpm\":%.6g,", cold ? "cold" : "warm", hours,
-            cfg->speed_rpm);
-    if (!isnan(c->pl.load)) {
-        fprintf(f, "\"load\":%.6g,", c->pl.load);
+    const size_t n = (size_t)w->nx * (size_t)w->ny;
+    double fmaxv = 0.0, fmean = 0.0, xmax = 0.0, zr = 0.0, lmax = 0.0, wc = 0.0, we = 0.0;
+    double tdc[2];
+    size_t k;
+    int iz, t, i;
+    for (k = 0; k < n; ++k) {
+        const double v = w->ring_wear_m[r][k];
+        if (v > fmaxv) {
+            fmaxv = v;
+            xmax = w->x_frac[k % (size_t)w->nx];
+        }
     }
-    fprintf(f, "\"cycles\":%.6e,\"kappa\":%.6e,\"sigma_s_liner_pa\":%.6g,", w->cycles, kappa, cfg->liner_yield_pa);
-    fprintf(f, "\"nx\":%d,\"ny\":%d,\"step_deg\":%.6g,\"ny_elastic\":%d,\"dz_m\":%.6g,\"ntheta\":%d,", c->base.nx,
-            c->base.ny, c->base.step_deg, c->base.ny_elastic, w->dz_m, w->nt);
-    fprintf(f, "\"wear_at_160mm_m\":%.6e,\"wear_at_350mm_m\":%.6e,\"ratio_160_350\":%.6g,",
-            rs_wear_liner_mean_at_m(w, -1, DEPTH_A_M), rs_wear_liner_mean_at_m(w, -1, DEPTH_B_M),
-            rs_wear_liner_mean_at_m(w, -1, DEPTH_A_M) / rs_wear_liner_mean_at_m(w, -1, DEPTH_B_M));
-    fprintf(f, "\"max_wear_m\":%.6e,\"max_wear_depth_m\":%.6g,\"max_wear_theta_deg\":%.6g,", wmax, zmax, thmax);
-    fprintf(f, "\"liner_volume_m3\":%.6e,\"volume_check_rel\":%.3e,\"ring_share\":[", vtot,
-            vtot > 0.0 ? fabs(vgrid - vtot) / vtot : 0.0);
-    for (r = 0; r < w->rings; ++r) {
-        fprintf(f, "%s%.6g", r ? "," : "", vtot > 0.0 ? w->liner_volume_m3[r] / vtot : 0.0);
+    for (k = 0; k < n; ++k) {
+        fmean += w->ring_wear_m[r][k] * w->dy_frac[k / (size_t)w->nx] / w->nx;
     }
-    fprintf(f, "],\"rings\":[");
-    for (r = 0; r < w->rings; ++r) {
-        const size_t n = (size_t)w->nx * (size_t)w->ny;
-        double fmaxv = 0.0, fmean = 0.0, xmax = 0.0, zr = 0.0, lmax = 0.0, wc = 0.0, we = 0.0;
-        size_t k;
-        int iz, t;
-        for (k = 0; k < n; ++k) {
-            const double v = w->ring_wear_m[r][k];
-            if (v > fmaxv) {
-                fmaxv = v;
-                xmax = w->x_frac[k % (size_t)w->nx];
+    for (t = 0; t < w->nt; ++t) {
+        for (iz = 0; iz < w->nz; ++iz) {
+            if (rs_wear_liner_m(w, r, iz, t) > lmax) {
+                lmax = rs_wear_liner_m(w, r, iz, t);
+                zr = rs_wear_depth_m(w, iz);
             }
         }
-        for (k = 0; k < n; ++k) {
-            fmean += w->ring_wear_m[r][k] * w->dy_frac[k / (size_t)w->nx] / w->nx;
-        }
-        for (t = 0; t < w->nt; ++t) {
-            for (iz = 0; iz < w->nz; ++iz) {
-                if (rs_wear_liner_m(w, r, iz, t) > lmax) {
-                    lmax = rs_wear_liner_m(w, r, iz, t);
-                    zr = rs_wear_depth_m(w, iz);
-                }
-            }
-        }
-        /* face wear at the centre and at the edges (rows averaged over the circumference) */
-        for (i = 0; i < w->nx; ++i) {
-            double m = 0.0;
-            int j;
-            for (j = 0; j < w->ny; ++j) {
-                m += w->ring_wear_m[r][(size_t)j * (size_t)w->nx + (size_t)i] * w->dy_frac[j];
-            }
-            if (i == w->nx / 2) {
-                wc = m;
-            }
-            if (i == 0 || i == w->nx - 1) {
-                we = fmax(we, m);
-            }
-        }
-        fprintf(f,
-                "%s{\"ring\":%d,\"liner_share\":%.6g,\"liner_volume_m3\":%.6e,\"liner_wear_at_160mm_m\":%.6e,"
-                "\"liner_wear_at_350mm_m\":%.6e,\"liner_max_wear_m\":%.6e,\"liner_max_wear_depth_m\":%.6g,"
-                "\"tdc_zone_m\":[%.6g,%.6g],\"face_wear_max_m\":%.6e,\"face_wear_max_x_frac\":%.4g,"
-                "\"face_wear_mean_m\":%.6e,\"face_wear_centre_m\":%.6e,\"face_wear_edge_max_m\":%.6e,\"face_volume_m3\":%.6e}",
-                r ? "," : "", r + 1, vtot > 0.0 ? w->liner_volume_m3[r] / vtot : 0.0, w->liner_volume_m3[r],
-                rs_wear_liner_mean_at_m(w, r, DEPTH_A_M), rs_wear_liner_mean_at_m(w, r, DEPTH_B_M), lmax, zr,
-                cfg->ring[r].position_m, cfg->ring[r].position_m + cfg->ring[r].axial_height_m, fmaxv, xmax, fmean, wc,
-                we, w->ring_volume_m3[r]);
     }
-    fprintf(f, "]");
-    if (cold) {
-        double zs, ths;
-        const double smax = rs_wear_liner_max_m(start, &zs, &ths);
-        const double wrate_min = rs_wear_liner_max_m(warm1, NULL, NULL) * cycles_per_s(cfg) * 60.0;
-        int s;
-        fprintf(f,
-                ",\"cold_start\":{\"duration_s\":%.6g,\"stages\":%d,\"t_ambient_k\":%.6g,\"t_coolant_k\":%.6g,"
-                "\"tau_wall_s\":%.6g,\"tau_coolant_s\":%.6g,\"fill_start\":%.6g,\"tau_oil_s\":%.6g,"
-                "\"max_wear_m\":%.6e,\"max_wear_depth_m\":%.6g,\"warm_max_wear_per_min_m\":%.6e,"
-                "\"warm_equivalent_min\":%.6g,\"study_warm_equivalent_min\":13.8,\"stage_rows\":[",
-                cs->duration_s, cs->stages, cs->t_ambient_k, cs->t_coolant_k, cs->tau_wall_s, cs->tau_coolant_s,
-                cs->fill_0, cs->tau_oil_s, smax, zs, wrate_min, wrate_min > 0.0 ? smax / wrate_min : 0.0);
-        for (s = 0; s < cs->stages; ++s) {
-            fprintf(f, "%s{\"t0_s\":%.6g,\"t1_s\":%.6g,\"fill_in\":%.6g,\"t_liner_top_k\":%.6g,\"max_wear_per_cycle_m\":%.6e,\"failed_steps\":%d,\"run_time_s\":%.3f}",
-                    s ? "," : "", sr[s].t0, sr[s].t1, sr[s].fill, sr[s].t_top, sr[s].max_per_cycle, sr[s].failed_steps,
-                    sr[s].run_s);
+    /* face wear at the centre and at the edges (rows averaged over the circumference) */
+    for (i = 0; i < w->nx; ++i) {
+        double m = 0.0;
+        int jj;
+        for (jj = 0; jj < w->ny; ++jj) {
+            m += w->ring_wear_m[r][(size_t)jj * (size_t)w->nx + (size_t)i] * w->dy_frac[jj];
         }
-        fprintf(f, "]}");
+        if (i == w->nx / 2) {
+            wc = m;
+        }
+        if (i == 0 || i == w->nx - 1) {
+            we = fmax(we, m);
+        }
     }
-    fprintf(f, ",\"run_time_s\":%.3f", run_s);
-    if (out != NULL) {
-        fprintf(f, ",\"out\":\"%s\"", out);
-    }
-    fprintf(f, "}\n");
+    tdc[0] = cfg->ring[r].position_m;
+    tdc[1] = cfg->ring[r].position_m + cfg->ring[r].axial_height_m;
+    rs_json_obj(j, NULL);
+    rs_json_int(j, "ring", r + 1);
+    rs_json_num(j, "liner_share", "%.6g", vtot > 0.0 ? w->liner_volume_m3[r] / vtot : 0.0);
+    rs_json_num(j, "liner_volume_m3", "%.6e", w->liner_volume_m3[r]);
+    rs_json_num(j, "liner_wear_at_160mm_m", "%.6e", rs_wear_liner_mean_at_m(w, r, DEPTH_A_M));
+    rs_json_num(j, "liner_wear_at_350mm_m", "%.6e", rs_wear_liner_mean_at_m(w, r, DEPTH_B_M));
+    rs_json_num(j, "liner_max_wear_m", "%.6e", lmax);
+    rs_json_num(j, "liner_max_wear_depth_m", "%.6g", zr);
+    rs_json_nums(j, "tdc_zone_m", "%.6g", tdc, 2);
+    rs_json_num(j, "face_wear_max_m", "%.6e", fmaxv);
+    rs_json_num(j, "face_wear_max_x_frac", "%.4g", xmax);
+    rs_json_num(j, "face_wear_mean_m", "%.6e", fmean);
+    rs_json_num(j, "face_wear_centre_m", "%.6e", wc);
+    rs_json_num(j, "face_wear_edge_max_m", "%.6e", we);
+    rs_json_num(j, "face_volume_m3", "%.6e", w->ring_volume_m3[r]);
+    rs_json_obj_end(j);
 }
 
-static double now_s(void)
+static void summary_cold(rs_json_t *j, const rs_config_t *cfg, const wear_args_t *a, const wear_res_t *wr)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+    const rs_wear_cold_t *cs = &a->cs;
+    double zs, ths;
+    const double smax = rs_wear_liner_max_m(&wr->start, &zs, &ths);
+    const double wrate_min = rs_wear_liner_max_m(&wr->warm1, NULL, NULL) * cycles_per_s(cfg) * 60.0;
+    int s;
+    rs_json_obj(j, "cold_start");
+    rs_json_num(j, "duration_s", "%.6g", cs->duration_s);
+    rs_json_int(j, "stages", cs->stages);
+    rs_json_num(j, "t_ambient_k", "%.6g", cs->t_ambient_k);
+    rs_json_num(j, "t_coolant_k", "%.6g", cs->t_coolant_k);
+    rs_json_num(j, "tau_wall_s", "%.6g", cs->tau_wall_s);
+    rs_json_num(j, "tau_coolant_s", "%.6g", cs->tau_coolant_s);
+    rs_json_num(j, "fill_start", "%.6g", cs->fill_0);
+    rs_json_num(j, "tau_oil_s", "%.6g", cs->tau_oil_s);
+    rs_json_num(j, "max_wear_m", "%.6e", smax);
+    rs_json_num(j, "max_wear_depth_m", "%.6g", zs);
+    rs_json_num(j, "warm_max_wear_per_min_m", "%.6e", wrate_min);
+    rs_json_num(j, "warm_equivalent_min", "%.6g", wrate_min > 0.0 ? smax / wrate_min : 0.0);
+    rs_json_num(j, "study_warm_equivalent_min", "%.6g", 13.8);
+    rs_json_arr(j, "stage_rows");
+    for (s = 0; s < cs->stages; ++s) {
+        const stage_row_t *r = &wr->sr[s];
+        rs_json_obj(j, NULL);
+        rs_json_num(j, "t0_s", "%.6g", r->t0);
+        rs_json_num(j, "t1_s", "%.6g", r->t1);
+        rs_json_num(j, "fill_in", "%.6g", r->fill);
+        rs_json_num(j, "t_liner_top_k", "%.6g", r->t_top);
+        rs_json_num(j, "max_wear_per_cycle_m", "%.6e", r->max_per_cycle);
+        rs_json_int(j, "failed_steps", r->failed_steps);
+        rs_json_num(j, "run_time_s", "%.3f", r->run_s);
+        rs_json_obj_end(j);
+    }
+    rs_json_arr_end(j);
+    rs_json_obj_end(j);
+}
+
+static void summary_json(FILE *f, const wear_ctx_t *c, const wear_args_t *a, const wear_res_t *wr, double run_s)
+{
+    const rs_config_t *cfg = &c->pl.cfg;
+    const rs_wear_t *w = &wr->total;
+    const double vtot = sum_vol(w), vgrid = rs_wear_liner_grid_volume_m3(w, cfg, -1);
+    double zmax, thmax, wmax, share[RS_MAX_RINGS];
+    rs_json_t j;
+    int r;
+    wmax = rs_wear_liner_max_m(w, &zmax, &thmax);
+    rs_json_open(&j, f);
+    rs_json_str(&j, "verb", "wear");
+    rs_json_str(&j, "start", a->cold ? "cold" : "warm");
+    rs_json_num(&j, "hours", "%.6g", a->hours);
+    rs_json_num(&j, "speed_rpm", "%.6g", cfg->speed_rpm);
+    if (!isnan(c->pl.load)) {
+        rs_json_num(&j, "load", "%.6g", c->pl.load);
+    }
+    rs_json_num(&j, "cycles", "%.6e", w->cycles);
+    rs_json_num(&j, "kappa", "%.6e", a->kappa);
+    rs_json_num(&j, "sigma_s_liner_pa", "%.6g", cfg->liner_yield_pa);
+    rs_json_int(&j, "nx", c->base.nx);
+    rs_json_int(&j, "ny", c->base.ny);
+    rs_json_num(&j, "step_deg", "%.6g", c->base.step_deg);
+    rs_json_int(&j, "ny_elastic", c->base.ny_elastic);
+    rs_json_num(&j, "dz_m", "%.6g", w->dz_m);
+    rs_json_int(&j, "ntheta", w->nt);
+    rs_json_num(&j, "wear_at_160mm_m", "%.6e", rs_wear_liner_mean_at_m(w, -1, DEPTH_A_M));
+    rs_json_num(&j, "wear_at_350mm_m", "%.6e", rs_wear_liner_mean_at_m(w, -1, DEPTH_B_M));
+    rs_json_num(&j, "ratio_160_350", "%.6g",
+                rs_wear_liner_mean_at_m(w, -1, DEPTH_A_M) / rs_wear_liner_mean_at_m(w, -1, DEPTH_B_M));
+    rs_json_num(&j, "max_wear_m", "%.6e", wmax);
+    rs_json_num(&j, "max_wear_depth_m", "%.6g", zmax);
+    rs_json_num(&j, "max_wear_theta_deg", "%.6g", thmax);
+    rs_json_num(&j, "liner_volume_m3", "%.6e", vtot);
+    rs_json_num(&j, "volume_check_rel", "%.3e", vtot > 0.0 ? fabs(vgrid - vtot) / vtot : 0.0);
+    for (r = 0; r < w->rings; ++r) {
+        share[r] = vtot > 0.0 ? w->liner_volume_m3[r] / vtot : 0.0;
+    }
+    rs_json_nums(&j, "ring_share", "%.6g", share, (size_t)w->rings);
+    rs_json_arr(&j, "rings");
+    for (r = 0; r < w->rings; ++r) {
+        summary_ring(&j, w, cfg, r, vtot);
+    }
+    rs_json_arr_end(&j);
+    if (a->cold) {
+        summary_cold(&j, cfg, a, wr);
+    }
+    rs_json_num(&j, "run_time_s", "%.3f", run_s);
+    if (a->out != NULL) {
+        rs_json_str(&j, "out", a->out);
+    }
+    rs_json_close(&j);
+}
+
+/* ---- parse ------------------------------------------------------------- */
+
+static int parse(int argc, char **argv, wear_args_t *a, rs_cycle_opt_t *base, int *quiet)
+{
+    int rigid = 0, r;
+    rs_cli_opt_t opts[] = {RS_OPT_STR("--engine", &a->engine),
+                           RS_OPT_STR("--trace", &a->trace),
+                           RS_OPT_STR("--out", &a->out),
+                           RS_OPT_DBL("--load", &a->load, 1e-3, 1.2),
+                           RS_OPT_DBL("--rpm", &a->rpm, 1.0, 20000.0),
+                           RS_OPT_DBL("--hours", &a->hours, 0.0, 1e6),
+                           RS_OPT_CHOICE("--start", &a->cold, "warm|cold"),
+                           RS_OPT_DBL("--duration-s", &a->cs.duration_s, 1e-3, 1e6),
+                           RS_OPT_INT("--stages", &a->cs.stages, 1, WEAR_MAX_STAGES),
+                           RS_OPT_DBL("--t-ambient-k", &a->cs.t_ambient_k, 200.0, 400.0),
+                           RS_OPT_DBL("--t-coolant-k", &a->cs.t_coolant_k, 200.0, 450.0),
+                           RS_OPT_DBL("--tau-wall-s", &a->cs.tau_wall_s, 1e-3, 1e6),
+                           RS_OPT_DBL("--tau-coolant-s", &a->cs.tau_coolant_s, 1e-3, 1e7),
+                           RS_OPT_DBL("--fill-start", &a->cs.fill_0, 1e-3, 1.0),
+                           RS_OPT_DBL("--tau-oil-s", &a->cs.tau_oil_s, 1e-3, 1e6),
+                           RS_OPT_DBL("--kappa", &a->kappa, 0.0, 1.0),
+                           RS_OPT_FLAG("--fit-kappa", &a->fit),
+                           RS_OPT_INT("--nx", &base->nx, 4, 4000),
+                           RS_OPT_INT("--ny", &base->ny, 1, 400),
+                           RS_OPT_INT("--ny-elastic", &base->ny_elastic, 1, 4096),
+                           RS_OPT_FLAG("--rigid", &rigid),
+                           RS_OPT_DBL("--step-deg", &base->step_deg, 0.01, 10.0),
+                           RS_OPT_INT("--cycles", &base->cycles, 2, 50),
+                           RS_OPT_DBL("--periodic-tol", &base->periodic_tol, 0.0, 1.0),
+                           RS_OPT_DBL("--dz-m", &a->dz, 1e-5, 0.05),
+                           RS_OPT_INT("--ntheta", &a->ntheta, 1, 3600),
+                           RS_OPT_FLAG("--quiet", quiet),
+                           RS_OPT_END};
+    rs_cli_t cli = {PROG, g_help_wear, NULL, 0, 0};
+    memset(a, 0, sizeof *a);
+    a->load = 1.0;
+    a->hours = -1.0;
+    a->kappa = -1.0;
+    a->dz = 1e-3;
+    a->ntheta = 36;
+    rs_wear_cold_default(&a->cs);
+    rs_cycle_opt_default(base);
+    base->nx = 80;
+    base->ny = 1;
+    base->cycles = 6;
+    base->ny_elastic = 16;
+    base->n_snap = 0;
+    base->keep_p_asp = 1;
+    if ((r = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
+        return r;
+    }
+    if (rigid) {
+        base->ny_elastic = 0;
+    }
+    a->mesh_set = rigid || rs_cli_given(opts, "--nx") || rs_cli_given(opts, "--ny") ||
+                  rs_cli_given(opts, "--ny-elastic") || rs_cli_given(opts, "--step-deg");
+    if (a->engine == NULL || a->hours < 0.0 || (a->out == NULL && !a->fit)) {
+        return rs_cli_usage(PROG, "missing %s",
+                            a->engine == NULL ? "--engine FILE" : (a->hours < 0.0 ? "--hours H" : "--out DIR"));
+    }
+    if (a->trace != NULL && rs_cli_given(opts, "--load")) {
+        fprintf(stderr, PROG ": --load applies to the synthetic trace only, not with --trace\n");
+        return RS_EXIT_USAGE;
+    }
+    if (rs_cli_given(opts, "--duration-s") && !a->cold) {
+        return rs_cli_usage(PROG, "--duration-s needs --start cold");
+    }
+    if (a->fit && (a->cold || a->out != NULL)) {
+        return rs_cli_usage(PROG, "--fit-kappa runs the warm reference only (no --start cold, no --out)");
+    }
+    if (a->fit && !(a->hours > 0.0)) {
+        return rs_cli_usage(PROG, "--fit-kappa needs --hours H > 0");
+    }
+    if (a->cold && a->hours * 3600.0 < a->cs.duration_s * (1.0 - 1e-12)) {
+        return rs_cli_usage(PROG, "--hours %g is shorter than the cold start (%g s)", a->hours, a->cs.duration_s);
+    }
+    if (rs_cycle_check_step(PROG, base->step_deg) != RS_OK) {
+        return RS_EXIT_USAGE;
+    }
+    if (a->cold && !a->mesh_set) {
+        /* the cold, starved films make the damped EHL iteration of the default mesh very
+         * slow (stage 2 did not finish in 25 min): the start runs on the coarse rigid mesh,
+         * the warm reference with it (docs/VALIDATION.md) */
+        base->nx = 40;
+        base->step_deg = 2.0;
+        base->ny_elastic = 0;
+    }
+    return RS_CLI_GO;
+}
+
+/* ---- run --------------------------------------------------------------- */
+
+/* share of the whole run of each cycle run (the gas network takes the first 2 %) */
+static double run_share(const wear_args_t *a)
+{
+    return 0.98 / (1.0 + (a->cold ? a->cs.stages : 0));
+}
+
+/* the warm reference: the steady operating point, flooded, one periodic cycle; warm1 and the total
+ * for the warm hours (and an empty start when cold) */
+static rs_status_t run_warm(wear_ctx_t *c, const wear_args_t *a, wear_res_t *wr, rs_err_t *err)
+{
+    rs_cycle_res_t res;
+    rs_status_t st = run_cycle(c, &c->base, "warm", 0.02, run_share(a), &res, err);
+    const double warm_s = a->hours * 3600.0 - (a->cold ? a->cs.duration_s : 0.0);
+    if (st != RS_OK) {
+        return st;
+    }
+    st = rs_wear_init(&wr->warm1, &c->pl.cfg, &res, a->dz, a->ntheta, err);
+    wr->have_warm1 = st == RS_OK;
+    if (st == RS_OK) {
+        st = rs_wear_add_cycle(&wr->warm1, &c->pl.cfg, &res, a->kappa, 1.0, err);
+    }
+    if (st == RS_OK) {
+        st = rs_wear_init(&wr->total, &c->pl.cfg, &res, a->dz, a->ntheta, err);
+        wr->have_total = st == RS_OK;
+    }
+    if (st == RS_OK) {
+        st = rs_wear_add_cycle(&wr->total, &c->pl.cfg, &res, a->kappa, fmax(warm_s, 0.0) * cycles_per_s(&c->pl.cfg),
+                               err);
+    }
+    if (st == RS_OK && a->cold) {
+        st = rs_wear_init(&wr->start, &c->pl.cfg, &res, a->dz, a->ntheta, err);
+        wr->have_start = st == RS_OK;
+    }
+    rs_cycle_res_free(&res);
+    return st;
+}
+
+/* one cold-start stage: its cycle, its row, its wear into wr->start */
+static rs_status_t run_stage(wear_ctx_t *c, const wear_args_t *a, int s, wear_res_t *wr, rs_err_t *err)
+{
+    const double share = run_share(a);
+    rs_cycle_opt_t opt = c->base;
+    rs_cycle_res_t res;
+    rs_wear_t one;
+    stage_row_t *row = &wr->sr[s];
+    char what[64];
+    double t0, t1;
+    rs_status_t st;
+    int r;
+    rs_wear_cold_stage(&a->cs, s, &opt, &t0, &t1);
+    snprintf(what, sizeof what, "cold start stage %d/%d (%.0f..%.0f s)", s + 1, a->cs.stages, t0, t1);
+    if ((st = run_cycle(c, &opt, what, 0.02 + share * (1 + s), share, &res, err)) != RS_OK) {
+        return st;
+    }
+    st = rs_wear_init(&one, &c->pl.cfg, &res, a->dz, a->ntheta, err);
+    if (st == RS_OK) {
+        st = rs_wear_add_cycle(&one, &c->pl.cfg, &res, a->kappa, 1.0, err);
+    }
+    if (st == RS_OK) {
+        row->t0 = t0;
+        row->t1 = t1;
+        row->fill = opt.fill_in;
+        row->t_top = opt.t_liner_offset_k + opt.t_liner_scale * c->pl.cfg.liner_t_top_k;
+        row->t_bottom = opt.t_liner_offset_k + opt.t_liner_scale * c->pl.cfg.liner_t_bottom_k;
+        row->max_per_cycle = rs_wear_liner_max_m(&one, NULL, NULL);
+        row->vol_per_cycle = sum_vol(&one);
+        row->run_s = res.run_time_s;
+        for (r = 0; r < res.rings; ++r) {
+            row->failed_steps += res.failed_steps[r];
+        }
+        rs_wear_free(&one);
+        st = rs_wear_add_cycle(&wr->start, &c->pl.cfg, &res, a->kappa, (t1 - t0) * cycles_per_s(&c->pl.cfg), err);
+    } else {
+        rs_wear_free(&one);
+    }
+    rs_cycle_res_free(&res);
+    return st;
+}
+
+/* ---- emit -------------------------------------------------------------- */
+
+/* --fit-kappa: the kappa that gives the study's wear at its depth, as JSON */
+static int emit_fit(const wear_ctx_t *c, const wear_args_t *a, const wear_res_t *wr, double run_s)
+{
+    const double w160 = rs_wear_liner_mean_at_m(&wr->total, -1, FIT_DEPTH_M);
+    rs_json_t j;
+    if (!(w160 > 0.0)) {
+        fprintf(stderr, "ringsim: wear: no wear at %g m: kappa cannot be fitted\n", FIT_DEPTH_M);
+        return RS_EXIT_FAIL;
+    }
+    rs_json_open(&j, stdout);
+    rs_json_str(&j, "verb", "wear");
+    rs_json_num(&j, "fit_kappa", "%.6e", a->kappa * FIT_WEAR_M / w160);
+    rs_json_num(&j, "kappa_used", "%.6e", a->kappa);
+    rs_json_num(&j, "hours", "%.6g", a->hours);
+    rs_json_num(&j, "fit_depth_m", "%.6g", FIT_DEPTH_M);
+    rs_json_num(&j, "fit_wear_m", "%.6g", FIT_WEAR_M);
+    rs_json_num(&j, "wear_at_fit_depth_with_kappa_used_m", "%.6e", w160);
+    rs_json_int(&j, "nx", c->base.nx);
+    rs_json_int(&j, "ny", c->base.ny);
+    rs_json_num(&j, "step_deg", "%.6g", c->base.step_deg);
+    rs_json_int(&j, "ny_elastic", c->base.ny_elastic);
+    rs_json_num(&j, "dz_m", "%.6g", a->dz);
+    rs_json_num(&j, "run_time_s", "%.3f", run_s);
+    rs_json_close(&j);
+    return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+}
+
+/* the CSV files, DIR/wear.json and the summary on stdout, only once every run succeeded */
+static int emit(const wear_ctx_t *c, const wear_args_t *a, const wear_res_t *wr, double run_s)
+{
+    char path[4200];
+    rs_atomic_t f;
+    rs_err_t err;
+    rs_status_t st = RS_OK;
+    err.msg[0] = '\0';
+    if (rs_mkdir1(a->out) != 0 || (st = write_liner(a->out, &wr->total, &err)) != RS_OK ||
+        (st = write_profile(a->out, &wr->total, a->cold ? &wr->start : NULL, &wr->warm1,
+                            a->cs.duration_s * cycles_per_s(&c->pl.cfg), &err)) != RS_OK ||
+        (st = write_rings(a->out, &wr->total, &c->pl.cfg, &err)) != RS_OK ||
+        (a->cold && (st = write_stages(a->out, wr->sr, a->cs.stages, &err)) != RS_OK)) {
+        fprintf(stderr, "ringsim: wear: cannot write to '%s'%s%s\n", a->out, err.msg[0] ? ": " : "", err.msg);
+        return st == RS_OK ? RS_EXIT_IO : rs_cli_exit(st);
+    }
+    snprintf(path, sizeof path, "%s/wear.json", a->out);
+    if ((st = rs_atomic_open(&f, path, &err)) == RS_OK) {
+        summary_json(f.f, c, a, wr, run_s);
+        st = rs_atomic_commit(&f, &err);
+    }
+    if (st != RS_OK) {
+        fprintf(stderr, "ringsim: wear: cannot write to '%s': %s\n", a->out, err.msg);
+        return rs_cli_exit(st);
+    }
+    summary_json(stdout, c, a, wr, run_s);
+    return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+}
+
+static void wear_res_free(wear_res_t *wr)
+{
+    if (wr->have_total) {
+        rs_wear_free(&wr->total);
+    }
+    if (wr->have_warm1) {
+        rs_wear_free(&wr->warm1);
+    }
+    if (wr->have_start) {
+        rs_wear_free(&wr->start);
+    }
 }
 
 int rs_wear_main(int argc, char **argv)
 {
-    const char *engine = NULL, *trace = NULL, *out = NULL;
-    double load = 1.0, rpm = 0.0, hours = -1.0, kappa = -1.0, dz = 1e-3, t_start = now_s();
-    int i, mesh_set, have_load = 0, cold = 0, have_start = 0, have_duration = 0, fit = 0, ntheta = 36, rc = 1;
-    wear_ctx_t c;
-    rs_wear_cold_t cs;
+    static wear_ctx_t c; /* large; one per process */
+    static wear_res_t wr;
+    wear_args_t a;
     rs_err_t err;
-    rs_cycle_res_t res;
-    rs_wear_t total, warm1, start;
-    int have_total = 0, have_warm1 = 0, have_start_w = 0;
-    stage_row_t sr[64];
+    rs_status_t st;
+    const double t_start = rs_cli_now_s();
+    int rc, s;
     memset(&c, 0, sizeof c);
-    memset(sr, 0, sizeof sr);
-    rs_wear_cold_default(&cs);
-    mesh_set = 0;
-    rs_cycle_opt_default(&c.base);
-    c.base.nx = 80;
-    c.base.ny = 1;
-    c.base.cycles = 6;
-    c.base.ny_elastic = 16;
-    c.base.n_snap = 0;
-    c.base.keep_p_asp = 1;
-    for (i = 1; i < argc; ++i) {
-        const char *a = argv[i];
-        const char *val = (i + 1 < argc) ? argv[i + 1] : NULL;
-        int takes = 1;
-        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
-            fputs(g_help_wear, stdout);
-            return 0;
-        } else if (strcmp(a, "--quiet") == 0) {
-            c.quiet = 1;
-            takes = 0;
-        } else if (strcmp(a, "--rigid") == 0) {
-            c.base.ny_elastic = 0;
-            mesh_set = 1;
-            takes = 0;
-        } else if (strcmp(a, "--fit-kappa") == 0) {
-            fit = 1;
-            takes = 0;
-        } else if (val == NULL) {
-            fprintf(stderr, "ringsim wear: %s needs a value (see 'ringsim wear --help')\n", a);
-            return 2;
-        } else if (strcmp(a, "--engine") == 0) {
-            engine = val;
-        } else if (strcmp(a, "--trace") == 0) {
-            trace = val;
-        } else if (strcmp(a, "--out") == 0) {
-            out = val;
-        } else if (strcmp(a, "--load") == 0) {
-            if (num_arg(a, val, 1e-3, 1.2, &load) != 0) return 2;
-            have_load = 1;
-        } else if (strcmp(a, "--rpm") == 0) {
-            if (num_arg(a, val, 1.0, 20000.0, &rpm) != 0) return 2;
-        } else if (strcmp(a, "--hours") == 0) {
-            if (num_arg(a, val, 0.0, 1e6, &hours) != 0) return 2;
-        } else if (strcmp(a, "--start") == 0) {
-            if (strcmp(val, "warm") == 0) {
-                cold = 0;
-            } else if (strcmp(val, "cold") == 0) {
-                cold = 1;
-            } else {
-                fprintf(stderr, "ringsim wear: --start: expected warm or cold, got '%s'\n", val);
-                return 2;
-            }
-            have_start = 1;
-        } else if (strcmp(a, "--duration-s") == 0) {
-            if (num_arg(a, val, 1e-3, 1e6, &cs.duration_s) != 0) return 2;
-            have_duration = 1;
-        } else if (strcmp(a, "--stages") == 0) {
-            if (int_arg(a, val, 1, 64, &cs.stages) != 0) return 2;
-        } else if (strcmp(a, "--t-ambient-k") == 0) {
-            if (num_arg(a, val, 200.0, 400.0, &cs.t_ambient_k) != 0) return 2;
-        } else if (strcmp(a, "--t-coolant-k") == 0) {
-            if (num_arg(a, val, 200.0, 450.0, &cs.t_coolant_k) != 0) return 2;
-        } else if (strcmp(a, "--tau-wall-s") == 0) {
-            if (num_arg(a, val, 1e-3, 1e6, &cs.tau_wall_s) != 0) return 2;
-        } else if (strcmp(a, "--tau-coolant-s") == 0) {
-            if (num_arg(a, val, 1e-3, 1e7, &cs.tau_coolant_s) != 0) return 2;
-        } else if (strcmp(a, "--fill-start") == 0) {
-            if (num_arg(a, val, 1e-3, 1.0, &cs.fill_0) != 0) return 2;
-        } else if (strcmp(a, "--tau-oil-s") == 0) {
-            if (num_arg(a, val, 1e-3, 1e6, &cs.tau_oil_s) != 0) return 2;
-        } else if (strcmp(a, "--kappa") == 0) {
-            if (num_arg(a, val, 0.0, 1.0, &kappa) != 0) return 2;
-        } else if (strcmp(a, "--nx") == 0) {
-            mesh_set = 1;
-            if (int_arg(a, val, 4, 4000, &c.base.nx) != 0) return 2;
-        } else if (strcmp(a, "--ny") == 0) {
-            mesh_set = 1;
-            if (int_arg(a, val, 1, 400, &c.base.ny) != 0) return 2;
-        } else if (strcmp(a, "--ny-elastic") == 0) {
-            mesh_set = 1;
-            if (int_arg(a, val, 1, 4096, &c.base.ny_elastic) != 0) return 2;
-        } else if (strcmp(a, "--step-deg") == 0) {
-            mesh_set = 1;
-            if (num_arg(a, val, 0.01, 10.0, &c.base.step_deg) != 0) return 2;
-        } else if (strcmp(a, "--cycles") == 0) {
-            if (int_arg(a, val, 2, 50, &c.base.cycles) != 0) return 2;
-        } else if (strcmp(a, "--periodic-tol") == 0) {
-            if (num_arg(a, val, 0.0, 1.0, &c.base.periodic_tol) != 0) return 2;
-        } else if (strcmp(a, "--dz-m") == 0) {
-            if (num_arg(a, val, 1e-5, 0.05, &dz) != 0) return 2;
-        } else if (strcmp(a, "--ntheta") == 0) {
-            if (int_arg(a, val, 1, 3600, &ntheta) != 0) return 2;
-        } else {
-            fprintf(stderr, "ringsim wear: unknown option '%s' (see 'ringsim wear --help')\n", a);
-            return 2;
+    memset(&wr, 0, sizeof wr);
+    if ((rc = parse(argc, argv, &a, &c.base, &c.quiet)) != RS_CLI_GO) {
+        return rc;
+    }
+    rs_cli_progress_init(&c.prog, PROG, c.quiet, 0);
+    rs_cli_progress_stage(&c.prog, "gas network", 0.0, 0.02);
+    if ((st = rs_pipeline_run(a.engine, a.trace, a.load, a.rpm, &c.prog.cb, &c.pl, &err)) != RS_OK) {
+        rs_cli_progress_done(&c.prog);
+        return rs_cli_error("ringsim", st, &err);
+    }
+    if (a.kappa < 0.0) {
+        a.kappa = c.pl.cfg.wear_kappa;
+    }
+    st = rs_cycle_shapes_init(&c.shapes, &c.pl.cfg, c.base.ny > 1, &err);
+    if (st == RS_OK) {
+        st = run_warm(&c, &a, &wr, &err);
+    }
+    for (s = 0; st == RS_OK && !a.fit && a.cold && s < a.cs.stages; ++s) {
+        st = run_stage(&c, &a, s, &wr, &err);
+    }
+    rs_cli_progress_done(&c.prog);
+    if (st != RS_OK) {
+        rc = rs_cli_error("ringsim", st, &err);
+    } else if (a.fit) {
+        rc = emit_fit(&c, &a, &wr, rs_cli_now_s() - t_start);
+    } else {
+        if (a.cold) {
+            (void)rs_wear_add(&wr.total, &wr.start);
         }
-        i += takes;
+        rc = emit(&c, &a, &wr, rs_cli_now_s() - t_start);
     }
-    if (engine == NULL || hours < 0.0 || (out == NULL && !fit)) {
-        fprintf(stderr, "ringsim wear: missing %s (see 'ringsim wear --help')\n",
-                engine == NULL ? "--engine FILE" : (hours < 0.0 ? "--hours H" : "--out DIR"));
-        return 2;
-    }
-    if (trace != NULL && have_load) {
-        fprintf(stderr, "ringsim wear: --load applies to the synthetic trace only, not with --trace\n");
-        return 2;
-    }
-    if (have_duration && !cold) {
-        fprintf(stderr, "ringsim wear: --duration-s needs --start cold\n");
-        return 2;
-    }
-    if (fit && (cold || out != NULL)) {
-        fprintf(stderr, "ringsim wear: --fit-kappa runs the warm reference only (no --start cold, no --out)\n");
-        return 2;
-    }
-    if (fit && !(hours > 0.0)) {
-        fprintf(stderr, "ringsim wear: --fit-kappa needs --hours H > 0\n");
-        return 2;
-    }
-    if (cold && hours * 3600.0 < cs.duration_s * (1.0 - 1e-12)) {
-        fprintf(stderr, "ringsim wear: --hours %g is shorter than the cold start (%g s)\n", hours, cs.duration_s);
-        return 2;
-    }
-    {
-        const long n = lround(720.0 / c.base.step_deg);
-        if (fabs((double)n * c.base.step_deg - 720.0) > 1e-9) {
-            fprintf(stderr, "ringsim wear: --step-deg %g does not divide 720\n", c.base.step_deg);
-            return 2;
-        }
-    }
-    (void)have_start;
-    if (cold && !mesh_set) {
-        /* the cold, starved films make the damped EHL iteration of the default mesh very
-         * slow (stage 2 did not finish in 25 min): the start runs on the coarse rigid mesh,
-         * the warm reference with it (docs/VALIDATION.md) */
-        c.base.nx = 40;
-        c.base.step_deg = 2.0;
-        c.base.ny_elastic = 0;
-    }
-    c.base.progress = 0;
-    if (rs_pipeline_run(engine, trace, load, rpm, c.quiet, &c.pl, &err) != RS_OK) {
-        fprintf(stderr, "ringsim: %s\n", err.msg);
-        return 1;
-    }
-    if (kappa < 0.0) {
-        kappa = c.pl.cfg.wear_kappa;
-    }
-    if (rs_cycle_shapes_init(&c.shapes, &c.pl.cfg, c.base.ny > 1, &err) != RS_OK) {
-        fprintf(stderr, "ringsim: %s\n", err.msg);
-        rs_pipeline_free(&c.pl);
-        return 1;
-    }
-    /* ---- warm reference: the steady operating point, flooded, one periodic cycle */
-    if (run_cycle(&c, &c.base, "warm", &res, &err) != RS_OK) {
-        fprintf(stderr, "ringsim: %s\n", err.msg);
-        goto done;
-    }
-    if (rs_wear_init(&warm1, &c.pl.cfg, &res, dz, ntheta, &err) != RS_OK ||
-        rs_wear_add_cycle(&warm1, &c.pl.cfg, &res, kappa, 1.0, &err) != RS_OK) {
-        rs_cycle_res_free(&res);
-        fprintf(stderr, "ringsim: %s\n", err.msg);
-        goto done;
-    }
-    have_warm1 = 1;
-    {
-        const double warm_s = hours * 3600.0 - (cold ? cs.duration_s : 0.0);
-        rs_status_t st = rs_wear_init(&total, &c.pl.cfg, &res, dz, ntheta, &err);
-        if (st == RS_OK) {
-            have_total = 1;
-            st = rs_wear_add_cycle(&total, &c.pl.cfg, &res, kappa, fmax(warm_s, 0.0) * cycles_per_s(&c.pl.cfg), &err);
-        }
-        if (st == RS_OK && cold) {
-            st = rs_wear_init(&start, &c.pl.cfg, &res, dz, ntheta, &err);
-            have_start_w = (st == RS_OK);
-        }
-        rs_cycle_res_free(&res);
-        if (st != RS_OK) {
-            fprintf(stderr, "ringsim: %s\n", err.msg);
-            goto done;
-        }
-    }
-    if (fit) {
-        const double w160 = rs_wear_liner_mean_at_m(&total, -1, FIT_DEPTH_M);
-        if (!(w160 > 0.0)) {
-            fprintf(stderr, "ringsim: wear: no wear at %g m: kappa cannot be fitted\n", FIT_DEPTH_M);
-            goto done;
-        }
-        printf("{\"verb\":\"wear\",\"fit_kappa\":%.6e,\"kappa_used\":%.6e,\"hours\":%.6g,\"fit_depth_m\":%.6g,"
-               "\"fit_wear_m\":%.6g,\"wear_at_fit_depth_with_kappa_used_m\":%.6e,\"nx\":%d,\"ny\":%d,\"step_deg\":%.6g,"
-               "\"ny_elastic\":%d,\"dz_m\":%.6g,\"run_time_s\":%.3f}\n",
-               kappa * FIT_WEAR_M / w160, kappa, hours, FIT_DEPTH_M, FIT_WEAR_M, w160, c.base.nx, c.base.ny,
-               c.base.step_deg, c.base.ny_elastic, dz, now_s() - t_start);
-        rc = fflush(stdout) == 0 ? 0 : 1;
-        goto done;
-    }
-    /* ---- cold start: quasi-steady stages */
-    if (cold) {
-        int s;
-        for (s = 0; s < cs.stages; ++s) {
-            rs_cycle_opt_t opt = c.base;
-            rs_wear_t one;
-            char what[64];
-            double t0, t1;
-            rs_status_t st;
-            rs_wear_cold_stage(&cs, s, &opt, &t0, &t1);
-            snprintf(what, sizeof what, "cold start stage %d/%d (%.0f..%.0f s)", s + 1, cs.stages, t0, t1);
-            if (run_cycle(&c, &opt, what, &res, &err) != RS_OK) {
-                fprintf(stderr, "ringsim: %s\n", err.msg);
-                goto done;
-            }
-            st = rs_wear_init(&one, &c.pl.cfg, &res, dz, ntheta, &err);
-            if (st == RS_OK) {
-                st = rs_wear_add_cycle(&one, &c.pl.cfg, &res, kappa, 1.0, &err);
-            }
-            if (st == RS_OK) {
-                sr[s].t0 = t0;
-                sr[s].t1 = t1;
-                sr[s].fill = opt.fill_in;
-                sr[s].t_top = opt.t_liner_offset_k + opt.t_liner_scale * c.pl.cfg.liner_t_top_k;
-                sr[s].t_bottom = opt.t_liner_offset_k + opt.t_liner_scale * c.pl.cfg.liner_t_bottom_k;
-                sr[s].max_per_cycle = rs_wear_liner_max_m(&one, NULL, NULL);
-                sr[s].vol_per_cycle = sum_vol(&one);
-                sr[s].run_s = res.run_time_s;
-                {
-                    int r;
-                    for (r = 0; r < res.rings; ++r) {
-                        sr[s].failed_steps += res.failed_steps[r];
-                    }
-                }
-                rs_wear_free(&one);
-                st = rs_wear_add_cycle(&start, &c.pl.cfg, &res, kappa, (t1 - t0) * cycles_per_s(&c.pl.cfg), &err);
-            } else {
-                rs_wear_free(&one);
-            }
-            rs_cycle_res_free(&res);
-            if (st != RS_OK) {
-                fprintf(stderr, "ringsim: %s\n", err.msg);
-                goto done;
-            }
-        }
-        (void)rs_wear_add(&total, &start);
-    }
-    /* ---- outputs, only now that every run succeeded */
-    if (rs_mkdir1(out) != 0 || write_liner(out, &total, &err) != RS_OK ||
-        write_profile(out, &total, cold ? &start : NULL, &warm1, cs.duration_s * cycles_per_s(&c.pl.cfg), &err) != RS_OK ||
-        write_rings(out, &total, &c.pl.cfg, &err) != RS_OK ||
-        (cold && write_stages(out, sr, cs.stages, &err) != RS_OK)) {
-        fprintf(stderr, "ringsim: wear: cannot write to '%s'%s%s\n", out, err.msg[0] ? ": " : "", err.msg);
-        goto done;
-    }
-    {
-        char path[4200];
-        rs_atomic_t a;
-        const double run_s = now_s() - t_start;
-        snprintf(path, sizeof path, "%s/wear.json", out);
-        if (rs_atomic_open(&a, path, &err) != RS_OK) {
-            fprintf(stderr, "ringsim: wear: cannot write to '%s': %s\n", out, err.msg);
-            goto done;
-        }
-        summary_json(a.f, &c, &total, hours, kappa, cold, &cs, &start, &warm1, sr, run_s, out);
-        if (rs_atomic_commit(&a, &err) != RS_OK) {
-            fprintf(stderr, "ringsim: wear: cannot write to '%s': %s\n", out, err.msg);
-            goto done;
-        }
-        summary_json(stdout, &c, &total, hours, kappa, cold, &cs, &start, &warm1, sr, run_s, out);
-    }
-    rc = fflush(stdout) == 0 ? 0 : 1;
-done:
-    if (have_total) {
-        rs_wear_free(&total);
-    }
-    if (have_warm1) {
-        rs_wear_free(&warm1);
-    }
-    if (have_start_w) {
-        rs_wear_free(&start);
-    }
+    wear_res_free(&wr);
     rs_cycle_shapes_free(&c.shapes);
     rs_pipeline_free(&c.pl);
     return rc;

@@ -1,7 +1,7 @@
 /**
  * @file rs_wear_cli.h
  * @brief `ringsim wear`: adhesive wear of rings and liner after H hours at an
- *        operating point, with a warm or a cold start (issue 5; rs_wear.h).
+ *        operating point, with a warm or a cold start (rs_wear.h).
  *
  * Cold start (rs_wear_cold_t): a quasi-steady sequence of periodic cycles,
  * one per stage of equal duration, each at the stage mean of
@@ -44,7 +44,7 @@ void rs_wear_cold_default(rs_wear_cold_t *c);
  */
 void rs_wear_cold_stage(const rs_wear_cold_t *c, int s, rs_cycle_opt_t *opt, double *t0_s, double *t1_s);
 
-/** Entry of the verb: argv[0] = "wear".  Exit codes 0, 1 (input/solver), 2 (usage). */
+/** Entry of the verb: argv[0] = "wear".  Exit codes of rs_cli.h. */
 int rs_wear_main(int argc, char **argv);
 
 #endif

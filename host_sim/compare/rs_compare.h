@@ -2,7 +2,7 @@
  * @file rs_compare.h
  * @brief `ringsim compare`: the reference solver (rs_cycle) and the ECU
  *        estimator (the firmware sources compiled for the host, float32)
- *        on the same trace; per-ring errors as one JSON object (issue 6).
+ *        on the same trace; per-ring errors as one JSON object.
  *
  * Metrics over the reported (periodic) cycle, per ring, estimator vs
  * reference at the same 1-deg samples:
@@ -36,7 +36,7 @@
 rs_status_t rs_compare_ref_liner(const rs_config_t *cfg, const rw_cal_t *cal, const rs_cycle_res_t *res,
                                  double *wear_m, rs_err_t *err);
 
-/** Verb entry; argv[0] = "compare".  Exit 0, 1 (input / solver), 2 (usage). */
+/** Verb entry; argv[0] = "compare".  Exit codes of rs_cli.h. */
 int rs_compare_main(int argc, char **argv);
 
 #endif

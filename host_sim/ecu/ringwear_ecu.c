@@ -18,8 +18,10 @@
  * committed); SIGUSR1 prints the counters.  On exit it prints every
  * diagnostic counter as `diag INDEX NAME VALUE` on stdout, and with --nvm
  * `nvm KEY VALUE` lines (record sequence, commits, errors).
- * Exit status: 0 after a signal, 2 on a usage error, 3 when the interface
- * cannot be opened, 4 when the configuration is refused.
+ * Exit codes (rs_cli.h, docs/CLI.md): 0 after a signal, 1 when the self-test,
+ * the configuration or the key file's contents are refused, 2 on a usage
+ * error, 3 when the interface, the --nvm file or the key file cannot be
+ * opened or read.
  */
 #define _DEFAULT_SOURCE 1
 #include <signal.h>
@@ -28,7 +30,8 @@
 #include <string.h>
 
 #include "nvm_file.h"
-#include "rs_service.h"
+#include "rs_cli.h"
+#include "rs_keyfile.h"
 #include "rw_app.h"
 #include "rw_cal_study.h"
 #include "rw_selftest.h"
@@ -73,25 +76,87 @@ static void dump(const rw_app_t *app)
     fflush(stdout);
 }
 
-static int usage(void)
+#define PROG "ringwear-ecu"
+
+static const char *const g_help =
+    "usage: ringwear-ecu --can IFACE [--nvm FILE [--key-file F] [--commit-cycles N]\n"
+    "                    [--svc-times D,L,G]] [--fd] [--quiet] [--timeouts P,S,E]\n"
+    "Run the ringwear ECU loop on a SocketCAN interface (see docs/PROTOCOL.md).\n"
+    "  --can IFACE  interface, e.g. vcan0 or can0\n"
+    "  --nvm FILE   the wear record's flash image (2 x 16 KiB; created erased; docs/NVM.md)\n"
+    "  --key-file F the per-ECU service key, hex (16..64 bytes); without it the table is\n"
+    "               read-only over CAN\n"
+    "  --commit-cycles N  commit the record every N engine cycles, >= 1 (default 31500 = 1 h)\n"
+    "  --svc-times D,L,G  first failure delay, lockout and challenge gap in ms (default\n"
+    "               1000,900000,1000; the HIL test shortens them)\n"
+    "  --fd         accept CAN FD pressure frames (interface MTU 72)\n"
+    "  --quiet      no start-up line\n"
+    "  --timeouts P,S,E  input supervision timeouts in ms (pressure, EEC1, ET1; default\n"
+    "               50,100,3000).  They are wall-clock: the HIL tests that compare counts\n"
+    "               lengthen them so that a CPU-starved emulated guest cannot trip them\n"
+    "SIGINT / SIGTERM end it (the record is committed), SIGUSR1 prints the counters.\n"
+    "\n"
+    "exit status: 0 ended by a signal, 1 the self-test, the configuration or the key file's\n"
+    "contents were refused, 2 usage error, 3 I/O error (the CAN interface, the --nvm or\n"
+    "--key-file file cannot be opened or read); docs/CLI.md\n";
+
+/* the command line */
+typedef struct {
+    const char *iface, *nvm, *keyf, *svc_times, *timeouts;
+    int commit_cycles, want_fd, quiet;
+} ecu_args_t;
+
+static int parse(int argc, char **argv, ecu_args_t *a, rw_app_cfg_t *cfg, rw_svc_cfg_t *svc_cfg)
 {
-    fputs("usage: ringwear-ecu --can IFACE [--nvm FILE [--key-file F] [--commit-cycles N]\n"
-          "                    [--svc-times D,L,G]] [--fd] [--quiet] [--timeouts P,S,E]\n"
-          "Run the ringwear ECU loop on a SocketCAN interface (see docs/PROTOCOL.md).\n"
-          "  --can IFACE  interface, e.g. vcan0 or can0\n"
-          "  --nvm FILE   the wear record's flash image (2 x 16 KiB; created erased; docs/NVM.md)\n"
-          "  --key-file F the per-ECU service key, hex (16..64 bytes); without it the table is\n"
-          "               read-only over CAN\n"
-          "  --commit-cycles N  commit the record every N engine cycles (default 31500 = 1 h)\n"
-          "  --svc-times D,L,G  first failure delay, lockout and challenge gap in ms (default\n"
-          "               1000,900000,1000; the HIL test shortens them)\n"
-          "  --fd         accept CAN FD pressure frames (interface MTU 72)\n"
-          "  --quiet      no start-up line\n"
-          "  --timeouts P,S,E  input supervision timeouts in ms (pressure, EEC1, ET1; default\n"
-          "               50,100,3000).  They are wall-clock: the HIL tests that compare counts\n"
-          "               lengthen them so that a CPU-starved emulated guest cannot trip them\n",
-          stderr);
-    return 2;
+    static const unsigned long t_lo[3] = {0ul, 0ul, 0ul}, t_hi[3] = {60000ul, 60000ul, 60000ul};
+    static const unsigned long s_lo[3] = {0ul, 1ul, 0ul}, s_hi[3] = {60000ul, 3600000ul, 60000ul};
+    rs_cli_opt_t opts[] = {RS_OPT_STR("--can", &a->iface),
+                           RS_OPT_STR("--nvm", &a->nvm),
+                           RS_OPT_STR("--key-file", &a->keyf),
+                           RS_OPT_STR("--svc-times", &a->svc_times),
+                           RS_OPT_INT("--commit-cycles", &a->commit_cycles, 1, 2147483647L),
+                           RS_OPT_FLAG("--fd", &a->want_fd),
+                           RS_OPT_STR("--timeouts", &a->timeouts),
+                           RS_OPT_FLAG("--quiet", &a->quiet),
+                           RS_OPT_END};
+    rs_cli_t cli = {PROG, g_help, NULL, 0, 0};
+    unsigned long v[3];
+    int r;
+    memset(a, 0, sizeof *a);
+    rw_app_cfg_default(cfg);
+    rw_svc_cfg_default(svc_cfg);
+    if ((r = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
+        return r;
+    }
+    if (a->iface == NULL) {
+        return rs_cli_usage(PROG, "missing --can IFACE");
+    }
+    if ((a->keyf != NULL || a->svc_times != NULL || a->commit_cycles != 0) && a->nvm == NULL) {
+        return rs_cli_usage(PROG, "--key-file, --svc-times and --commit-cycles need --nvm FILE");
+    }
+    if (a->commit_cycles > 0) {
+        svc_cfg->commit_every_cycles = (uint32_t)a->commit_cycles;
+    }
+    if (a->svc_times != NULL) {
+        if (rs_cli_ulong_tuple(PROG, "--svc-times", "D,L,G", a->svc_times, 3, s_lo, s_hi, v) != 0) {
+            return RS_EXIT_USAGE;
+        }
+        svc_cfg->delay_base_us = (uint32_t)(v[0] * 1000ul);
+        svc_cfg->lockout_us = (uint32_t)(v[1] * 1000ul);
+        svc_cfg->challenge_gap_us = (uint32_t)(v[2] * 1000ul);
+        if (svc_cfg->delay_max_us < svc_cfg->delay_base_us) {
+            svc_cfg->delay_max_us = svc_cfg->delay_base_us;
+        }
+    }
+    if (a->timeouts != NULL) {
+        if (rs_cli_ulong_tuple(PROG, "--timeouts", "P,S,E", a->timeouts, 3, t_lo, t_hi, v) != 0) {
+            return RS_EXIT_USAGE;
+        }
+        cfg->pcyl_timeout_us = (uint32_t)(v[0] * 1000ul);
+        cfg->speed_timeout_us = (uint32_t)(v[1] * 1000ul);
+        cfg->et1_timeout_us = (uint32_t)(v[2] * 1000ul);
+    }
+    return RS_CLI_GO;
 }
 
 int main(int argc, char **argv)
@@ -104,9 +169,6 @@ int main(int argc, char **argv)
     rw_hal_time_t tm;
     const char *iface = NULL;
     const char *nvm = NULL;
-    const char *keyf = NULL;
-    const char *svc_times = NULL;
-    long commit_cycles = 0;
     static rw_svc_t svc;
     static rw_svc_cfg_t svc_cfg;
     rw_nvm_file_t nf;
@@ -115,99 +177,49 @@ int main(int argc, char **argv)
     uint8_t key[RW_SVC_KEY_MAX];
     size_t key_len = 0;
     FILE *urandom = NULL;
-    int want_fd = 0;
-    const char *timeouts = NULL;
     int quiet = 0;
-    int i;
     int rc;
     struct sigaction sa;
-    for (i = 1; i < argc; ++i) {
-        if (strcmp(argv[i], "--can") == 0 && i + 1 < argc) {
-            iface = argv[++i];
-        } else if (strcmp(argv[i], "--nvm") == 0 && i + 1 < argc) {
-            nvm = argv[++i];
-        } else if (strcmp(argv[i], "--key-file") == 0 && i + 1 < argc) {
-            keyf = argv[++i];
-        } else if (strcmp(argv[i], "--svc-times") == 0 && i + 1 < argc) {
-            svc_times = argv[++i];
-        } else if (strcmp(argv[i], "--commit-cycles") == 0 && i + 1 < argc) {
-            commit_cycles = strtol(argv[++i], NULL, 10);
-            if (commit_cycles < 1) {
-                return usage();
-            }
-        } else if (strcmp(argv[i], "--fd") == 0) {
-            want_fd = 1;
-        } else if (strcmp(argv[i], "--timeouts") == 0 && i + 1 < argc) {
-            timeouts = argv[++i];
-        } else if (strcmp(argv[i], "--quiet") == 0) {
-            quiet = 1;
-        } else {
-            return usage();
-        }
+    rs_err_t err;
+    rs_status_t rst;
+    ecu_args_t a;
+    if ((rc = parse(argc, argv, &a, &cfg, &svc_cfg)) != RS_CLI_GO) {
+        return rc;
     }
-    if (iface == NULL || ((keyf != NULL || svc_times != NULL || commit_cycles != 0) && nvm == NULL)) {
-        return usage();
-    }
-    rw_svc_cfg_default(&svc_cfg);
-    if (commit_cycles > 0) {
-        svc_cfg.commit_every_cycles = (uint32_t)commit_cycles;
-    }
-    if (svc_times != NULL) {
-        unsigned long d, l, g;
-        char extra;
-        if (sscanf(svc_times, "%lu,%lu,%lu%c", &d, &l, &g, &extra) != 3 || d > 60000ul || l > 3600000ul ||
-            g > 60000ul || l < 1ul) {
-            return usage();
-        }
-        svc_cfg.delay_base_us = (uint32_t)(d * 1000ul);
-        svc_cfg.lockout_us = (uint32_t)(l * 1000ul);
-        svc_cfg.challenge_gap_us = (uint32_t)(g * 1000ul);
-        if (svc_cfg.delay_max_us < svc_cfg.delay_base_us) {
-            svc_cfg.delay_max_us = svc_cfg.delay_base_us;
-        }
-    }
-    if (keyf != NULL && rs_service_read_key(keyf, key, sizeof key, &key_len) != 0) {
-        return 2;
+    iface = a.iface;
+    nvm = a.nvm;
+    quiet = a.quiet;
+    if (a.keyf != NULL && (rst = rs_keyfile_read(a.keyf, key, sizeof key, &key_len, &err)) != RS_OK) {
+        return rs_cli_error(PROG, rst, &err);
     }
     if (nvm != NULL && rw_nvm_file_open(&nf, nvm, 16384u, 2u, 4u) != RW_OK) {
-        fprintf(stderr, "ringwear-ecu: --nvm %s: %s\n", nvm, strerror(nf.last_errno));
-        return 3;
+        fprintf(stderr, PROG ": --nvm %s: %s\n", nvm, strerror(nf.last_errno));
+        memset(key, 0, sizeof key);
+        return RS_EXIT_IO;
     }
-    rc = rw_socketcan_open(&sc, iface, want_fd);
+    rc = rw_socketcan_open(&sc, iface, a.want_fd);
     if (rc != 0) {
-        fprintf(stderr, "ringwear-ecu: cannot open CAN interface '%s': %s\n", iface, strerror(-rc));
-        return 3;
+        fprintf(stderr, PROG ": cannot open CAN interface '%s': %s\n", iface, strerror(-rc));
+        memset(key, 0, sizeof key);
+        return RS_EXIT_IO;
     }
     rw_socketcan_hal(&sc, &can);
     rw_socketcan_time(&tm);
-    rw_app_cfg_default(&cfg);
-    if (timeouts != NULL) {
-        unsigned long tp, ts, te;
-        char extra;
-        if (sscanf(timeouts, "%lu,%lu,%lu%c", &tp, &ts, &te, &extra) != 3 || tp > 60000ul || ts > 60000ul ||
-            te > 60000ul) {
-            rw_socketcan_close(&sc);
-            return usage();
-        }
-        cfg.pcyl_timeout_us = (uint32_t)(tp * 1000ul);
-        cfg.speed_timeout_us = (uint32_t)(ts * 1000ul);
-        cfg.et1_timeout_us = (uint32_t)(te * 1000ul);
-    }
     if (rw_selftest_run() != 0u) {
         fprintf(stderr, "ringwear-ecu: power-on self-test failed\n");
         rw_socketcan_close(&sc);
-        return 4;
+        return RS_EXIT_FAIL;
     }
     if (rw_app_init(&app, &cfg, &can, &tm) != RW_OK) {
         fprintf(stderr, "ringwear-ecu: configuration refused (rw_app_init)\n");
         rw_socketcan_close(&sc);
-        return 4;
+        return RS_EXIT_FAIL;
     }
     /* the estimator model with the calibration generated from the engine file at build time */
     if (rw_est_model_init(&model, &rw_cal_study) != RW_OK || rw_est_attach(&app.est, &model) != RW_OK) {
         fprintf(stderr, "ringwear-ecu: estimator calibration refused (rw_est_model_init)\n");
         rw_socketcan_close(&sc);
-        return 4;
+        return RS_EXIT_FAIL;
     }
     if (nvm != NULL) {
         rw_status_t st;
@@ -221,7 +233,7 @@ int main(int argc, char **argv)
         if (st == RW_E_CONFIG || st == RW_E_ARG) {
             fprintf(stderr, "ringwear-ecu: service configuration refused (rw_svc_init)\n");
             rw_socketcan_close(&sc);
-            return 4;
+            return RS_EXIT_FAIL;
         }
         if (st != RW_OK) {
             fprintf(stderr, "ringwear-ecu: --nvm %s: no valid wear record (%lu corrupt, %lu torn slots): empty table, "

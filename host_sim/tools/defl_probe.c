@@ -116,7 +116,7 @@ int main(int argc, char **argv)
     rs_cycle_shapes_t sh;
     rs_cycle_res_t re, rr;
     int ring;
-    if (rs_pipeline_run(engine, NULL, load, rpm, 1, &pl, &err) != RS_OK) {
+    if (rs_pipeline_run(engine, NULL, load, rpm, NULL, &pl, &err) != RS_OK) {
         fprintf(stderr, "%s\n", err.msg);
         return 1;
     }

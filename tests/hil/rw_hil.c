@@ -8,9 +8,8 @@
  *   rw_hil sync --can IF N          flow control for senders without it (canplayer): request
  *                                   DIAG until the ECU's rx_frames counter reaches N + 1 (N
  *                                   frames sent before, and this request); print it
- *   rw_hil decode                   read candump -L lines on stdin, print the decoded
- *                                   ECU frames (the DBC's signals) one per line
- * Exit status 0 on success.
+ * Options and exit codes: rs_cli.h (docs/CLI.md): 0 done, 1 the ECU did not
+ * answer as expected, 2 usage, 3 the interface cannot be opened or written.
  */
 #define _DEFAULT_SOURCE 1
 #include <stdio.h>
@@ -18,6 +17,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "rs_cli.h"
 #include "rs_play.h"
 #include "rs_service.h"
 #include "rw_app.h"
@@ -65,7 +65,7 @@ static int cmd_inject(const char *iface, const char *kind, long n)
     long i;
     uint8_t ctr = 0;
     if (open_can(&sc, &can, iface) != 0) {
-        return 3;
+        return RS_EXIT_IO;
     }
     for (i = 0; i < n; ++i) {
         rw_msg_pcyl_t m;
@@ -100,12 +100,12 @@ static int cmd_inject(const char *iface, const char *kind, long n)
                    strcmp(kind, "foreign") != 0) {
             fprintf(stderr, "rw_hil inject: unknown kind '%s'\n", kind);
             rw_socketcan_close(&sc);
-            return 2;
+            return RS_EXIT_USAGE;
         }
         if (send_retry(&can, &f) != 0) {
             fprintf(stderr, "rw_hil inject: send failed (%d)\n", sc.last_errno);
             rw_socketcan_close(&sc);
-            return 3;
+            return RS_EXIT_IO;
         }
     }
     rw_socketcan_close(&sc);
@@ -125,13 +125,13 @@ static int cmd_diag(const char *iface)
     unsigned i;
     unsigned nseen = 0;
     if (open_can(&sc, &can, iface) != 0) {
-        return 3;
+        return RS_EXIT_IO;
     }
     memset(seen, 0, sizeof seen);
     (void)rw_proto_enc_request(RW_PGN_DIAG, RW_SA_RINGWEAR, 0xF9u, &f);
     if (send_retry(&can, &f) != 0) {
         rw_socketcan_close(&sc);
-        return 3;
+        return RS_EXIT_IO;
     }
     /* the request is answered after every frame queued before it; keep the newest value of each
      * counter and stop 300 ms after the last one was first seen (periodic frames sent while the ECU
@@ -173,12 +173,12 @@ static int cmd_sync(const char *iface, unsigned long n)
     unsigned long seen = 0;
     unsigned long tries = 1;
     if (open_can(&sc, &can, iface) != 0) {
-        return 3;
+        return RS_EXIT_IO;
     }
     (void)rw_proto_enc_request(RW_PGN_DIAG, RW_SA_RINGWEAR, 0xF9u, &req);
     if (send_retry(&can, &req) != 0) {
         rw_socketcan_close(&sc);
-        return 3;
+        return RS_EXIT_IO;
     }
     t_req = now_us();
     end = t_req + 120000000u;
@@ -204,23 +204,86 @@ static int cmd_sync(const char *iface, unsigned long n)
     return seen >= n + 1u ? 0 : 1;
 }
 
+#define PROG "rw_hil"
+
+static const char *const g_help =
+    "usage: rw_hil play ...                 the bus player (= ringsim play; rw_hil play --help)\n"
+    "       rw_hil service ...              the service tester (= ringsim service)\n"
+    "       rw_hil inject --can IF KIND N   N crafted pressure frames with one fault each, KIND one of\n"
+    "                                       crc, repeat, jump, dlc, foreign, na, badfield\n"
+    "       rw_hil diag --can IF            request DIAG from the ECU, print `diag NAME VALUE`\n"
+    "       rw_hil sync --can IF N          request DIAG until the ECU's rx_frames reaches N + 1\n"
+    "The HIL tests' own peer on the bus (tests/hil).\n"
+    "\n" RS_CLI_HELP_EXIT;
+
+/* the sub-commands with --can IF and positional arguments: inject, diag, sync */
+static int cmd_can(const char *cmd, int argc, char **argv)
+{
+    static const char *const kinds = "crc|repeat|jump|dlc|foreign|na|badfield";
+    char prog[32];
+    const char *iface = NULL;
+    const char *pos[2] = {NULL, NULL};
+    const int want = strcmp(cmd, "inject") == 0 ? 2 : (strcmp(cmd, "sync") == 0 ? 1 : 0);
+    rs_cli_opt_t opts[] = {RS_OPT_STR("--can", &iface), RS_OPT_END};
+    rs_cli_t cli = {prog, g_help, pos, 2, 0};
+    long n;
+    int r;
+    snprintf(prog, sizeof prog, PROG " %s", cmd);
+    if ((r = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
+        return r;
+    }
+    if (iface == NULL || cli.n_pos != want) {
+        return rs_cli_usage(prog, "expected --can IF%s", want == 2 ? " KIND N" : (want == 1 ? " N" : ""));
+    }
+    if (strcmp(cmd, "diag") == 0) {
+        return cmd_diag(iface);
+    }
+    if (strcmp(cmd, "sync") == 0) {
+        return rs_cli_long(prog, "N", pos[0], 0, 2147483646L, &n) != 0 ? RS_EXIT_USAGE
+                                                                          : cmd_sync(iface, (unsigned long)n);
+    }
+    {
+        const char *p = kinds;
+        size_t len = strlen(pos[0]);
+        int found = 0;
+        while (*p != '\0' && !found) {
+            const char *bar = strchr(p, '|');
+            size_t l = bar != NULL ? (size_t)(bar - p) : strlen(p);
+            found = l == len && strncmp(p, pos[0], len) == 0;
+            p = bar != NULL ? bar + 1 : p + l;
+        }
+        if (!found) {
+            fprintf(stderr, "%s: KIND: expected one of %s, got '%s'\n", prog, kinds, pos[0]);
+            return RS_EXIT_USAGE;
+        }
+    }
+    if (rs_cli_long(prog, "N", pos[1], 1, 10000000L, &n) != 0) {
+        return RS_EXIT_USAGE;
+    }
+    return cmd_inject(iface, pos[0], n);
+}
+
 int main(int argc, char **argv)
 {
-    if (argc >= 2 && strcmp(argv[1], "play") == 0) {
-        return rs_play_main(argc - 1, argv + 1);
+    if (argc < 2) {
+        return rs_cli_usage(PROG, "missing command");
     }
-    if (argc >= 2 && strcmp(argv[1], "service") == 0) {
-        return rs_service_main(argc - 1, argv + 1);
+    if (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0) {
+        fputs(g_help, stdout);
+        return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
     }
-    if (argc == 6 && strcmp(argv[1], "inject") == 0 && strcmp(argv[2], "--can") == 0) {
-        return cmd_inject(argv[3], argv[4], strtol(argv[5], NULL, 10));
+    if (strcmp(argv[1], "--version") == 0) {
+        printf(PROG " %s\n", RS_CLI_VERSION);
+        return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
     }
-    if (argc == 4 && strcmp(argv[1], "diag") == 0 && strcmp(argv[2], "--can") == 0) {
-        return cmd_diag(argv[3]);
+    if (strcmp(argv[1], "play") == 0) {
+        return rs_play_cmd(PROG " play", argc - 1, argv + 1);
     }
-    if (argc == 5 && strcmp(argv[1], "sync") == 0 && strcmp(argv[2], "--can") == 0) {
-        return cmd_sync(argv[3], strtoul(argv[4], NULL, 10));
+    if (strcmp(argv[1], "service") == 0) {
+        return rs_service_cmd(PROG " service", argc - 1, argv + 1);
     }
-    fputs("usage: rw_hil play ... | service ... | inject --can IF KIND N | diag --can IF | sync --can IF N\n", stderr);
-    return 2;
+    if (strcmp(argv[1], "inject") == 0 || strcmp(argv[1], "diag") == 0 || strcmp(argv[1], "sync") == 0) {
+        return cmd_can(argv[1], argc - 1, argv + 1);
+    }
+    return rs_cli_usage(PROG, "unknown command '%s'", argv[1]);
 }

@@ -275,7 +275,7 @@ int main(void)
 {
     rs_err_t err;
     rw_test_begin(out, "cycle (host_sim/solver/cycle/rs_cycle, rs_ringdyn)");
-    if (rs_pipeline_run(engine_path(), NULL, 1.0, 0.0, 1, &g_pl, &err) == RS_OK) {
+    if (rs_pipeline_run(engine_path(), NULL, 1.0, 0.0, NULL, &g_pl, &err) == RS_OK) {
         g_have_pl = 1;
         g_have_base = run(&g_base, 80, 1.0) == RS_OK;   /* the ringsim cycle default mesh and step */
         g_have_fine = run(&g_fine, 160, 0.5) == RS_OK;

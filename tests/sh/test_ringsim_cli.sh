@@ -1,43 +1,18 @@
 #!/usr/bin/env bash
 # CLI tests of build/ringsim: help on every verb, usage errors (exit 2) and
-# bad input (exit 1) each give exactly one stderr line, --out is never
-# half-written, and the trace/gas verbs produce well-formed output.
+# bad input (exit 1) and I/O errors (exit 3) each give exactly one stderr
+# line, --out is never half-written, and the trace/gas verbs produce
+# well-formed output.  Exit codes: docs/CLI.md.  Every option of every
+# program: tests/sh/test_cli_options.sh.
 # Usage: BUILD=build bash tests/sh/test_ringsim_cli.sh   (from the repository root)
 set -u
 BUILD=${BUILD:-build}
 RS="$BUILD/ringsim"
 ENGINE=host_sim/engines/study_5ring.ini
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0
-fail=0
+. tests/sh/lib.sh
+lib_tmp
 
-ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; [ -n "${2:-}" ] && echo "     $2"; }
-
-# expect NAME RC PATTERN CMD...: exit status RC, exactly one stderr line matching PATTERN
-expect() {
-    local name=$1 rc=$2 pat=$3; shift 3
-    "$@" >"$T/out" 2>"$T/err"
-    local got=$?
-    local n
-    n=$(wc -l <"$T/err")
-    if [ "$got" -ne "$rc" ]; then
-        bad "$name" "exit $got, want $rc; stderr: $(head -c 300 "$T/err")"
-    elif [ "$n" -ne 1 ]; then
-        bad "$name" "stderr has $n lines, want 1: $(head -c 300 "$T/err")"
-    elif ! grep -qE -- "$pat" "$T/err"; then
-        bad "$name" "stderr does not match '$pat': $(cat "$T/err")"
-    else
-        ok "$name"
-    fi
-}
-
-if [ ! -x "$RS" ]; then
-    echo "FAIL $RS not built"
-    echo "0 passed, 1 failed"
-    exit 1
-fi
+require_exe "ringsim built" "$RS"
 
 # ---- help
 for v in "" trace gas; do
@@ -56,11 +31,11 @@ expect "unknown flag trace" 2 "unknown option '-x'" "$RS" trace -x
 expect "missing engine" 2 "missing --engine" "$RS" gas --out "$T/o"
 expect "missing out" 2 "missing --out" "$RS" gas --engine "$ENGINE"
 expect "flag without value" 2 "needs a value" "$RS" trace --engine
-expect "bad load" 2 "option '--load': expected a number" "$RS" trace --engine "$ENGINE" --load 2
-expect "bad rpm" 2 "option '--rpm'" "$RS" trace --engine "$ENGINE" --rpm abc
+expect "bad load" 2 "--load: expected a number in \(0, 1.2\], got '2'" "$RS" trace --engine "$ENGINE" --load 2
+expect "bad rpm" 2 "--rpm: expected a number" "$RS" trace --engine "$ENGINE" --rpm abc
 expect "load with trace" 2 "--load applies" "$RS" gas --engine "$ENGINE" --trace x.csv --load 1 --out "$T/o"
 
-# ---- bad input: exit 1, one line FILE:LINE
+# ---- bad input: exit 1, one line FILE:LINE; a file that cannot be opened or written: exit 3
 sed 's/^bore_m = 0.280 /bore_m = 0.28x /' "$ENGINE" >"$T/bad_num.ini"
 expect "config bad number" 1 "bad_num.ini:[0-9]+: \[engine\] key 'bore_m': expected a number" \
     "$RS" trace --engine "$T/bad_num.ini"
@@ -70,11 +45,11 @@ expect "config missing key" 1 "missing.ini:[0-9]+: \[combustion\] key 'wiebe_m':
 printf '[engine]\nbore_mm = 1\n' >"$T/unknown.ini"
 expect "config unknown key" 1 "unknown.ini:2: \[engine\] key 'bore_mm': unknown key" \
     "$RS" trace --engine "$T/unknown.ini"
-expect "config missing file" 1 "cannot open" "$RS" trace --engine "$T/nope.ini"
+expect "config missing file" 3 "cannot open" "$RS" trace --engine "$T/nope.ini"
 printf 'crank_deg,p_cyl_pa\n0,1e5\n10,1e5\n5,2e5\n' >"$T/bad_order.csv"
 expect "trace out of order" 1 "bad_order.csv:4: field 'crank_deg'" \
     "$RS" gas --engine "$ENGINE" --trace "$T/bad_order.csv" --out "$T/o"
-expect "out is a file" 1 "not a directory" "$RS" gas --engine "$ENGINE" --out "$T/bad_num.ini"
+expect "out is a file" 3 "not a directory" "$RS" gas --engine "$ENGINE" --out "$T/bad_num.ini"
 
 # ---- nothing half-written: a failed run leaves --out untouched
 mkdir -p "$T/keep"
@@ -144,5 +119,5 @@ fi
 "$RS" gas --engine "$ENGINE" --out "$T/run3" >"$T/json3" 2>"$T/err3"
 if grep -q "cycle 1:" "$T/err3" && [ "$(wc -l <"$T/json3")" -eq 1 ]; then ok "progress on stderr"; else bad "progress on stderr"; fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+summary
+exit $?

@@ -30,6 +30,38 @@ void rs_cycle_opt_default(rs_cycle_opt_t *opt)
     opt->t_liner_offset_k = 0.0;
 }
 
+/* progress of one run: steps done per ring out of rings * cycles * steps (updated and
+ * reported under one critical section, so the callback is never entered twice) */
+typedef struct {
+    const rs_progress_t *cb;
+    double total;
+    double done[RS_MAX_RINGS];
+} cycle_progress_t;
+
+static void cycle_progress(cycle_progress_t *p, int ring, double done, int cycle, double change)
+{
+    if (p->cb->fn == NULL) {
+        return;
+    }
+#ifdef _OPENMP
+#pragma omp critical(rs_cycle_progress)
+#endif
+    {
+        rs_progress_ev_t ev;
+        double sum = 0.0;
+        int r;
+        p->done[ring] = done;
+        for (r = 0; r < RS_MAX_RINGS; ++r) {
+            sum += p->done[r];
+        }
+        ev.frac = p->total > 0.0 ? fmin(sum / p->total, 1.0) : 1.0;
+        ev.ring = ring;
+        ev.cycle = cycle;
+        ev.change = change;
+        p->cb->fn(p->cb->ctx, &ev);
+    }
+}
+
 void rs_cycle_ring_model(const rs_config_t *cfg, int ring, const rs_cycle_opt_t *opt, rs_ringdyn_model_t *m)
 {
     const rs_ring_t *rc = &cfg->ring[ring];
@@ -126,7 +158,12 @@ rs_status_t rs_cycle_run(const rs_config_t *cfg, const rs_gas_result_t *gas, con
     int ring, fail = 0, s;
     const size_t ncell = (size_t)opt->nx * (size_t)opt->ny;
     struct timespec t0, t1;
+    cycle_progress_t prog;
+    const long stride = steps / 50 > 0 ? steps / 50 : 1; /* at most ~50 updates per ring and cycle */
     memset(res, 0, sizeof *res);
+    memset(&prog, 0, sizeof prog);
+    prog.cb = &opt->progress;
+    prog.total = (double)nr * (double)opt->cycles * (double)steps;
     if (!(opt->step_deg > 0.0) || fabs(steps * opt->step_deg - 720.0) > 1e-9 || opt->cycles < 1 ||
         opt->nx < 2 || opt->ny < 1 || opt->n_snap < 0 || opt->n_snap > RS_CYCLE_MAX_SNAP || nr < 1 ||
         gas->n_ch != nr - 1 || !(opt->fill_in > 0.0 && opt->fill_in <= 1.0) || !(opt->t_liner_scale >= 0.0) ||
@@ -244,18 +281,19 @@ rs_status_t rs_cycle_run(const rs_config_t *cfg, const rs_gas_result_t *gas, con
                 }
                 hsum += fabs(o.h_min_m);
                 hprev[k] = o.h_min_m;
+                if ((k + 1) % stride == 0 && k + 1 < steps) {
+                    cycle_progress(&prog, ring, (double)cyc * (double)steps + (double)(k + 1), -1, 0.0);
+                }
             }
             res->cycles_run[ring] = cyc + 1;
             if (cyc > 0) {
                 res->periodic_change[ring] = dmax / fmax(hsum / (double)steps, 1e-300);
             }
-            if (opt->progress) {
-                fprintf(stderr, "ringsim cycle: ring %d cycle %d done%s\n", ring + 1, cyc + 1,
-                        cyc > 0 ? "" : " (settling)");
-            }
             if (cyc > 0 && res->periodic_change[ring] < opt->periodic_tol) {
+                cycle_progress(&prog, ring, (double)opt->cycles * (double)steps, cyc, res->periodic_change[ring]);
                 break;
             }
+            cycle_progress(&prog, ring, (double)(cyc + 1) * (double)steps, cyc, res->periodic_change[ring]);
         }
         rs_ringdyn_free(r);
         free(hprev);

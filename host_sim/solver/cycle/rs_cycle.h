@@ -1,7 +1,7 @@
 /**
  * @file rs_cycle.h
  * @brief Reference solver: every ring of the pack over the engine cycle,
- *        driven by the gas network, to a periodic state (issue 4).
+ *        driven by the gas network, to a periodic state.
  *
  * For each ring (in parallel with OpenMP when available) and each crank
  * step: piston kinematics (model/engine/rw_kin), gas pressures above and below the
@@ -21,6 +21,7 @@
 
 #include "rs_config.h"
 #include "rs_gas.h"
+#include "rs_progress.h"
 #include "rs_ringdyn.h"
 
 #define RS_CYCLE_MAX_SNAP 8
@@ -37,7 +38,7 @@ typedef struct {
     int smooth;
     int n_snap;        /**< field snapshots */
     double snap_deg[RS_CYCLE_MAX_SNAP];
-    int progress;      /**< 1: progress lines on stderr */
+    rs_progress_t progress; /**< progress callback (fn NULL: none; rs_progress.h) */
     /* operating state for transients (wear: cold start); defaults leave the run unchanged */
     double fill_in;        /**< JFO inlet fill fraction of every ring, (0, 1] (default 1: flooded) */
     double t_liner_scale;  /**< liner temperature = t_liner_offset_k + t_liner_scale * configured profile */

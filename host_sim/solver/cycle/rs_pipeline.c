@@ -2,7 +2,6 @@
 #include "rs_pipeline.h"
 
 #include <math.h>
-#include <stdio.h>
 #include <string.h>
 
 #include "rs_util.h"
@@ -12,19 +11,35 @@ static double pl_trace_cb(void *ctx, double th)
     return rs_trace_p_pa((const rs_trace_t *)ctx, th);
 }
 
+typedef struct {
+    const rs_progress_t *cb;
+    double tol;
+} pl_progress_t;
+
+/* gas cycle -> progress event; the fraction is the convergence so far on a log scale
+ * (change 1 .. periodic_tol), since the number of cycles is not known in advance */
 static void pl_progress(void *ctx, int cycle, double change)
 {
-    if (!*(const int *)ctx) {
-        fprintf(stderr, "ringsim gas: cycle %d: periodic change %.3e\n", cycle, change);
+    const pl_progress_t *p = (const pl_progress_t *)ctx;
+    rs_progress_ev_t ev;
+    ev.frac = 0.0;
+    if (change > 0.0 && change < 1.0 && p->tol > 0.0 && p->tol < 1.0) {
+        ev.frac = fmin(log(change) / log(p->tol), 1.0);
+    } else if (change <= p->tol) {
+        ev.frac = 1.0;
     }
+    ev.ring = -1;
+    ev.cycle = cycle;
+    ev.change = change;
+    p->cb->fn(p->cb->ctx, &ev);
 }
 
-rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double load, double rpm, int quiet,
-                            rs_pipeline_t *pl, rs_err_t *err)
+rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double load, double rpm,
+                            const rs_progress_t *progress, rs_pipeline_t *pl, rs_err_t *err)
 {
     rs_gas_net_t net;
     rs_status_t st;
-    static int q;
+    pl_progress_t prog;
     memset(pl, 0, sizeof *pl);
     pl->load = NAN;
     if ((st = rs_config_load(engine, &pl->cfg, err)) != RS_OK) {
@@ -51,9 +66,11 @@ rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double l
     net.speed_rpm = pl->rpm;
     net.p_up = pl_trace_cb;
     net.p_up_ctx = &pl->trace;
-    q = quiet;
-    if ((st = rs_gas_periodic(&net, pl->cfg.max_cycles, pl->cfg.periodic_tol, pl->cfg.out_step_deg, pl_progress,
-                              &q, &pl->gas, err)) != RS_OK) {
+    prog.cb = progress;
+    prog.tol = pl->cfg.periodic_tol;
+    if ((st = rs_gas_periodic(&net, pl->cfg.max_cycles, pl->cfg.periodic_tol, pl->cfg.out_step_deg,
+                              (progress != NULL && progress->fn != NULL) ? pl_progress : NULL, &prog, &pl->gas,
+                              err)) != RS_OK) {
         rs_pipeline_free(pl);
         return st;
     }

@@ -6,13 +6,15 @@
  *        synthesise the trace, run the gas network to periodic steady state.
  *
  * Ownership: rs_pipeline_t owns the trace and the gas result
- * (rs_pipeline_free).  Progress lines go to stderr unless quiet.
+ * (rs_pipeline_free).  No I/O but the input files: progress goes to a
+ * callback (rs_progress.h; one event per gas cycle, ring -1).
  */
 #ifndef RS_PIPELINE_H
 #define RS_PIPELINE_H
 
 #include "rs_config.h"
 #include "rs_gas.h"
+#include "rs_progress.h"
 #include "rs_trace.h"
 
 typedef struct {
@@ -27,12 +29,13 @@ typedef struct {
 
 /**
  * engine: config path; trace_path: CSV or NULL (synthetic at load, rpm);
- * rpm <= 0: the trace's or the configuration's speed.
+ * rpm <= 0: the trace's or the configuration's speed; progress NULL or
+ * fn NULL: no reporting.
  * Returns RS_OK or an error with one line in err (a gas network that does
  * not reach a periodic state is an error too).
  */
-rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double load, double rpm, int quiet,
-                            rs_pipeline_t *pl, rs_err_t *err);
+rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double load, double rpm,
+                            const rs_progress_t *progress, rs_pipeline_t *pl, rs_err_t *err);
 void rs_pipeline_free(rs_pipeline_t *pl);
 
 #endif

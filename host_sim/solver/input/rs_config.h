@@ -32,6 +32,7 @@
 #include <stddef.h>
 
 #include "rw_lube.h"
+#include "rw_port.h"
 
 #define RS_MAX_RINGS 8
 #define RS_MAX_CHAMBERS (RS_MAX_RINGS - 1)
@@ -40,17 +41,26 @@
 #define RS_CFG_BORE_ORDERS 3
 #define RS_CFG_BORE_ORDER0 2
 
-/** Status codes of host_sim modules (0 = OK). */
+/**
+ * Status codes of host_sim modules (0 = OK).  The errors lie in
+ * RS_E_BASE - 99 .. RS_E_BASE, disjoint from the firmware's rw_status_t
+ * (model/base/rw_port.h, RW_E_* -1..-9), so a code never means two things
+ * when host and firmware calls meet (the bus tools, the compare verb).
+ * rs_cli_exit (rs_cli.h) maps them to exit codes.
+ */
+#define RS_E_BASE (-100)
 typedef enum {
     RS_OK = 0,
-    RS_E_IO = -1,     /**< file cannot be opened / read / written */
-    RS_E_SYNTAX = -2, /**< malformed line */
-    RS_E_KEY = -3,    /**< unknown, duplicate or missing key / section */
-    RS_E_VALUE = -4,  /**< bad number or out-of-range value */
-    RS_E_MEM = -5,    /**< allocation failed */
-    RS_E_SOLVER = -6, /**< integrator failure (step size underflow, no convergence) */
-    RS_E_ARG = -7     /**< bad argument to a function */
+    RS_E_IO = RS_E_BASE,         /**< file cannot be opened / read / written */
+    RS_E_SYNTAX = RS_E_BASE - 1, /**< malformed line */
+    RS_E_KEY = RS_E_BASE - 2,    /**< unknown, duplicate or missing key / section */
+    RS_E_VALUE = RS_E_BASE - 3,  /**< bad number or out-of-range value */
+    RS_E_MEM = RS_E_BASE - 4,    /**< allocation failed */
+    RS_E_SOLVER = RS_E_BASE - 5, /**< integrator failure (step size underflow, no convergence) */
+    RS_E_ARG = RS_E_BASE - 6     /**< bad argument to a function */
 } rs_status_t;
+RW_STATIC_ASSERT((int)RS_E_IO < (int)RW_E_CONFIG && (int)RS_E_ARG > RS_E_BASE - 100, /* RW_E_CONFIG: the lowest rw code */
+                 rs_status_disjoint_from_rw_status);
 
 /** One error message (one line, no trailing newline). */
 typedef struct {

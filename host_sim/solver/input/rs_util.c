@@ -130,20 +130,6 @@ void rs_atomic_abort(rs_atomic_t *a)
     }
 }
 
-int rs_cli_num(const char *verb, const char *opt, const char *s, double lo, double hi, double *v)
-{
-    char *end;
-    double x;
-    errno = 0;
-    x = strtod(s, &end);
-    if (errno != 0 || end == s || *end != '\0' || !(x >= lo && x <= hi)) {
-        fprintf(stderr, "ringsim %s: %s: expected a number in [%g, %g], got '%s'\n", verb, opt, lo, hi, s);
-        return -1;
-    }
-    *v = x;
-    return 0;
-}
-
 int rs_mkdir1(const char *dir)
 {
     struct stat st;

@@ -40,9 +40,6 @@ rs_status_t rs_atomic_open(rs_atomic_t *a, const char *final_path, rs_err_t *err
 rs_status_t rs_atomic_commit(rs_atomic_t *a, rs_err_t *err);
 void rs_atomic_abort(rs_atomic_t *a);
 
-/** Command-line number: the whole of s a number in [lo, hi]; else a message
- *  "ringsim VERB: OPT: expected a number in [lo, hi], got 's'" on stderr and -1. */
-int rs_cli_num(const char *verb, const char *opt, const char *s, double lo, double hi, double *v);
 /** Create directory dir (one level) unless it is one already: 0, or -1. */
 int rs_mkdir1(const char *dir);
 
