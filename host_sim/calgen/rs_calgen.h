@@ -1,6 +1,6 @@
 /**
  * @file rs_calgen.h
- * @brief Calibration generator of the ECU estimator (issue 6): engine
+ * @brief Calibration generator of the ECU estimator: engine
  *        constants and per-ring film maps computed with the reference film
  *        solver (rs_film, double) from an engine configuration.
  *

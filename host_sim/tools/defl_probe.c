@@ -1,4 +1,4 @@
-/* Offline analysis of the face deformation's effect on the asperity load (issue: deflection correction).
+/* Offline analysis of the face deformation's effect on the asperity load (for a deflection correction of the estimator).
  *
  * usage: defl_probe ENGINE [LOAD [RPM]]
  *

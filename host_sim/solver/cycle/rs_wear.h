@@ -1,7 +1,7 @@
 /**
  * @file rs_wear.h
  * @brief Reference solver: adhesive wear of the ring faces and of the liner
- *        from the asperity pressure of a periodic ring-pack cycle (issue 5).
+ *        from the asperity pressure of a periodic ring-pack cycle.
  *
  * Wear law, the study's Eq. 19 (an Archard law, Archard 1953, J. Appl. Phys.
  * 24, 981: V = K W s / (3 p_m), the 3 from a hemispherical wear particle),
