@@ -6,8 +6,9 @@
 #define RW_APP_NEVER UINT64_MAX
 
 /* DM1 codes per rw_fault_t (PROTOCOL.md "Faults") */
-static const uint32_t rw_fault_spn[RW_FAULT_N] = {520192u, 520193u, 190u, 175u, 639u, 520194u, 520195u, 520196u};
-static const uint8_t rw_fault_fmi[RW_FAULT_N] = {9u, 19u, 9u, 9u, 14u, 31u, 2u, 12u};
+static const uint32_t rw_fault_spn[RW_FAULT_N] = {520192u, 520193u, 190u, 175u, 639u,
+                                                  520194u, 520195u, 520196u, 520197u};
+static const uint8_t rw_fault_fmi[RW_FAULT_N] = {9u, 19u, 9u, 9u, 14u, 31u, 2u, 12u, 12u};
 
 void rw_app_cfg_default(rw_app_cfg_t *cfg)
 {
@@ -593,6 +594,9 @@ static void supervise(rw_app_t *app, uint64_t now)
     }
     if (rw_svc_fault(app->svc)) {
         act |= (uint16_t)(1u << RW_FAULT_NVM);
+    }
+    if (rw_svc_entropy_fault(app->svc)) {
+        act |= (uint16_t)(1u << RW_FAULT_ENTROPY);
     }
     for (k = 0u; k < (uint32_t)RW_FAULT_N; ++k) {
         if ((act & (1u << k)) != 0u && (app->faults_active & (1u << k)) == 0u && app->fault_oc[k] < 126u) {

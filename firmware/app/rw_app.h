@@ -87,7 +87,8 @@ typedef enum {
     RW_FAULT_RX_OVFL = 5,    /**< SPN 520194 FMI 31: receive overflow in the last window */
     RW_FAULT_INPUT = 6,      /**< SPN 520195 FMI 2: samples rejected by the estimator in the last window */
     RW_FAULT_NVM = 7,        /**< SPN 520196 FMI 12: wear record not valid at power-up / commit failed */
-    RW_FAULT_N = 8
+    RW_FAULT_ENTROPY = 8,    /**< SPN 520197 FMI 12: no working entropy source: service operations refused */
+    RW_FAULT_N = 9
 } rw_fault_t;
 
 /** Configuration (const, normally in flash); rw_app_init checks every field. */

@@ -213,6 +213,9 @@ rw_status_t rw_svc_init(rw_svc_t *svc, const rw_svc_cfg_t *cfg, const rw_hal_nvm
         svc->nvm.mounted = 1u;
     }
     rw_sat_inc_u32(&svc->rec.boots);
+    if (svc->entropy.fill == NULL) {
+        svc->flags |= RW_SVC_F_NO_ENTROPY; /* no challenges at all: raised from the power-up */
+    }
     svc->nonce_next = svc->rec.nonce_reserved; /* counters below may have been issued before the reset */
     svc->next_chal_us = now_us;
     if (svc->rec.auth_fail_run >= cfg->lockout_after) { /* a reboot does not end a lockout */
@@ -233,6 +236,11 @@ rw_wear_rec_t *rw_svc_rec(rw_svc_t *svc)
 int rw_svc_fault(const rw_svc_t *svc)
 {
     return svc != NULL && (svc->flags & (RW_SVC_F_NVM_FAULT | RW_SVC_F_COMMIT_ERR)) != 0u;
+}
+
+int rw_svc_entropy_fault(const rw_svc_t *svc)
+{
+    return svc != NULL && (svc->flags & RW_SVC_F_NO_ENTROPY) != 0u;
 }
 
 int rw_svc_pending(const rw_svc_t *svc)
@@ -360,6 +368,7 @@ static void issue_challenge(rw_svc_t *svc, const uint8_t *b, uint64_t now)
     uint8_t op_table = b[0];
     uint8_t ent[8];
     uint8_t ctr4[4];
+    uint8_t boots4[4];
     uint8_t out[RW_SHA256_BYTES];
     uint8_t body[6];
     rw_hmac_sha256_t h;
@@ -382,6 +391,18 @@ static void issue_challenge(rw_svc_t *svc, const uint8_t *b, uint64_t now)
         send_result(svc, op_table, RW_SVC_R_BAD_ARG, now);
         return;
     }
+    /* entropy first: a refusal consumes no counter and commits nothing */
+    for (i = 0u; i < 8u; ++i) {
+        ent[i] = 0u;
+    }
+    if (svc->entropy.fill == NULL || svc->entropy.fill(svc->entropy.ctx, ent, 8u) != RW_OK) {
+        svc->flags |= RW_SVC_F_NO_ENTROPY;
+        cnt(svc, RW_SVC_CNT_NO_ENTROPY);
+        rw_wipe(ent, (uint32_t)sizeof ent);
+        send_result(svc, op_table, RW_SVC_R_NO_ENTROPY, now);
+        return;
+    }
+    svc->flags &= (uint8_t)~RW_SVC_F_NO_ENTROPY;
     if (svc->nonce_next >= svc->rec.nonce_reserved) { /* reserve a block of counters before using one */
         if (svc->rec.nonce_reserved > UINT32_MAX - svc->cfg->nonce_block) {
             send_result(svc, op_table, RW_SVC_R_NVM, now);
@@ -393,18 +414,17 @@ static void issue_challenge(rw_svc_t *svc, const uint8_t *b, uint64_t now)
             return;
         }
     }
-    for (i = 0u; i < 8u; ++i) {
-        ent[i] = 0u;
-    }
-    if (svc->entropy.fill != NULL) {
-        (void)svc->entropy.fill(svc->entropy.ctx, ent, 8u);
-    }
+    /* challenge = counter | HMAC(key, "RWCH" | counter | boots | entropy)[0..7]: the persisted
+     * boot count separates power-ups even if a counter reservation were lost */
     rw_le_put_u32(ctr4, svc->nonce_next);
+    rw_le_put_u32(boots4, svc->rec.boots);
     rw_hmac_sha256_init(&h, svc->key, svc->key_len);
     rw_hmac_sha256_update(&h, label, 4u);
     rw_hmac_sha256_update(&h, ctr4, 4u);
+    rw_hmac_sha256_update(&h, boots4, 4u);
     rw_hmac_sha256_update(&h, ent, 8u);
     rw_hmac_sha256_final(&h, out);
+    rw_wipe(ent, (uint32_t)sizeof ent);
     for (i = 0u; i < 4u; ++i) {
         svc->chal[i] = ctr4[i];
     }

@@ -84,7 +84,8 @@ typedef enum {
     RW_SVC_R_BAD_ARG = 5,      /**< op / table / index not valid */
     RW_SVC_R_NVM = 6,          /**< done in RAM but the commit failed (retried with the next commit) */
     RW_SVC_R_NO_KEY = 7,       /**< no key provisioned: service operations disabled */
-    RW_SVC_R_BUSY = 8          /**< challenge requests faster than challenge_gap_us */
+    RW_SVC_R_BUSY = 8,         /**< challenge requests faster than challenge_gap_us */
+    RW_SVC_R_NO_ENTROPY = 9    /**< challenge refused: the entropy source is absent or failed */
 } rw_svc_result_t;
 
 #define RW_SVC_F_LOADED 0x01u     /**< a valid record was loaded at power-up */
@@ -93,6 +94,7 @@ typedef enum {
 #define RW_SVC_F_LOCKED 0x08u
 #define RW_SVC_F_CHALLENGE 0x10u  /**< a challenge is live */
 #define RW_SVC_F_COMMIT_ERR 0x20u /**< the last commit failed */
+#define RW_SVC_F_NO_ENTROPY 0x40u /**< no entropy source, or its last fill failed: no challenges */
 
 /** Counters (SVC_RSP COUNTER index). */
 typedef enum {
@@ -109,7 +111,8 @@ typedef enum {
     RW_SVC_CNT_BOOTS = 10,
     RW_SVC_CNT_OP_SEQ = 11,
     RW_SVC_CNT_BAD_FRAMES = 12,   /**< SVC_CMD frames with a wrong length / CRC / type */
-    RW_SVC_CNT_N = 13
+    RW_SVC_CNT_NO_ENTROPY = 13,   /**< challenges refused for want of entropy, this power-up */
+    RW_SVC_CNT_N = 14
 } rw_svc_cnt_t;
 
 /** Configuration (const, in flash); rw_svc_init checks it. */
@@ -129,8 +132,9 @@ RW_STATIC_ASSERT(sizeof(rw_svc_cfg_t) == 32, rw_svc_cfg_t_size);
 
 void rw_svc_cfg_default(rw_svc_cfg_t *cfg);
 
-/** Entropy source for challenges (hal/rw_hal_entropy.h); may be absent (fill NULL): challenges
- *  are then fresh by the counter but predictable to no one without the key. */
+/** Entropy source for challenges (hal/rw_hal_entropy.h).  Required: without one (fill NULL),
+ *  or while its fill fails, every challenge request is refused (RW_SVC_R_NO_ENTROPY, counted,
+ *  rw_svc_entropy_fault); reading stays open. */
 typedef rw_hal_entropy_t rw_svc_entropy_t;
 
 #define RW_SVC_KEY_MIN 16u
@@ -201,6 +205,10 @@ int rw_svc_pending(const rw_svc_t *svc);
 
 /** 1 while the NVM is faulty (nothing valid at power-up although written, or the last commit failed). */
 int rw_svc_fault(const rw_svc_t *svc);
+
+/** 1 while service operations are refused for want of entropy (absent source, or its last fill
+ *  failed); cleared by the next fill that works.  rw_app raises DM1 RW_FAULT_ENTROPY. */
+int rw_svc_entropy_fault(const rw_svc_t *svc);
 
 /** Commit now (shutdown request, e.g. ignition off).  @return rw_nvm_commit's status. */
 rw_status_t rw_svc_shutdown(rw_svc_t *svc);

@@ -28,10 +28,10 @@ typedef struct {
 } svc_tool_t;
 
 static const char *const g_codes[] = {"ok", "bad_mac", "no_challenge", "delay", "locked",
-                                      "bad_arg", "nvm_error", "no_key", "busy"};
+                                      "bad_arg", "nvm_error", "no_key", "busy", "no_entropy"};
 static const char *const g_cnt_names[RW_SVC_CNT_N] = {
     "auth_ok", "auth_fail", "lockouts", "no_challenge", "refused", "commits", "commit_errors",
-    "nvm_valid", "nvm_corrupt", "nvm_torn", "boots", "op_seq", "bad_frames"};
+    "nvm_valid", "nvm_corrupt", "nvm_torn", "boots", "op_seq", "bad_frames", "no_entropy"};
 
 static uint64_t now_ms(void)
 {

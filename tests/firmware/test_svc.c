@@ -21,6 +21,10 @@ static const uint8_t g_key[32] = {0x52, 0x57, 0x2d, 0x6b, 0x65, 0x79, 0x2d, 0x45
                                   0x22, 0x33, 0x44, 0x55, 0x66, 0x77, 0x88, 0x99, 0xaa, 0xbb, 0xcc, 0xdd, 0xee, 0xff, 0x01, 0x02};
 static uint8_t g_bad_key[32];
 static uint32_t g_ent_calls;
+/* the ECU application around the service (the cases through rw_app) */
+static rw_loopback_bus_t g_bus;
+static rw_app_t g_app;
+static rw_app_cfg_t g_app_cfg;
 
 typedef struct {
     uint8_t chal[RW_SVC_CHAL_BYTES];
@@ -404,6 +408,117 @@ static void test_svc_lockout_across_boots(void)
     RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_OK && g_svc.rec.auth_fail_run == 0u);
 }
 
+/* no service operation without working entropy: an absent source or one that fails refuses
+ * the challenge (result no_entropy, counted, no counter consumed, nothing committed) and raises
+ * the entropy fault; reading stays open */
+static int g_ent_fail;
+static int entropy_failing(void *ctx, uint8_t *buf, uint32_t len)
+{
+    (void)ctx;
+    (void)buf;
+    (void)len;
+    return g_ent_fail ? RW_E_IO : RW_OK;
+}
+
+static void test_svc_needs_entropy(void)
+{
+    tester_t t;
+    rw_svc_entropy_t none;
+    rw_svc_entropy_t flaky;
+    uint32_t nonce0;
+    none.ctx = NULL;
+    none.fill = NULL;
+    flaky.ctx = NULL;
+    flaky.fill = entropy_failing;
+    setup();
+    fill_table();
+    RW_CHECK(rw_svc_init(&g_svc, &g_cfg, &g_hal, g_key, 32u, &none, g_now) == RW_OK);
+    RW_CHECK(rw_svc_entropy_fault(&g_svc));
+    nonce0 = g_svc.nonce_next;
+    RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_NO_ENTROPY && t.have_chal == 0u);
+    RW_CHECK(g_svc.cnt[RW_SVC_CNT_NO_ENTROPY] == 1u && g_svc.nonce_next == nonce0 && table_intact());
+    RW_CHECK(g_svc.cnt[RW_SVC_CNT_COMMITS] == 0u);
+    /* a source that works at power-up and fails later */
+    g_ent_fail = 0;
+    advance_ms(20u);
+    RW_CHECK(rw_svc_init(&g_svc, &g_cfg, &g_hal, g_key, 32u, &flaky, g_now) == RW_OK);
+    RW_CHECK(!rw_svc_entropy_fault(&g_svc));
+    g_ent_fail = 1;
+    advance_ms(20u);
+    RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_NO_ENTROPY && table_intact());
+    RW_CHECK(rw_svc_entropy_fault(&g_svc) && g_svc.cnt[RW_SVC_CNT_NO_ENTROPY] == 1u);
+    /* it recovers: the next challenge works and clears the fault */
+    g_ent_fail = 0;
+    advance_ms(20u);
+    RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_OK && !rw_svc_entropy_fault(&g_svc));
+}
+
+/* through rw_app: an ECU without entropy raises DM1 SPN 520197 FMI 12 from the power-up */
+static void test_svc_entropy_fault_in_app(void)
+{
+    rw_hal_can_t ecu;
+    rw_hal_can_t tool;
+    rw_hal_time_t tm;
+    rw_can_frame_t f;
+    rw_svc_entropy_t none;
+    uint32_t k;
+    uint32_t n_dm1 = 0u;
+    none.ctx = NULL;
+    none.fill = NULL;
+    setup();
+    RW_CHECK(rw_svc_init(&g_svc, &g_cfg, &g_hal, g_key, 32u, &none, g_now) == RW_OK);
+    rw_loopback_init(&g_bus);
+    (void)rw_loopback_port(&g_bus, 0u, &ecu);
+    (void)rw_loopback_port(&g_bus, 1u, &tool);
+    rw_loopback_time(&g_bus, &tm);
+    rw_app_cfg_default(&g_app_cfg);
+    RW_CHECK(rw_app_init(&g_app, &g_app_cfg, &ecu, &tm) == RW_OK);
+    rw_app_attach_svc(&g_app, &g_svc);
+    for (k = 0u; k < 1100u; ++k) {
+        rw_loopback_advance_us(&g_bus, 1000u);
+        (void)rw_app_poll(&g_app);
+        while (tool.recv(tool.ctx, &f) == 1) {
+            rw_msg_dm1_t d;
+            if (RW_J1939_PGN(f.id) == RW_PGN_DM1 && rw_proto_dec_dm1(&f, &d) == RW_OK && d.spn == 520197u &&
+                d.fmi == 12u) {
+                n_dm1++;
+            }
+        }
+    }
+    RW_CHECK(n_dm1 >= 1u && (g_app.faults_active & (1u << RW_FAULT_ENTROPY)) != 0u);
+}
+
+/* the challenge depends on the persisted boot count: the same counter and entropy after a
+ * reset whose reservation was lost still give a different challenge */
+static void test_svc_challenge_has_boot_count(void)
+{
+    tester_t t;
+    uint8_t c1[RW_SVC_CHAL_BYTES];
+    uint32_t i;
+    uint32_t same = 1u;
+    setup();
+    RW_CHECK(request(&t, CLEAR, 0u, 0u));
+    for (i = 0u; i < RW_SVC_CHAL_BYTES; ++i) {
+        c1[i] = t.chal[i];
+    }
+    /* replay the same state: record, counter and entropy sequence, one more boot */
+    g_svc.chal_live = 0u;
+    g_svc.nonce_next--;
+    g_ent_calls--;
+    g_svc.rec.boots++;
+    advance_ms(20u);
+    RW_CHECK(request(&t, CLEAR, 0u, 0u));
+    for (i = 0u; i < 4u; ++i) {
+        same &= (uint32_t)(t.chal[i] == c1[i]); /* the counter bytes are equal by construction */
+    }
+    RW_CHECK(same == 1u);
+    same = 1u;
+    for (i = 4u; i < RW_SVC_CHAL_BYTES; ++i) {
+        same &= (uint32_t)(t.chal[i] == c1[i]);
+    }
+    RW_CHECK(same == 0u);
+}
+
 /* challenges never repeat, across reboots too; counters are reserved in blocks */
 static void test_svc_challenge_freshness(void)
 {
@@ -529,9 +644,6 @@ static void test_svc_read_open(void)
 }
 
 /* through rw_app on the loopback bus: SVC_CMD in, SVC_RSP out, DM1 NVM fault */
-static rw_loopback_bus_t g_bus;
-static rw_app_t g_app;
-static rw_app_cfg_t g_app_cfg;
 
 static void test_svc_in_app(void)
 {
@@ -663,6 +775,9 @@ void rw_tests_svc(void)
     RW_RUN(test_svc_replay_rejected);
     RW_RUN(test_svc_burst_lockout);
     RW_RUN(test_svc_lockout_across_boots);
+    RW_RUN(test_svc_needs_entropy);
+    RW_RUN(test_svc_entropy_fault_in_app);
+    RW_RUN(test_svc_challenge_has_boot_count);
     RW_RUN(test_svc_challenge_freshness);
     RW_RUN(test_svc_periodic_commit);
     RW_RUN(test_svc_corrupt_nvm);
