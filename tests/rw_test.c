@@ -5,6 +5,7 @@ static rw_test_write_fn g_write;
 static unsigned long g_passed;
 static unsigned long g_failed;
 static int g_case_failed;
+static unsigned long g_case_checks; /* checks evaluated in the running case */
 static const char *g_case;
 
 void rw_test_puts(const char *s)
@@ -88,7 +89,14 @@ void rw_test_run(const char *name, void (*fn)(void))
 {
     g_case = name;
     g_case_failed = 0;
+    g_case_checks = 0;
     fn();
+    if (g_case_checks == 0ul) { /* a case that checked nothing proves nothing */
+        g_case_failed = 1;
+        rw_test_puts("  no check ran in ");
+        rw_test_puts(name);
+        rw_test_puts("\n");
+    }
     if (g_case_failed) {
         ++g_failed;
         rw_test_puts("FAIL ");
@@ -116,6 +124,7 @@ static void rw_test_fail_head(const char *file, int line, const char *expr)
 
 void rw_test_check(int ok, const char *file, int line, const char *expr)
 {
+    ++g_case_checks;
     if (!ok) {
         rw_test_fail_head(file, line, expr);
         rw_test_puts("\n");
@@ -128,6 +137,7 @@ void rw_test_check_near(double got, double want, double abs_tol, double rel_tol,
     char b[32];
     double d = got - want;
     double aw = want < 0.0 ? -want : want;
+    ++g_case_checks;
     if (d < 0.0) {
         d = -d;
     }

@@ -4,9 +4,11 @@
  *
  * A test case is a function `static void test_x(void)`; run it with
  * RW_RUN(test_x).  Checks inside it record failures (with file:line and the
- * values) but do not abort the case.  A case passes when none of its checks
- * failed.  rw_test_end() prints the closing line `N passed, M failed` and
- * returns M (use it as the exit status).
+ * values) but do not abort the case.  A case passes when at least one of
+ * its checks ran and none failed: a case that checks nothing fails, so a
+ * skipped branch or an empty loop cannot pass by accident.  rw_test_end()
+ * prints the closing line `N passed, M failed` and returns 0 when M is 0,
+ * 1 otherwise (use it as the exit status).
  *
  * Output goes through one function pointer given to rw_test_begin(): stdio
  * on the host, semihosting on the target.  No libc is needed: numbers are

@@ -398,9 +398,13 @@ static void test_svc_challenge_freshness(void)
     /* 600 challenges in blocks of 64 cost ~10 commits, plus one per reboot block started */
     RW_CHECK(g_svc.rec.nonce_reserved >= seen[n - 1u] + 1u);
     rw_test_note("challenge_counter_after_600", (double)seen[n - 1u]);
-    /* requests faster than the gap are refused (NVM wear bound) */
-    RW_CHECK(!request(&t, CLEAR, 0u, 0u) || 1);
-    RW_CHECK(!request(&t, CLEAR, 0u, 0u) && t.result == RW_SVC_R_BUSY);
+    /* requests faster than the gap are refused (NVM wear bound): the reboot above opened the gap,
+     * so the first request at once gets a fresh challenge (the counter continues past the last
+     * one) and starts the gap; the next one, at the same instant, is refused */
+    RW_CHECK(request(&t, CLEAR, 0u, 0u) && t.result == 0xFFu);
+    RW_CHECK(((uint32_t)t.chal[0] | ((uint32_t)t.chal[1] << 8) | ((uint32_t)t.chal[2] << 16) |
+              ((uint32_t)t.chal[3] << 24)) > seen[n - 1u]);
+    RW_CHECK(!request(&t, CLEAR, 0u, 0u) && t.have_chal == 0u && t.result == RW_SVC_R_BUSY);
 }
 
 /* the table is committed every commit_every_cycles engine cycles and on shutdown */

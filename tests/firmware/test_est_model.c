@@ -31,7 +31,7 @@ static void est_start(void)
 
 /* ---- accumulation precision */
 
-static void test_estim_wear_1e9_increments_exact(void)
+static void test_est_model_wear_1e9_increments_exact(void)
 {
     rw_wear_tab_t t;
     const uint32_t inc = 1000000u; /* 1e-12 m: a liner bin's gain per cycle */
@@ -75,7 +75,7 @@ static void test_estim_wear_1e9_increments_exact(void)
 #endif
 }
 
-static void test_estim_wear_increment_rules(void)
+static void test_est_model_wear_increment_rules(void)
 {
     rw_wear_tab_t t;
     rw_wear_tab_init(&t);
@@ -130,7 +130,7 @@ static double sweep_bin_share(const rw_wear_dist_t *d, double z0, double z1, uns
 
 static double max_d(double a, double b) { return a > b ? a : b; }
 
-static void test_estim_wear_sweep_exact(void)
+static void test_est_model_wear_sweep_exact(void)
 {
     rw_wear_tab_t t, u;
     rw_wear_sweep_t w;
@@ -206,7 +206,7 @@ static uint64_t model_hash(const rw_est_model_t *a)
     return h;
 }
 
-static void test_estim_bad_samples_never_reach_wear(void)
+static void test_est_model_bad_samples_never_reach_wear(void)
 {
     unsigned i;
     uint64_t snap;
@@ -240,7 +240,7 @@ static void test_estim_bad_samples_never_reach_wear(void)
     }
 }
 
-static void test_estim_cycle_outputs(void)
+static void test_est_model_cycle_outputs(void)
 {
     unsigned i, r;
     est_start();
@@ -260,7 +260,7 @@ static void test_estim_cycle_outputs(void)
 
 /* ---- bounded work, flagged clamps */
 
-static void test_estim_ring_step_bounded_and_flagged(void)
+static void test_est_model_ring_step_bounded_and_flagged(void)
 {
     rw_ring_est_t s;
     rw_ring_in_t in;
@@ -306,7 +306,7 @@ static void test_estim_ring_step_bounded_and_flagged(void)
     }
 }
 
-static void test_estim_step_budget_is_shared(void)
+static void test_est_model_step_budget_is_shared(void)
 {
     unsigned i, r, tot;
     est_start();
@@ -323,7 +323,7 @@ static void test_estim_step_budget_is_shared(void)
 
 /* ---- tables */
 
-static void test_estim_film_map_at_nodes(void)
+static void test_est_model_film_map_at_nodes(void)
 {
     /* at a q node and a direction node the map returns the tabulated value exactly (to rounding):
      * node 16 (H0 ~ 3.6), above the deformation correction's nodes (rw_cal.h), so the rigid map */
@@ -368,7 +368,7 @@ static void test_estim_film_map_at_nodes(void)
     RW_CHECK(rw_fm_film(r, 1.0f, mu_u, 0.0f, 0.0f, 0.0f, &o) == RW_FM_CLAMP_HI && rw_isfinite_f32(o.load_n));
 }
 
-static void test_estim_film_map_slope(void)
+static void test_est_model_film_map_slope(void)
 {
     /* d load / d h0 (the implicit squeeze included) against one-sided differences (the map is
      * piecewise linear in the direction and in q: at a kink the slope is one side's, so the
@@ -409,7 +409,7 @@ static void test_estim_film_map_slope(void)
     RW_CHECK(e.max_err < 0.08); /* measured 4.4 %: float differences over 1e-4 sigma near kinks */
 }
 
-static void test_estim_asperity_and_viscosity_tables(void)
+static void test_est_model_asperity_and_viscosity_tables(void)
 {
     const rw_cal_ring_t *r = &rw_cal_study.ring[1];
     float w_prev = 1e30f;
@@ -456,7 +456,7 @@ static void test_estim_asperity_and_viscosity_tables(void)
     RW_CHECK(e.max_err < 1e-2); /* ln mu0 linear over 10 K, ln(mu/mu0) quadratic in p */
 }
 
-static void test_estim_gas_steady_state(void)
+static void test_est_model_gas_steady_state(void)
 {
     /* constant cylinder pressure: the chambers settle where every gap carries the same flow,
      * pressures falling down the pack */
@@ -477,17 +477,17 @@ static void test_estim_gas_steady_state(void)
     }
 }
 
-void rw_tests_estim(void)
+void rw_tests_est_model(void)
 {
-    RW_RUN(test_estim_wear_1e9_increments_exact);
-    RW_RUN(test_estim_wear_increment_rules);
-    RW_RUN(test_estim_wear_sweep_exact);
-    RW_RUN(test_estim_bad_samples_never_reach_wear);
-    RW_RUN(test_estim_cycle_outputs);
-    RW_RUN(test_estim_ring_step_bounded_and_flagged);
-    RW_RUN(test_estim_step_budget_is_shared);
-    RW_RUN(test_estim_film_map_at_nodes);
-    RW_RUN(test_estim_film_map_slope);
-    RW_RUN(test_estim_asperity_and_viscosity_tables);
-    RW_RUN(test_estim_gas_steady_state);
+    RW_RUN(test_est_model_wear_1e9_increments_exact);
+    RW_RUN(test_est_model_wear_increment_rules);
+    RW_RUN(test_est_model_wear_sweep_exact);
+    RW_RUN(test_est_model_bad_samples_never_reach_wear);
+    RW_RUN(test_est_model_cycle_outputs);
+    RW_RUN(test_est_model_ring_step_bounded_and_flagged);
+    RW_RUN(test_est_model_step_budget_is_shared);
+    RW_RUN(test_est_model_film_map_at_nodes);
+    RW_RUN(test_est_model_film_map_slope);
+    RW_RUN(test_est_model_asperity_and_viscosity_tables);
+    RW_RUN(test_est_model_gas_steady_state);
 }

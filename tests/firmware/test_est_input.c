@@ -87,7 +87,7 @@ static void test_est_counters_saturate(void)
     RW_CHECK(e.diag.rej_nan == 65535u);
 }
 
-void rw_tests_est(void)
+void rw_tests_est_input(void)
 {
     RW_RUN(test_est_init_checks_calibration);
     RW_RUN(test_est_accepts_a_clean_cycle);
