@@ -4,7 +4,7 @@
 # solver on recorded traces (`ringsim trace`) at three operating points the
 # estimator's tables were not fitted on (the tables depend only on the
 # configuration): full load 1050 rpm, part load 0.5 at 1050 rpm, full load at
-# 750 rpm.  Enforces the issue-6 targets per ring: h_min_rel_err <= 5 %,
+# 750 rpm.  Enforces the estimator's accuracy targets per ring: h_min_rel_err <= 5 %,
 # h_rms_rel_err <= 5 %, friction_rel_err <= 10 %, w_asp_rel_err <= 15 %, and
 # wear_max_rel_err <= 10 % for the liner, against both references: the
 # elastic-face cycle (the default; the calibration carries the deformation
@@ -16,12 +16,9 @@ set -u
 BUILD=${BUILD:-build}
 RS="$BUILD/ringsim"
 ENGINE=host_sim/engines/study_5ring.ini
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0
-fail=0
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-bad() { echo "FAIL $1"; fail=$((fail + 1)); }
+. tests/sh/lib.sh
+lib_tmp
+require_exe "ringsim built" "$RS"
 
 # usage and input errors
 "$RS" compare >/dev/null 2>"$T/e"; rc=$?
@@ -68,5 +65,5 @@ for face in "" --rigid; do
     check_point full_750 1.0 750 $face
 done
 
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+summary
+exit $?

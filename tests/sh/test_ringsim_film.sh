@@ -24,19 +24,9 @@ set -u
 BUILD=${BUILD:-build}
 RS="$BUILD/ringsim"
 ENGINE=host_sim/engines/study_5ring.ini
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0
-fail=0
-
-ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; [ -n "${2:-}" ] && echo "     $2"; }
-
-if [ ! -x "$RS" ]; then
-    echo "FAIL $RS not built"
-    echo "0 passed, 1 failed"
-    exit 1
-fi
+. tests/sh/lib.sh
+lib_tmp
+require_exe "ringsim built" "$RS"
 
 # Python helper: json.load every file given, run the check code with
 # d (first object) / ds (all objects); the code prints its figures and
@@ -115,8 +105,8 @@ def love_check(d):
 exec(sys.argv[1])
 EOF
 
-# check NAME CODE CMD...: CMD must exit 0 with one JSON line on stdout; CODE runs in check.py
-check() {
+# check_json NAME CODE CMD...: CMD must exit 0 with one JSON line on stdout; CODE runs in check.py
+check_json() {
     local name=$1 code=$2; shift 2
     "$@" >"$T/j.json" 2>"$T/err"
     local rc=$?
@@ -129,24 +119,6 @@ check() {
         ok "$name${msg:+: $msg}"
     else
         bad "$name" "$msg // $(head -c 300 "$T/j.json")"
-    fi
-}
-
-# expect NAME RC PATTERN CMD...: exit status RC, exactly one stderr line matching PATTERN
-expect() {
-    local name=$1 rc=$2 pat=$3; shift 3
-    "$@" >"$T/out" 2>"$T/err"
-    local got=$?
-    local n
-    n=$(wc -l <"$T/err")
-    if [ "$got" -ne "$rc" ]; then
-        bad "$name" "exit $got, want $rc; stderr: $(head -c 300 "$T/err")"
-    elif [ "$n" -ne 1 ]; then
-        bad "$name" "stderr has $n lines, want 1: $(head -c 300 "$T/err")"
-    elif ! grep -qE -- "$pat" "$T/err"; then
-        bad "$name" "stderr does not match '$pat': $(cat "$T/err")"
-    else
-        ok "$name"
     fi
 }
 
@@ -164,7 +136,7 @@ if "$RS" --help | grep -q "^  film "; then ok "film listed in ringsim --help"; e
 # ---- Martin, wide ring: R = 0.05 m, h0 = 2 um, U = 5 m/s, mu = 0.02 Pa s,
 # B = 160 sqrt(2 R h0) (inlet far away), C = B^2 / (8 R)
 read -r B C <<<"$(python3 -c 'import math; R=0.05; h0=2e-6; B=160*math.sqrt(2*R*h0); print("%.12g %.12g" % (B, B*B/(8*R)))')"
-check "Martin wide ring: load within 1 %" '
+check_json "Martin wide ring: load within 1 %" '
 R = d["inputs"]["width_m"]**2 / (8 * d["inputs"]["crown_m"]); mu, U, h0 = 0.02, 5.0, 2e-6
 e = rel(d["load_n_per_m"], 2.44748 * mu * U * R / h0)
 ep = rel(d["p_max_pa"], 1.07547 * mu * U * math.sqrt(R) / h0**1.5)
@@ -173,7 +145,7 @@ print("load err %.2e, p_max err %.2e" % (e, ep))' \
     "$RS" film --width-m "$B" --crown-m "$C" --speed-mps 5 --h0-m 2e-6 --viscosity-pas 0.02 $RIGID --nx 8000
 # exit position needs a fine cell (first order in dx): B = 40 sqrt(2 R h0), dx = 0.0025 sqrt(2 R h0)
 read -r B C <<<"$(python3 -c 'import math; R=0.05; h0=2e-6; B=40*math.sqrt(2*R*h0); print("%.12g %.12g" % (B, B*B/(8*R)))')"
-check "Martin: exit position within 1 %" '
+check_json "Martin: exit position within 1 %" '
 R = 0.05; h0 = 2e-6
 e = rel(d["x_rupture_m"], 0.47513 * math.sqrt(2 * R * h0))
 assert abs(e) < 0.01, e
@@ -184,7 +156,7 @@ print("exit err %.2e" % e)' \
 # mu = 0.01 Pa s, both edges at 0 Pa.  h = h0 (1 + s^2), x = l s, l = sqrt(2 R h0):
 #   int dx/h = l/h0 atan s, int dx/h^2 = l/h0^2 J2, int dx/h^3 = l/h0^3 J3,
 #   p = 6 mu U [int dx/h^2 - h_e int dx/h^3] from the inlet; p(x_e) = 0 with h_e = h(x_e)
-check "finite barrel vs exact 1D: load, peak, exit, friction within 1 %" '
+check_json "finite barrel vs exact 1D: load, peak, exit, friction within 1 %" '
 B, C, h0, U, mu = 4.4e-3, 16e-6, 1e-6, 10.0, 0.01
 R = B * B / (8 * C); l = math.sqrt(2 * R * h0)
 J2 = lambda s: s / (2 * (1 + s * s)) + math.atan(s) / 2
@@ -209,21 +181,21 @@ print("errors load %.1e, p_max %.1e, exit %.1e, friction %.1e (W = %.5g N/m)" % 
     "$RS" film --width-m 4.4e-3 --crown-m 16e-6 --speed-mps 10 --h0-m 1e-6 --viscosity-pas 0.01 $RIGID --nx 4000 --max-iter 2000
 
 # ---- squeeze: flat pad B = 5 mm, h = 2 um, V = -0.01 m/s, mu = 0.05
-check "flat-pad squeeze: mu B^3 (-V) / h^3 within 1 %" '
+check_json "flat-pad squeeze: mu B^3 (-V) / h^3 within 1 %" '
 e = rel(d["load_n_per_m"], 0.05 * 5e-3**3 * 0.01 / 2e-6**3)
 assert d["converged"] and abs(e) < 0.01 and d["x_rupture_m"] is None, e
 print("load err %.2e" % e)' \
     "$RS" film --width-m 5e-3 --h0-m 2e-6 --dh0dt-mps -0.01 --viscosity-pas 0.05 $RIGID --nx 400
 # wide parabola, R = 0.05 m, h0 = 2 um, B = 80 sqrt(2 R h0)
 read -r B C <<<"$(python3 -c 'import math; R=0.05; h0=2e-6; B=80*math.sqrt(2*R*h0); print("%.12g %.12g" % (B, B*B/(8*R)))')"
-check "parabola squeeze: 13.3286 mu (-V) R^1.5 / h0^1.5 within 1 %" '
+check_json "parabola squeeze: 13.3286 mu (-V) R^1.5 / h0^1.5 within 1 %" '
 e = rel(d["load_n_per_m"], 13.3286 * 0.05 * 0.01 * 0.05**1.5 / 2e-6**1.5)
 assert abs(e) < 0.01, e
 print("load err %.2e" % e)' \
     "$RS" film --width-m "$B" --crown-m "$C" --h0-m 2e-6 --dh0dt-mps -0.01 --viscosity-pas 0.05 $RIGID --nx 4000
 
 # ---- gas pressures only: flat face, no motion: linear pressure, load (p_in + p_out)/2 B
-check "flat face, gas pressures only: load (p_in+p_out)/2 B" '
+check_json "flat face, gas pressures only: load (p_in+p_out)/2 B" '
 e = rel(d["load_n_per_m"], 0.5 * (3e6 + 1e6) * 5e-3)
 assert abs(e) < 1e-9 and d["inputs"]["p_left_pa"] == 3e6 and d["inputs"]["p_right_pa"] == 1e6, e
 print("load err %.1e" % e)' \
@@ -266,7 +238,7 @@ else
 fi
 
 # ---- bore orders reach the film: h = h0 + h_x + h_y at every cell
-check "bore orders: film h = h0 + h_x + h_y (independent formula)" '
+check_json "bore orders: film h = h0 + h_x + h_y (independent formula)" '
 f = d["fields"]; inp = d["inputs"]; bo = inp["bore"]
 D, g, th0 = 0.28, 2.4e-3, 30.0
 assert abs(inp["length_m"] - (math.pi * D - g)) < 1e-12
@@ -331,7 +303,7 @@ else
 fi
 EHL=(--width-m 4.4e-3 --crown-m 16e-6 --speed-mps 10 --h0-m 0.5e-6 --viscosity-pas 0.01 --smooth --isoviscous --nx 200)
 # 2D: a 12 x 5 mm patch of the barrel, gap-end pressure boundaries, the 2D field vs the Love sum
-check "EHL 2D: v field = Love sum (layout x fastest / y contiguous)" '
+check_json "EHL 2D: v field = Love sum (layout x fastest / y contiguous)" '
 assert d["converged"] and d["inputs"]["ny"] == 24
 conv, em, ep, love = love_check(d)
 p = d["fields"]["p_pa"]; nx = 30
@@ -374,7 +346,7 @@ else
     bad "JFO starved" "$msg"
 fi
 # engine ring 2: the flat face with its running-in relief from the config
-check "engine ring 2: flat face with the configured edge relief" '
+check_json "engine ring 2: flat face with the configured edge relief" '
 i = d["inputs"]
 assert i["profile"] == "flat" and i["width_m"] == 5e-3 and i["edge_top"]["kind"] == "parabolic" and i["edge_top"]["drop_m"] == 1e-6
 assert abs(rel(i["e_star_pa"], 1 / ((1 - 0.28**2) / 160e9 + (1 - 0.27**2) / 175e9))) < 1e-12 and d["converged"]
@@ -390,7 +362,7 @@ for k in range(401):
     print("%.12g,%.12g" % (x, C * (2 * x / B)**2))' >"$T/ring1.csv"
 sed -e '0,/^face = barrel/s//face = measured/' -e '0,/^crown_height_m = 0.016e-3/s//crown_height_m = 0/'     -e '0,/^profile_file = none/s//profile_file = ring1.csv/' "$ENGINE" >"$T/meas.ini"
 "$RS" film --engine "$ENGINE" --ring 1 --speed-mps 10 --h0-m 1e-6 --viscosity-pas 0.01 $RIGID --nx 800 >"$T/e1.json" 2>/dev/null
-check "engine ring 1 as face = measured (relative path) = the barrel" '
+check_json "engine ring 1 as face = measured (relative path) = the barrel" '
 a = json.load(open(sys.argv[2].replace("j.json", "e1.json")))
 assert d["inputs"]["profile"] == "measured" and d["inputs"]["profile_file"].endswith("/ring1.csv")
 e = rel(d["load_n_per_m"], a["load_n_per_m"])
@@ -459,5 +431,5 @@ else
     bad "not converged" "rc $rc, $(cat "$T/err")"
 fi
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+summary
+exit $?

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `ringsim wear` (issue 5): usage errors, output shape, and the checks against
+# `ringsim wear`: usage errors, output shape, and the checks against
 # the study, printed beside the study's and the measured figures:
 #   - 400 h warm, default mesh (the mesh kappa was fitted on): wear at 160 mm
 #     reproduces the calibration (0.030 mm, 1 %), wear at 350 mm lies within
@@ -17,39 +17,24 @@ set -u
 BUILD=${BUILD:-build}
 RS="$BUILD/ringsim"
 ENGINE=host_sim/engines/study_5ring.ini
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0
-fail=0
-
-ok() { pass=$((pass + 1)); echo "ok   $1"; }
-bad() { fail=$((fail + 1)); echo "FAIL $1"; [ -n "${2:-}" ] && echo "     $2"; }
-
-# expect NAME RC PATTERN CMD...: exit status RC, exactly one stderr line matching PATTERN, no --out dir
-expect() {
-    local name=$1 rc=$2 pat=$3; shift 3
-    "$@" >"$T/out" 2>"$T/err"
-    local got=$?
-    local n
-    n=$(wc -l <"$T/err")
-    if [ "$got" -ne "$rc" ]; then
-        bad "$name" "exit $got, want $rc; stderr: $(head -c 300 "$T/err")"
-    elif [ "$n" -ne 1 ]; then
-        bad "$name" "stderr has $n lines, want 1: $(head -c 300 "$T/err")"
-    elif ! grep -qE -- "$pat" "$T/err"; then
-        bad "$name" "stderr does not match '$pat': $(cat "$T/err")"
-    elif [ -e "$T/never" ]; then
-        bad "$name" "--out was written"
-    else
-        ok "$name"
-    fi
-}
+. tests/sh/lib.sh
+lib_tmp
+# a usage error writes nothing: every expect below also checks that --out was not created
+EXPECT_ABSENT="$T/never"
 
 # jnum FILE KEY: first number after "KEY":
 jnum() { grep -o "\"$2\":[-0-9.e+]*" "$1" | head -1 | cut -d: -f2; }
-# check NAME AWK-CONDITION: evaluated with awk on the numbers given as v1..vN
-check() {
+# check_awk NAME AWK-CONDITION A [B [C]]: the condition evaluated by awk on the numbers a, b, c;
+# a value that is missing or not a number fails (awk would compare it as a string)
+check_awk() {
     local name=$1 cond=$2; shift 2
+    local v
+    for v in "$@"; do
+        if ! echo "$v" | grep -qE '^[-+]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$'; then
+            bad "$name" "not a number: '$v' (values: $*)"
+            return
+        fi
+    done
     if awk -v a="${1:-}" -v b="${2:-}" -v c="${3:-}" "BEGIN { exit !($cond) }"; then
         ok "$name"
     else
@@ -57,11 +42,7 @@ check() {
     fi
 }
 
-if [ ! -x "$RS" ]; then
-    echo "FAIL $RS not built"
-    echo "0 passed, 1 failed"
-    exit 1
-fi
+require_exe "ringsim built" "$RS"
 
 # ---- help and usage errors (exit 2, one line, nothing written)
 if "$RS" wear --help >"$T/help" 2>"$T/err" && grep -q "^usage: ringsim wear" "$T/help" && [ ! -s "$T/err" ]; then
@@ -117,15 +98,15 @@ echo "  figure liner wear at 350 mm after 400 h [mm]: ringwear $(awk -v v="$w350
 echo "  figure ratio 160 mm / 350 mm: ringwear $(awk -v v="$ratio" 'BEGIN{printf "%.3f", v}') | study 1.30 | measured mean ratio 1.40"
 echo "  figure ring shares of the liner wear volume: $shares"
 echo "  figure maximum liner wear [mm] at depth [mm]: $(awk -v v="$wmax" 'BEGIN{printf "%.4f", v*1e3}') at $(awk -v v="$zmax" 'BEGIN{printf "%.1f", v*1e3}') (ring 1 at TDC covers $(awk -v p="$pos1" -v b="$b1" 'BEGIN{printf "%.1f..%.1f", p*1e3, (p+b)*1e3}'))"
-check "calibration reproduced: 160 mm = 0.030 mm within 1 %" "a > 0.0297e-3 && a < 0.0303e-3" "$w160"
-check "350 mm within the scatter of the measurements (0..0.035 mm)" "a >= 0 && a <= 0.035e-3" "$w350"
+check_awk "calibration reproduced: 160 mm = 0.030 mm within 1 %" "a > 0.0297e-3 && a < 0.0303e-3" "$w160"
+check_awk "350 mm within the scatter of the measurements (0..0.035 mm)" "a >= 0 && a <= 0.035e-3" "$w350"
 if awk -v s="$shares" 'BEGIN { n = split(s, v, ","); for (i = 2; i <= n; i++) if (v[i] + 0 >= v[1] + 0) exit 1; exit !(n == 5) }'; then
     ok "ring 1 has the largest share of liner wear"
 else
     bad "ring 1 has the largest share of liner wear" "$shares"
 fi
-check "maximum liner wear in ring 1's reversal zone at TDC (within 1 mm)" "a >= b - 1e-3 && a <= b + c + 1e-3" "$zmax" "$pos1" "$b1"
-check "liner grid volume = sum of ring Archard volumes (1e-9)" "a < 1e-9" "$vchk"
+check_awk "maximum liner wear in ring 1's reversal zone at TDC (within 1 mm)" "a >= b - 1e-3 && a <= b + c + 1e-3" "$zmax" "$pos1" "$b1"
+check_awk "liner grid volume = sum of ring Archard volumes (1e-9)" "a < 1e-9" "$vchk"
 
 # ---- cold start, 150 s, coarse mesh (see the header)
 t0=$SECONDS
@@ -144,7 +125,7 @@ nst=$(($(wc -l <"$T/cold/start_stages.csv" 2>/dev/null || echo 1) - 1))
 awk -F, 'NR > 2 && ($4 <= f || $5 <= t) { bad++ } NR > 1 { f = $4; t = $5 } END { exit bad > 0 }' "$T/cold/start_stages.csv" &&
     ok "liner temperature and fill fraction rise stage by stage" || bad "liner temperature and fill fraction rise stage by stage"
 echo "  figure 150 s of cold start equal warm running [min]: ringwear $(awk -v v="$eqm" 'BEGIN{printf "%.3g", v}') (nx 40, 2 deg, rigid) | study 13.8"
-check "cold-start equivalence is a positive number" "a > 0" "$eqm"
+check_awk "cold-start equivalence is a positive number" "a > 0" "$eqm"
 
-echo "$pass passed, $fail failed"
-[ "$fail" -eq 0 ]
+summary
+exit $?

@@ -3,19 +3,9 @@
 # analysis code that breaks each rule and expect each to be caught.
 set -u
 BUILD=${BUILD:-build}
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-pass=0; fail=0
-check() { # name expected-substring cmd...
-    local name=$1 want=$2; shift 2
-    local out
-    out=$("$@" 2>&1)
-    if [ $? -ne 0 ] && echo "$out" | grep -q "$want"; then
-        echo "ok   $name"; pass=$((pass + 1))
-    else
-        echo "FAIL $name: wanted a failure mentioning '$want', got:"; echo "$out" | tail -5; fail=$((fail + 1))
-    fi
-}
+. tests/sh/lib.sh
+lib_tmp
+tmp=$T
 mkdir -p "$tmp/model"
 cat > "$tmp/model/heap.c" <<'C'
 #include <stddef.h>
@@ -35,17 +25,17 @@ cat > "$tmp/model/recur.c" <<'C'
 int rw_bad_fact(int n);
 int rw_bad_fact(int n) { return n <= 1 ? 1 : n * rw_bad_fact(n - 1); }
 C
-check lint-catches-heap "heap/stdio/libc function" bash tests/tools/lint.sh "$BUILD" "$tmp/model/heap.c" --
-check lint-catches-hosted-header "hosted header" bash tests/tools/lint.sh "$BUILD" "$tmp/model/stdio.c" --
-check lint-catches-vla "variable length array" bash tests/tools/lint.sh "$BUILD" "$tmp/model/vla.c" --
-check lint-catches-recursion "misc-no-recursion" bash tests/tools/lint.sh "$BUILD" "$tmp/model/recur.c" --
+check_fails lint-catches-heap "heap/stdio/libc function" bash tests/tools/lint.sh "$BUILD" "$tmp/model/heap.c" --
+check_fails lint-catches-hosted-header "hosted header" bash tests/tools/lint.sh "$BUILD" "$tmp/model/stdio.c" --
+check_fails lint-catches-vla "variable length array" bash tests/tools/lint.sh "$BUILD" "$tmp/model/vla.c" --
+check_fails lint-catches-recursion "misc-no-recursion" bash tests/tools/lint.sh "$BUILD" "$tmp/model/recur.c" --
 arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -O0 -fstack-usage -fcallgraph-info=su -c "$tmp/model/recur.c" -o "$tmp/recur.o" 2>/dev/null
-check stack-report-catches-recursion "call cycle" python3 tests/tools/stack_report.py --root rw_bad_fact "$tmp/recur.ci"
+check_fails stack-report-catches-recursion "call cycle" python3 tests/tools/stack_report.py --root rw_bad_fact "$tmp/recur.ci"
 cat > "$tmp/indirect.c" <<'C'
 int rw_bad_ind(int (*f)(void));
 int rw_bad_ind(int (*f)(void)) { return f() + 1; }
 C
 arm-none-eabi-gcc -mcpu=cortex-m4 -mthumb -O2 -fstack-usage -fcallgraph-info=su -c "$tmp/indirect.c" -o "$tmp/indirect.o" 2>/dev/null
-check stack-report-catches-indirect-call "indirect call" python3 tests/tools/stack_report.py --root rw_bad_ind "$tmp/indirect.ci"
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+check_fails stack-report-catches-indirect-call "indirect call" python3 tests/tools/stack_report.py --root rw_bad_ind "$tmp/indirect.ci"
+summary
+exit $?

@@ -15,20 +15,23 @@
 set -u
 BUILD=${BUILD:-build}
 QEMU=${QEMU_ARM:-qemu-system-arm}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-pass=0
-fail=0
-ok() { echo "ok   $1"; pass=$((pass + 1)); }
-bad() { echo "FAIL $1"; fail=$((fail + 1)); }
-make --no-print-directory BUILD="$BUILD" est-run > "$T/build.log" 2>&1 || { tail -20 "$T/build.log"; echo "0 passed, 1 failed"; exit 1; }
+. tests/sh/lib.sh
+lib_tmp
+if ! make --no-print-directory BUILD="$BUILD" est-run > "$T/build.log" 2>&1; then
+    tail -20 "$T/build.log"
+    bad "make est-run"
+    summary
+    exit 1
+fi
 run_target() {
     timeout 600 "$QEMU" -M netduinoplus2 -icount shift=0 -nographic -monitor none -serial null \
         -semihosting-config enable=on,target=native -kernel "$BUILD/arm/est_run.elf" > "$1" 2>&1
 }
 run_target "$T/t1.txt" && grep -q '^done' "$T/t1.txt" && ok "target run completes" || bad "target run"
 run_target "$T/t2.txt"
-cmp -s "$T/t1.txt" "$T/t2.txt" && ok "target run deterministic (results and SysTick counts identical)" || bad "two target runs differ"
+# two completed runs (two failed runs would compare equal too)
+grep -q '^done' "$T/t1.txt" && grep -q '^done' "$T/t2.txt" && cmp -s "$T/t1.txt" "$T/t2.txt" &&
+    ok "target run deterministic (results and SysTick counts identical)" || bad "two target runs differ or did not complete"
 "$BUILD/tests/est_run_host" > "$T/h.txt" && grep -q '^done' "$T/h.txt" && ok "host run completes" || bad "host run"
 if python3 - "$T/t1.txt" "$T/h.txt" <<'PY'
 import struct, sys
@@ -66,5 +69,5 @@ print("   host vs target: %d of %d values bit-identical, worst relative differen
 sys.exit(0 if worst <= 1e-4 else 1)
 PY
 then ok "host and target agree to 1e-4"; else bad "host and target differ by more than 1e-4"; fi
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+summary
+exit $?
