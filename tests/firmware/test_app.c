@@ -356,7 +356,7 @@ static void test_app_requests(void)
 
 static void test_app_outputs_hook(void)
 {
-    /* stand-in for issue 6: what the app sends once app->out is valid */
+    /* the outputs hook with a stand-in estimator result: what the app sends once app->out is valid */
     rig_t *r = &g_rig;
     uint32_t i;
     rig_init(r, 0);

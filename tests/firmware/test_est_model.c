@@ -1,4 +1,4 @@
-/* The estimator model (issue 6): wear accumulation without loss, input rules
+/* The estimator model (firmware/est): wear accumulation without loss, input rules
  * that keep bad samples away from the wear table, bounded iterations with
  * flagged clamps, table interpolation against the tabulated values, gas
  * network steady state, wear deposit conservation.  Freestanding: the same

@@ -312,8 +312,8 @@ int main(void)
     snprintf(path, sizeof path, "%s/host_sim/engines/study_5ring.ini", srcdir());
     rw_test_begin(out, "config");
     if (rs_read_text(path, 1u << 22, &g_study, &err) != RS_OK) {
-        printf("%s\n0 passed, 1 failed\n", err.msg);
-        return 1;
+        rw_test_fail("read the study engine file", err.msg);
+        return rw_test_end();
     }
     RW_RUN(test_study_file_parses);
     RW_RUN(test_unknown_key);

@@ -77,7 +77,7 @@ static void test_cycle_runs_and_balances_forces(void)
     }
     for (r = 0; r < g_base.rings; ++r) {
         RW_CHECK(g_base.failed_steps[r] == 0);
-        RW_CHECK(g_base.max_residual[r] < 1e-6); /* issue 4: < 1e-6 relative at every step */
+        RW_CHECK(g_base.max_residual[r] < 1e-6); /* the force balance: < 1e-6 relative at every step */
     }
     rw_test_note("run time to periodic, nx 80, ny 1, 1 deg, elastic [s]", g_base.run_time_s);
 }
@@ -104,7 +104,7 @@ static void test_cycle_mesh_and_step_convergence(void)
         rw_test_note(key, h1);
         snprintf(key, sizeof key, "ring %d h_min change default -> nx x2, step / 2", r + 1);
         rw_test_note(key, fabs(h1 - h0) / fabs(h1));
-        RW_CHECK(fabs(h1 - h0) <= 0.01 * fabs(h1)); /* issue 4: < 1 % */
+        RW_CHECK(fabs(h1 - h0) <= 0.01 * fabs(h1)); /* mesh- and step-converged: < 1 % */
     }
 }
 
@@ -166,6 +166,10 @@ static void test_gap_nonuniformity(void)
     rs_ringdyn_in_t in;
     rs_ringdyn_out_t o;
     int i, j;
+    RW_CHECK(g_have_pl); /* the study pipeline loaded (main) */
+    if (!g_have_pl) {
+        return;
+    }
     rs_cycle_opt_default(&opt);
     opt.nx = 40;
     opt.ny = 24;
@@ -225,6 +229,10 @@ static void test_row_matrix_equals_fft(void)
     rs_cycle_shapes_t sh;
     rs_err_t err;
     int ring;
+    RW_CHECK(g_have_pl); /* the study pipeline loaded (main) */
+    if (!g_have_pl) {
+        return;
+    }
     rs_cycle_opt_default(&opt);
     opt.nx = 80;
     opt.ny = 1;
@@ -286,10 +294,8 @@ int main(void)
     RW_RUN(test_cycle_is_periodic);
     RW_RUN(test_cycle_mesh_and_step_convergence);
     RW_RUN(test_cycle_study_findings);
-    if (g_have_pl) {
-        RW_RUN(test_gap_nonuniformity);
-        RW_RUN(test_row_matrix_equals_fft);
-    }
+    RW_RUN(test_gap_nonuniformity);
+    RW_RUN(test_row_matrix_equals_fft);
     if (g_have_base) {
         rs_cycle_res_free(&g_base);
     }

@@ -248,7 +248,7 @@ static void test_love_known_values(void)
     const double a = 1.7e-3;
     const double b = 0.6e-3;
     double e;
-    /* the REFERENCES anchor */
+    /* Love (1929), Johnson (Contact Mechanics, Eq. 3.25): D(0, 0; a = b = 1) = 8 ln(1 + sqrt 2) */
     RW_CHECK_NEAR(rs_elastic_love_d_m(0.0, 0.0, 1.0, 1.0), 7.050989, 1e-6, 0.0);
     RW_CHECK_NEAR(rs_elastic_love_d_m(0.0, 0.0, 1.0, 1.0), 8.0 * ln1s2, 0.0, 1e-14);
     /* square, half-width a: centre, corner, edge mid-point */

@@ -189,8 +189,8 @@ int main(void)
     rw_test_begin(out, "estimator calibration vs reference (host)");
     if (rs_config_load("host_sim/engines/study_5ring.ini", &g_cfg, &err) != RS_OK ||
         rs_calgen_build(&g_cfg, &g_cal, &err) != RS_OK) {
-        printf("setup failed: %s\n", err.msg);
-        return 1;
+        rw_test_fail("load the study engine and build its calibration", err.msg);
+        return rw_test_end();
     }
     RW_RUN(test_map_vs_direct_solves);
     RW_RUN(test_flash_calibration_is_generated);

@@ -1,6 +1,7 @@
 /*
  * Reference film solver (host_sim/solver/film/rs_film) against independent solutions:
- *  - Martin's fully flooded parabola with the Reynolds exit (shared/REFERENCES.md);
+ *  - Martin's fully flooded rigid parabola with the Reynolds exit: load 2.44748 mu U R / h0,
+ *    peak 1.07547 mu U sqrt(R) / h0^1.5, exit 0.47513 sqrt(2 R h0) past the minimum;
  *  - the exact 1D integration of a finite-width barrel ring (done here by
  *    quadrature and bisection, independent of the finite-volume code);
  *  - pure squeeze of a flat pad and of a wide parabola (analytic);
@@ -319,7 +320,9 @@ static void test_pocket_pad_jfo(void)
     rs_film_reset(f);
     RW_CHECK(rs_film_solve(f, &op, &rr) == 0 && rr.converged);
     rw_test_note("pocket pad Reynolds/JFO load ratio", rr.load_n_per_m / r.load_n_per_m);
-    RW_CHECK(rr.load_n_per_m > 2.0 * r.load_n_per_m); /* "about threefold" (REFERENCES) */
+    /* the Reynolds condition overpredicts the pocket pad's load "about threefold" (Almqvist et al.,
+     * J. Tribol. 136 (2014) 011706) */
+    RW_CHECK(rr.load_n_per_m > 2.0 * r.load_n_per_m);
     rs_film_free(f);
 }
 

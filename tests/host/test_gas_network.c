@@ -52,7 +52,9 @@ static void blowdown_net(rs_gas_net_t *net, int model, double *p_zero)
     net->p_up_ctx = p_zero;
 }
 
-/* tau = V / (Cd A sqrt(k R T0)) ((k+1)/2)^((k+1)/(2(k-1))) (REFERENCES.md, Gas flow);
+/* adiabatic choked blowdown of one chamber: tau = V / (Cd A sqrt(k R T0)) ((k+1)/2)^((k+1)/(2(k-1))),
+ * p/p0 = (1 + (k-1)/2 t/tau)^(-2k/(k-1)) (the choked orifice flow of Heywood, Internal Combustion
+ * Engine Fundamentals, App. C, in a closed volume);
  * k = 1.3: ((2.3/2)^(2.3/0.6)) computed with libm here, independent of rw_gas. */
 static double blowdown_tau_s(const rs_gas_net_t *net)
 {

@@ -1,11 +1,13 @@
 /* Greenwood-Tripp F2, F5/2 against the exact integral (quadrature tables
- * from gen_refs.c) and the published values of shared/REFERENCES.md. */
+ * from gen_refs.c) and exact values of the closed forms. */
 #include "rw_gt.h"
 #include "rw_math.h"
 #include "rw_model_tests.h"
 #include "rw_refs.h"
 
-/* Exact values tabulated in shared/REFERENCES.md (H = 0, 0.5, ..., 4). */
+/* Exact values of F_n(H) = (2 pi)^-1/2 int_H^inf (s - H)^n exp(-s^2/2) ds (Greenwood and Tripp 1970),
+ * H = 0, 0.5, ..., 4, from the closed forms: F2 = 0.5 (1 + H^2) erfc(H/sqrt 2) - H exp(-H^2/2)/sqrt(2 pi),
+ * F5/2 through the modified Bessel functions K_1/4, K_3/4 of H^2/4. */
 static const double pub_f2[9] = {5.00000e-1, 2.09639e-1, 7.53398e-2, 2.28470e-2, 5.76873e-3,
                                  1.19932e-3, 2.03435e-4, 2.79459e-5, 3.09021e-6};
 static const double pub_f52[9] = {6.16634e-1, 2.40402e-1, 8.05623e-2, 2.28631e-2, 5.42371e-3,
@@ -46,7 +48,7 @@ static void test_gt_fit_vs_quadrature(void)
     rw_test_note("F2  f64 max rel err, -1<=H<=7", c64.max_err);
     rw_test_note("F52 f32 max rel err, -1<=H<=7", d32.max_err);
     rw_test_note("F52 f64 max rel err, -1<=H<=7", d64.max_err);
-    /* the requirement: <= 0.5 % on 0..4 */
+    /* the accuracy the model needs: <= 0.5 % on 0..4 */
     RW_CHECK(a32.max_err <= 5e-3 && b32.max_err <= 5e-3);
     RW_CHECK(a64.max_err <= 5e-3 && b64.max_err <= 5e-3);
     /* what the fit is documented to reach (rw_gt.h) on the whole fitted range */

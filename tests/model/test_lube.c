@@ -70,7 +70,8 @@ static void test_dowson_higginson(void)
     /* 1 GPa: 1 + 0.6/2.7 */
     RW_CHECK_NEAR(rw_dh_rho_kgpm3_f64(&d, 1e9, 313.15), 925.0 * (1.0 + 0.6 / 2.7), 0.0, 1e-14);
     RW_CHECK_NEAR(rw_dh_rho_kgpm3_f32(&f, 1e9f, 313.15f), 925.0 * (1.0 + 0.6 / 2.7), 0.0, 1e-6);
-    /* the compressibility limit 1 + C_A/C_B = 1.3529 (REFERENCES "limit 1.35") */
+    /* the compressibility limit 1 + C_A/C_B = 1.3529 of Dowson-Higginson rho/rho0 = 1 + C_A p/(1 + C_B p),
+     * C_A = 0.6e-9, C_B = 1.7e-9 1/Pa (Dowson and Higginson 1966; the study's Eq. 4) */
     RW_CHECK_NEAR(rw_dh_rho_kgpm3_f64(&d, 1e15, 313.15) / 925.0, 1.0 + 0.6 / 1.7, 1e-6, 0.0);
     /* thermal term: 100 K hotter is 7 % lighter */
     RW_CHECK_NEAR(rw_dh_rho_kgpm3_f64(&d, 0.0, 413.15), 925.0 * 0.93, 0.0, 1e-14);

@@ -1,4 +1,5 @@
-/* Patir-Cheng factors: published spot values (shared/REFERENCES.md), the
+/* Patir-Cheng factors: spot values of the published fits (Patir and Cheng 1978, 1979, coefficients
+ * as tabulated in foam-extend's flowFactorsPatirCheng and R. Boman's EHD code), the
  * phi_f definition integrated numerically (gen_refs.c), hand-evaluated
  * table formulas and structural properties. */
 #include "rw_math.h"
@@ -8,7 +9,7 @@
 
 static void test_pc_spot_values_gamma1(void)
 {
-    /* REFERENCES.md: gamma = 1, one rough surface (Vr = 1) */
+    /* gamma = 1, one rough surface (Vr = 1), H = 1 */
     RW_CHECK_NEAR(rw_pc_phi_x_f64(1.0, 1.0), 0.4859, 1e-4, 0.0);
     RW_CHECK_NEAR(rw_pc_phi_s_f64(1.0, 1.0), 0.7956, 1e-4, 0.0);
     RW_CHECK_NEAR(rw_pc_phi_f_f64(1.0), 1.6366, 1e-4, 0.0);
