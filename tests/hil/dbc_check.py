@@ -80,6 +80,7 @@ def main(argv):
     line_re = re.compile(r'^\((\d+\.\d+)\) (\S+) ([0-9A-Fa-f]{3,8})#(#[0-9A-Fa-f])?([0-9A-Fa-f]*)')
     unknown = 0
     badcrc = 0
+    ncrc = 0
     nframes = 0
     counts = {}
     last = {}
@@ -105,6 +106,7 @@ def main(argv):
         if crcname:
             pgn = (cid >> 8) & 0x3FFFF
             did = pgn & 0xFFFF
+            ncrc += 1
             if crc8_j1850(bytes([did & 0xFF, did >> 8]) + data[1:]) != data[0]:
                 badcrc += 1
         last[msg['name']] = sig
@@ -129,7 +131,7 @@ def main(argv):
 
     print('decoded %d frames of SA 0xA0: %s' % (nframes, ', '.join('%s %d' % kv for kv in sorted(counts.items()))))
     check('dbc-knows-every-frame', nframes > 0 and unknown == 0, '%d frames, %d unknown' % (nframes, unknown))
-    check('e2e-crc-valid', badcrc == 0, '%d bad CRC' % badcrc)
+    check('e2e-crc-valid', ncrc > 0 and badcrc == 0, '%d of %d protected frames with a bad CRC' % (badcrc, ncrc))
     if 'STATUS' in last:
         s = last['STATUS']
         print('last STATUS: ' + ', '.join('%s=%g' % (k, v[1]) for k, v in s.items()))
@@ -139,7 +141,8 @@ def main(argv):
               'last STATUS_EngineSpeed %s rpm, want %g' % (status_speeds[-1] if status_speeds else None, want))
     if '--expect-peak-pa' in opts:
         want = float(opts['--expect-peak-pa'])
-        ok = bool(peaks) and all(abs(p - want) <= 0.05 * want and 355.0 <= a <= 385.0 for p, a in peaks[1:])
+        # the first CYCLE frame may cover a cycle entered part way: from the second on
+        ok = len(peaks) >= 2 and all(abs(p - want) <= 0.05 * want and 355.0 <= a <= 385.0 for p, a in peaks[1:])
         check('cycle-peak', ok, '%d CYCLE frames, last peak %s, want %g Pa at 355..385 deg' %
               (len(peaks), peaks[-1] if peaks else None, want))
     if '--diag' in opts:

@@ -5,22 +5,28 @@
 # BINDIR holds ringwear-ecu, rw_hil and study_5ring.ini; can-utils are on PATH.
 # Prints `ok NAME ...` / `FAIL NAME ...` per check, `RW_HIL_FILE_BEGIN name`
 # ... `RW_HIL_FILE_END` blocks with the logs the host checks against the DBC,
-# `RW_HIL_FIGURE key value` lines with the measured figures, and finally
-# `RW_HIL_RESULT pass=N fail=M`.
+# `RW_HIL_FIGURE key value` lines with the measured figures (reported, never
+# asserted), and finally `RW_HIL_RESULT pass=N fail=M`.  The helpers ok / bad /
+# ok_if / wait_until come from tests/sh/lib.sh (in BINDIR).
+#
+# Robust to a slow or loaded host (an emulated guest starved of CPU): a count is
+# checked exactly only where the sender is paced by the receiver (--rate ecu,
+# rw_hil sync), where every frame fits the receiving socket's queue, or where the
+# kernel counts the drops and they are accounted for (received + dropped = sent:
+# candump -d reports SO_RXQ_OVFL, /proc/net/softnet_stat the input backlog);
+# times and rates are figures; every wait is for a condition (a socket listed
+# by the kernel, a frame seen), bounded, never a fixed sleep that could be short.
 IF=${1:-vcan0}
 BIN=${2:-/hil}
 OUT=${3:-/tmp/hil}
 mkdir -p "$OUT"
 ENG="$BIN/study_5ring.ini"
-pass=0
-fail=0
+. "$BIN/lib.sh"
 ECU_PID=
+DUMP_PID=
+DUMP_DROPPED=0
+MARK=524D4B   # the payload of the marker frames ("RMK", 3 bytes: no frame of the tests has 3)
 
-ok() { echo "ok   $*"; pass=$((pass + 1)); }
-bad() { echo "FAIL $*"; fail=$((fail + 1)); }
-check() { # name condition-string detail
-    if eval "$2"; then ok "$1: $3"; else bad "$1: $3 (wanted $2)"; fi
-}
 now_ms() { awk '{printf "%d\n", $1 * 1000}' /proc/uptime; }
 val() { # val FILE NAME: the value of `play diag NAME V` or `diag [IDX] NAME V`
     awk -v n="$2" '($1 == "diag" && $2 == n) {v = $3} ($1 == "diag" && $3 == n) {v = $4}
@@ -31,6 +37,86 @@ field() { # field FILE "play KEY" WORD: the word after WORD on the line starting
 }
 emit() { echo "RW_HIL_FILE_BEGIN $2"; cat "$1"; echo "RW_HIL_FILE_END"; }
 figure() { echo "RW_HIL_FIGURE $*"; }
+warn() { echo "RW_HIL_WARN $*"; }
+
+# the raw CAN receivers the kernel has registered (one per filter of a bound socket)
+raw_receivers() { cat /proc/net/can/rcvlist_* 2>/dev/null | grep -c ' raw$'; }
+# frames dropped by the input backlog so far (all CPUs)
+softnet_dropped() {
+    _s=0
+    while read -r _a _b _rest; do _s=$((_s + 0x$_b)); done < /proc/net/softnet_stat
+    echo "$_s"
+}
+has_socket() { ls -l "/proc/$1/fd" 2>/dev/null | grep -q 'socket:'; }
+
+# dump_start FILE CANDUMP-ARGS...: candump -d (with drop counts) in the background into FILE, its pid
+# in DUMP_PID; returns once the kernel lists its filters (/proc/net/can/rcvlist_*, one per interface
+# argument): from then on it sees every frame.  (A fixed 0.2-0.3 s sleep raced on a slow guest.)
+dump_start() {
+    _f=$1
+    shift
+    _want=0
+    for _a in "$@"; do
+        case "$_a" in "$IF" | "$IF",*) _want=$((_want + 1)) ;; esac
+    done
+    _before=$(raw_receivers)
+    candump -d "$@" > "$_f" 2> "$_f.err" &
+    DUMP_PID=$!
+    if [ -r /proc/net/can/rcvlist_fil ]; then
+        wait_until 60 '[ "$(raw_receivers)" -ge $((_before + _want)) ]' || warn "candump $*: filters not listed after 60 s"
+    else
+        wait_until 60 'has_socket $DUMP_PID' || warn "candump $*: no socket after 60 s"
+        sleep 0.5
+    fi
+}
+dump_has_all() { # dump_has_all FILE MARKER...: every marker is in FILE
+    _g=$1
+    shift
+    for _h in "$@"; do grep -q "${_h}\$" "$_g" || return 1; done
+}
+# dump_stop PID FILE MARKER...: stop a candump of dump_start once it has taken everything sent before:
+# wait until FILE stops growing (1 s, at most 120 s), send each MARKER (ID#DATA matching one of its
+# filters, one per socket) and wait until all are in FILE (at most 60 s, then once more).  A marker
+# queued after the others carries its socket's final drop count.  Removes the marker and DROPCOUNT
+# lines from FILE; DUMP_DROPPED: the frames its sockets dropped (SO_RXQ_OVFL, all sockets), dropped
+# markers not included.
+dump_stop() {
+    _pid=$1
+    _f=$2
+    shift 2
+    _k=0
+    _last=-1
+    while [ $_k -lt 120 ]; do
+        _sz=$(wc -c < "$_f")
+        [ "$_sz" = "$_last" ] && break
+        _last=$_sz
+        sleep 1
+        _k=$((_k + 1))
+    done
+    _sent=0
+    _marks=$*
+    for _try in 1 2; do
+        for _m in "$@"; do
+            grep -q "${_m}\$" "$_f" || { cansend "$IF" "$_m"; _sent=$((_sent + 1)); }
+        done
+        wait_until 60 'dump_has_all "$_f" $_marks' && break
+        warn "dump_stop $_f: markers not seen after 60 s (try $_try)"
+    done
+    kill -TERM "$_pid" 2>/dev/null
+    wait "$_pid" 2>/dev/null
+    _seen=0
+    for _m in "$@"; do _seen=$((_seen + $(grep -c "${_m}\$" "$_f"))); done
+    _drops=$(awk -v q="'" '/^DROPCOUNT:/ { i = index($0, " on " q); s = substr($0, i + 5); j = index(s, q)
+                                           k = index($0, "total drops "); last[substr(s, 1, j - 1)] = substr($0, k + 12) + 0 }
+                           END { n = 0; for (x in last) n += last[x]; print n }' "$_f")
+    DUMP_DROPPED=$((_drops - (_sent - _seen)))
+    grep -v '^DROPCOUNT' "$_f" > "$_f.tmp"
+    for _m in "$@"; do
+        grep -v "${_m}\$" "$_f.tmp" > "$_f.tmp2"
+        mv "$_f.tmp2" "$_f.tmp"
+    done
+    mv "$_f.tmp" "$_f"
+}
 
 # Determinism: the checks that compare counts must not depend on how fast the (emulated, possibly
 # CPU-starved) guest runs.  They use flow control instead of wall-clock pacing: the bus player runs
@@ -42,24 +128,12 @@ figure() { echo "RW_HIL_FIGURE $*"; }
 # the timeouts themselves are checked in test 8.
 LOSSLESS="--timeouts 10000,10000,10000"
 CHUNK=64
-# listening PID...: wait (at most 5 s) until each process has opened a socket, then 0.1 s for its
-# bind and filter.  A fixed sleep alone raced on a slow (TCG, loaded) guest: candump started after
-# the first frames and the 100k round trip came up a few thousand short, at the 60 s timeout.
-listening() {
-    for _p in "$@"; do
-        _i=0
-        while [ $_i -lt 100 ] && ! ls -l "/proc/$_p/fd" 2>/dev/null | grep -q 'socket:'; do
-            sleep 0.05
-            _i=$((_i + 1))
-        done
-    done
-    sleep 0.1
-}
-ecu_start() { # ecu_start NAME [ECU OPTIONS...]
-    _n=$1; shift
+ecu_start() { # ecu_start NAME [ECU OPTIONS...]: returns once the ECU sends (its socket bound, filters set)
+    _n=$1
+    shift
     "$BIN/ringwear-ecu" --can "$IF" --quiet "$@" > "$OUT/$_n.ecu" 2>&1 &
     ECU_PID=$!
-    sleep 0.3
+    timeout 60 candump -n 1 "$IF,10FF23A0:1FFFFFFF" > /dev/null 2>&1 || warn "ecu $_n: no STATUS frame within 60 s"
 }
 ecu_stop() {
     if [ -n "$ECU_PID" ]; then
@@ -69,54 +143,70 @@ ecu_stop() {
     fi
 }
 
-# ---- 1. vcan itself: 100k frames cangen -> candump
-timeout 60 candump -r 16777216 -n 100000 "$IF,123:7FF" > "$OUT/rt.log" &
-CD=$!
-listening $CD
+# ---- 1. vcan itself: cangen sends 100k frames as fast as it can into candump.  cangen is not paced
+# by the receiver (it waits for the transmit queue only), so a starved candump drops frames; the
+# kernel counts each drop, in candump's socket queue (SO_RXQ_OVFL: candump -d) or in the input
+# backlog (/proc/net/softnet_stat).  Exact: received + dropped = sent, every frame received once
+# and in order (the payload is cangen's counter).  The time is a figure.
+sn0=$(softnet_dropped)
+dump_start "$OUT/rt.log" -r 16777216 -L "$IF,123:7FF"
+RT=$DUMP_PID
 t0=$(now_ms)
 cangen "$IF" -g 0 -I 123 -L 8 -D i -n 100000 -p 10
-wait $CD
+cg=$?
 t1=$(now_ms)
-n=$(wc -l < "$OUT/rt.log")
-figure roundtrip_100k_ms $((t1 - t0))
-check vcan-roundtrip-100k '[ "$n" -eq 100000 ]' "$n frames received in $((t1 - t0)) ms"
+dump_stop $RT "$OUT/rt.log" "123#$MARK"
+t2=$(now_ms)
+bd=$(($(softnet_dropped) - sn0))
+sd=$DUMP_DROPPED
+n=$(grep -c '#' "$OUT/rt.log")
+# frames out of order or repeated: the counter (little-endian, < 2^24) of each line against the last
+disorder=$(awk -F'#' 'function h(x) { return index("0123456789ABCDEF", substr(x, 1, 1)) * 16 + index("0123456789ABCDEF", substr(x, 2, 1)) - 17 }
+                      NF == 2 { d = $2; v = h(substr(d, 1, 2)) + 256 * h(substr(d, 3, 2)) + 65536 * h(substr(d, 5, 2))
+                                if (NR > 1 && v <= last) bad++; last = v }
+                      END { print bad + 0 }' "$OUT/rt.log")
+figure roundtrip_100k "cangen sent 100000 frames in $((t1 - t0)) ms; candump took the last by $((t2 - t0)) ms; dropped $sd in the socket queue, $bd in the backlog"
+ok_if vcan-roundtrip-100k '[ "$cg" -eq 0 ] && [ $((n + sd + bd)) -eq 100000 ] && [ "$disorder" -eq 0 ]' \
+    "cangen exit $cg; received $n + dropped $sd (socket queue) + $bd (backlog) of 100000 sent, $disorder out of order"
 
-# ---- 2. the ECU answers
+# ---- 2. the ECU answers: STATUS every 100 ms (the 30 s bound is for a starved guest only)
 ecu_start answer
-n=$(timeout 3 candump -n 3 "$IF,10FF23A0:1FFFFFFF" | wc -l)
-check ecu-answers-status '[ "$n" -eq 3 ]' "$n STATUS frames within 3 s"
+t0=$(now_ms)
+n=$(timeout 30 candump -n 3 "$IF,10FF23A0:1FFFFFFF" | wc -l)
+figure status_3_frames_ms $(($(now_ms) - t0))
+ok_if ecu-answers-status '[ "$n" -eq 3 ]' "$n STATUS frames of 3"
 ecu_stop
 
-# ---- 3. lossless play (paced by the ECU), classic layout, default (window) schedule; candump records both sides
+# ---- 3. lossless play (paced by the ECU), classic layout, default (window) schedule; candump records
+# both sides (its queue holds them all: a drop would be counted and accounted for)
 ecu_start play $LOSSLESS
-candump -r 16777216 -L "$IF,000000A0:000000FF" > "$OUT/ecu_out.log" &
-CD1=$!
-candump -r 16777216 -L "$IF,08FF1000:1FFFFFFF" "$IF,0CF00400:1FFFFFFF" "$IF,18FEEE00:1FFFFFFF" > "$OUT/player.log" &
-CD2=$!
-listening $CD1 $CD2
+dump_start "$OUT/ecu_out.log" -r 16777216 -L "$IF,000000A0:000000FF"
+CD1=$DUMP_PID
+dump_start "$OUT/player.log" -r 16777216 -L "$IF,08FF1000:1FFFFFFF" "$IF,0CF00400:1FFFFFFF" "$IF,18FEEE00:1FFFFFFF"
+CD2=$DUMP_PID
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 20 --rate ecu --log "$OUT/play1.candump" > "$OUT/play1.txt" 2>&1
 "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag1.txt"
-sleep 0.2
-kill $CD1 $CD2 2>/dev/null
-wait $CD1 $CD2 2>/dev/null
 ecu_stop
+dump_stop $CD1 "$OUT/ecu_out.log" "1FFFFFA0#$MARK"
+dump_stop $CD2 "$OUT/player.log" "08FF1000#$MARK" "0CF00400#$MARK" "18FEEE00#$MARK"
+pdrop=$DUMP_DROPPED
 cat "$OUT/play1.txt"
-check play-classic-cycles '[ "$(val $OUT/play1.txt est_cycles)" -eq 19 ]' "est_cycles=$(val $OUT/play1.txt est_cycles)"
-check play-classic-no-gaps '[ "$(val $OUT/play1.txt est_gaps)" -eq 0 ] && [ "$(val $OUT/play1.txt est_rej_order)" -eq 0 ]' \
+ok_if play-classic-cycles '[ "$(val $OUT/play1.txt est_cycles)" -eq 19 ]' "est_cycles=$(val $OUT/play1.txt est_cycles)"
+ok_if play-classic-no-gaps '[ "$(val $OUT/play1.txt est_gaps)" -eq 0 ] && [ "$(val $OUT/play1.txt est_rej_order)" -eq 0 ]' \
     "gaps=$(val $OUT/play1.txt est_gaps) rej_order=$(val $OUT/play1.txt est_rej_order)"
-check play-classic-clean-e2e '[ "$(val $OUT/play1.txt e2e_error)" -eq 0 ] && [ "$(val $OUT/play1.txt e2e_lost)" -eq 0 ] && [ "$(val $OUT/play1.txt rx_overflow)" -eq 0 ]' \
+ok_if play-classic-clean-e2e '[ "$(val $OUT/play1.txt e2e_error)" -eq 0 ] && [ "$(val $OUT/play1.txt e2e_lost)" -eq 0 ] && [ "$(val $OUT/play1.txt rx_overflow)" -eq 0 ]' \
     "e2e_error=$(val $OUT/play1.txt e2e_error) e2e_lost=$(val $OUT/play1.txt e2e_lost) rx_overflow=$(val $OUT/play1.txt rx_overflow)"
 sent=$(field "$OUT/play1.txt" "play sent" pcyl)
-check play-classic-every-frame '[ "$(val $OUT/play1.txt pcyl_ok)" -eq "$sent" ]' "pcyl_ok=$(val $OUT/play1.txt pcyl_ok) sent=$sent"
+ok_if play-classic-every-frame '[ "$(val $OUT/play1.txt pcyl_ok)" -eq "$sent" ]' "pcyl_ok=$(val $OUT/play1.txt pcyl_ok) sent=$sent"
 samples=$(( $(val $OUT/play1.txt est_samples_ok) + $(val $OUT/play1.txt sample_nospeed) ))
-check play-classic-every-sample '[ "$(val $OUT/play1.txt est_samples_ok)" -eq $((176 * 20)) ] && [ "$(val $OUT/play1.txt sample_nospeed)" -eq 0 ]' \
+ok_if play-classic-every-sample '[ "$(val $OUT/play1.txt est_samples_ok)" -eq $((176 * 20)) ] && [ "$(val $OUT/play1.txt sample_nospeed)" -eq 0 ]' \
     "accepted=$(val $OUT/play1.txt est_samples_ok) of $((176 * 20)), nospeed=$(val $OUT/play1.txt sample_nospeed)"
 syncfail=$(field "$OUT/play1.txt" "play pace" failed)
 senderr=$(field "$OUT/play1.txt" "play sent" send_errors)
-check play-classic-paced '[ "$syncfail" = 0 ] && [ "$senderr" = 0 ]' "$(grep '^play pace' "$OUT/play1.txt"), send_errors $senderr"
+ok_if play-classic-paced '[ "$syncfail" = 0 ] && [ "$senderr" = 0 ]' "$(grep '^play pace' "$OUT/play1.txt"), send_errors $senderr"
 n=$(grep -c . "$OUT/player.log")
 want=$(( $(field "$OUT/play1.txt" "play sent" sent) - $(field "$OUT/play1.txt" "play sent" requests) ))
-check candump-sees-player '[ "$n" -eq "$want" ]' "$n player frames recorded of $want sent (requests excluded)"
+ok_if candump-sees-player '[ $((n + pdrop)) -eq "$want" ]' "$n player frames recorded + $pdrop dropped (counted) of $want sent (requests excluded)"
 emit "$OUT/ecu_out.log" ecu_out.log
 emit "$OUT/diag1.txt" diag1.txt
 
@@ -128,9 +218,9 @@ grep -E '^play (ring|wear) ' "$OUT/play1.txt" > "$OUT/outputs_vcan.txt"
 grep -E '^play (ring|wear) ' "$OUT/play_lb.txt" > "$OUT/outputs_lb.txt"
 nr=$(grep -c '^play ring' "$OUT/outputs_vcan.txt")
 nw=$(field "$OUT/play1.txt" "play wear_table" bins)
-check vcan-outputs-equal-loopback '[ "$nr" -eq 5 ] && [ "${nw:-0}" -gt 0 ] && cmp -s "$OUT/outputs_vcan.txt" "$OUT/outputs_lb.txt"' \
+ok_if vcan-outputs-equal-loopback '[ "$nr" -eq 5 ] && [ "${nw:-0}" -gt 0 ] && cmp -s "$OUT/outputs_vcan.txt" "$OUT/outputs_lb.txt"' \
     "$nr RING lines, $nw liner bins, table digest vcan $(field "$OUT/play1.txt" "play wear_table" digest) loopback $(field "$OUT/play_lb.txt" "play wear_table" digest)"
-check loopback-same-samples '[ "$(val $OUT/play_lb.txt est_samples_ok)" -eq "$(val $OUT/play1.txt est_samples_ok)" ]' \
+ok_if loopback-same-samples '[ "$(val $OUT/play_lb.txt est_samples_ok)" -eq "$(val $OUT/play1.txt est_samples_ok)" ]' \
     "loopback $(val $OUT/play_lb.txt est_samples_ok) vcan $(val $OUT/play1.txt est_samples_ok)"
 
 # ---- 3d. one sample per degree (full schedule) over vcan: the ECU's RING outputs, checked against
@@ -138,7 +228,7 @@ check loopback-same-samples '[ "$(val $OUT/play_lb.txt est_samples_ok)" -eq "$(v
 ecu_start full $LOSSLESS
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 12 --rate ecu --schedule full > "$OUT/play_full.txt" 2>&1
 ecu_stop
-check play-full-every-sample '[ "$(val $OUT/play_full.txt est_samples_ok)" -eq 8640 ] && [ "$(grep -c "^play ring" "$OUT/play_full.txt")" -eq 5 ]' \
+ok_if play-full-every-sample '[ "$(val $OUT/play_full.txt est_samples_ok)" -eq 8640 ] && [ "$(grep -c "^play ring" "$OUT/play_full.txt")" -eq 5 ]' \
     "accepted=$(val $OUT/play_full.txt est_samples_ok) of 8640, $(grep -c '^play ring' "$OUT/play_full.txt") RING lines"
 emit "$OUT/play_full.txt" play_full.txt
 
@@ -165,7 +255,7 @@ for c in "$OUT"/chunks/c*.log; do
     "$BIN/rw_hil" sync --can "$IF" "$nrx" > "$OUT/sync.txt" || { syncfail=$((syncfail + 1)); cat "$OUT/sync.txt"; }
     nrx=$((nrx + $(awk '{print $NF}' "$OUT/sync.txt")))
 done
-check canplayer-chunks-synced '[ "$syncfail" -eq 0 ]' "$(ls "$OUT"/chunks | wc -l) chunks of $CHUNK frames, $syncfail syncs failed"
+ok_if canplayer-chunks-synced '[ "$syncfail" -eq 0 ]' "$(ls "$OUT"/chunks | wc -l) chunks of $CHUNK frames, $syncfail syncs failed"
 "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag_replay.txt"
 ecu_stop
 emit "$OUT/diag_replay.txt" diag_replay.txt
@@ -173,13 +263,13 @@ emit "$OUT/diag_replay.txt" diag_replay.txt
 for k in est_samples_ok sample_nospeed est_cycles est_cycles_incomplete pcyl_ok est_gaps e2e_error e2e_lost rx_overflow; do
     a=$(val "$OUT/play1.txt" $k)
     b=$(val "$OUT/diag_replay.txt" $k)
-    check "canplayer-same-$k" '[ "$a" -eq "$b" ]' "play=$a canplayer=$b"
+    ok_if "canplayer-same-$k" '[ "$a" -eq "$b" ]' "play=$a canplayer=$b"
 done
 # the bus player reads the same log format
 ecu_start replay2 $LOSSLESS
 "$BIN/rw_hil" play --can "$IF" --replay "$OUT/player.log" --rate ecu --wait-ms 300 > "$OUT/replay2.txt" 2>&1
 ecu_stop
-check rs-play-replays-candump '[ "$(val $OUT/replay2.txt est_samples_ok)" -eq "$(val $OUT/play1.txt est_samples_ok)" ] && [ "$(val $OUT/replay2.txt est_gaps)" -eq "$(val $OUT/play1.txt est_gaps)" ] && [ "$(val $OUT/replay2.txt est_cycles)" -eq "$(val $OUT/play1.txt est_cycles)" ]' \
+ok_if rs-play-replays-candump '[ "$(val $OUT/replay2.txt est_samples_ok)" -eq "$(val $OUT/play1.txt est_samples_ok)" ] && [ "$(val $OUT/replay2.txt est_gaps)" -eq "$(val $OUT/play1.txt est_gaps)" ] && [ "$(val $OUT/replay2.txt est_cycles)" -eq "$(val $OUT/play1.txt est_cycles)" ]' \
     "samples $(val $OUT/replay2.txt est_samples_ok) vs $(val $OUT/play1.txt est_samples_ok), gaps $(val $OUT/replay2.txt est_gaps) vs $(val $OUT/play1.txt est_gaps), cycles $(val $OUT/replay2.txt est_cycles) vs $(val $OUT/play1.txt est_cycles)"
 
 # ---- 5. CAN FD layout, one sample per degree (lossless, paced by the ECU)
@@ -188,19 +278,19 @@ ecu_start fd --fd $LOSSLESS
 ecu_stop
 cat "$OUT/play_fd.txt"
 samples=$(( $(val $OUT/play_fd.txt est_samples_ok) + $(val $OUT/play_fd.txt sample_nospeed) ))
-check play-fd-every-sample '[ "$samples" -eq 7200 ] && [ "$(val $OUT/play_fd.txt est_gaps)" -eq 0 ] && [ "$(val $OUT/play_fd.txt e2e_error)" -eq 0 ]' \
+ok_if play-fd-every-sample '[ "$samples" -eq 7200 ] && [ "$(val $OUT/play_fd.txt est_gaps)" -eq 0 ] && [ "$(val $OUT/play_fd.txt e2e_error)" -eq 0 ]' \
     "accepted+nospeed=$samples of 7200, gaps=$(val $OUT/play_fd.txt est_gaps)"
-check play-fd-cycles '[ "$(val $OUT/play_fd.txt est_cycles)" -eq 9 ]' "est_cycles=$(val $OUT/play_fd.txt est_cycles)"
+ok_if play-fd-cycles '[ "$(val $OUT/play_fd.txt est_cycles)" -eq 9 ]' "est_cycles=$(val $OUT/play_fd.txt est_cycles)"
 figure latency_fd_us_paced "$(grep '^play latency_us' "$OUT/play_fd.txt") (--rate ecu: a wrap frame may queue behind its burst)"
 
 # ---- 6. throughput: one sample per degree in classic frames (3150 frames/s at 1050 rpm in real time)
 ecu_start tp_play
-candump -L "$IF,08FF1000:1FFFFFFF" "$IF,0CF00400:1FFFFFFF" > "$OUT/tp.log" &
-CD=$!
-listening $CD
+dump_start "$OUT/tp.log" -r 16777216 -L "$IF,08FF1000:1FFFFFFF" "$IF,0CF00400:1FFFFFFF"
+CD=$DUMP_PID
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 40 --schedule full --rate max > "$OUT/tp_play.txt" 2>&1
-kill $CD 2>/dev/null; wait $CD 2>/dev/null
 ecu_stop
+dump_stop $CD "$OUT/tp.log" "08FF1000#$MARK" "0CF00400#$MARK"
+figure throughput_recorded "candump recorded $(grep -c '08FF1000#' "$OUT/tp.log") pressure frames, dropped $DUMP_DROPPED"
 figure throughput_player "$(grep '^play duration_s' "$OUT/tp_play.txt"), ECU accepted $(val $OUT/tp_play.txt pcyl_ok) of $(field $OUT/tp_play.txt 'play sent' pcyl), rx_overflow $(val $OUT/tp_play.txt rx_overflow)"
 # canplayer -t: the recorded frames back to back, faster than the bus player can make them
 ecu_start tp_canplayer
@@ -208,7 +298,7 @@ n=$(grep -c '08FF1000#' "$OUT/tp.log")
 t0=$(now_ms)
 canplayer -t -I "$OUT/tp.log"
 t1=$(now_ms)
-sleep 1
+# the ECU answers the DIAG request after every frame queued before it: no sleep needed
 "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag_tp.txt"
 ecu_stop
 okf=$(val "$OUT/diag_tp.txt" pcyl_ok)
@@ -216,7 +306,7 @@ lost=$(( $(val $OUT/diag_tp.txt rx_overflow) + $(val $OUT/diag_tp.txt e2e_lost) 
 dt=$((t1 - t0)); [ "$dt" -gt 0 ] || dt=1
 figure throughput_canplayer "$n pressure frames in $dt ms = $((n * 1000 / dt)) frames/s offered; ECU accepted $okf, counted lost $lost (rx_overflow + e2e_lost + e2e_wrong_seq)"
 emit "$OUT/diag_tp.txt" diag_tp.txt
-check throughput-no-silent-loss '[ $((okf + lost)) -ge "$n" ]' "accepted $okf + counted lost $lost >= $n offered"
+ok_if throughput-no-silent-loss '[ $((okf + lost)) -ge "$n" ]' "accepted $okf + counted lost $lost >= $n offered"
 # the rate is a figure (speed is for benchmarks, not tests): real time needs 3150 frames/s
 figure throughput_canplayer_accepted_per_s "$((okf * 1000 / dt)) (real time needs 3150; accepted all: $([ "$okf" -eq "$n" ] && echo yes || echo no))"
 
@@ -229,57 +319,66 @@ cansend "$IF" 20000040#0000000000000000   # bus-off
 cansend "$IF" 20000004#0001000000000000   # controller: rx overflow
 cansend "$IF" 20000004#0010000000000000   # controller: rx error passive
 cansend "$IF" 20000008#0000000000000000   # protocol violation
-sleep 0.3
+# the 604 frames fit the ECU's socket queue (4 MiB) however slowly it runs; the DIAG request is
+# answered after all of them
 "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag_faults.txt"
-alive=$(timeout 2 candump -n 2 "$IF,10FF23A0:1FFFFFFF" | wc -l)
+alive=$(timeout 20 candump -n 2 "$IF,10FF23A0:1FFFFFFF" | wc -l)
 ecu_stop
 cat "$OUT/diag_faults.txt"
 D="$OUT/diag_faults.txt"
-check fault-bad-crc '[ "$(val $D e2e_error)" -eq 100 ]' "e2e_error=$(val $D e2e_error) of 100"
-check fault-wrong-dlc '[ "$(val $D dlc_error)" -eq 100 ]' "dlc_error=$(val $D dlc_error) of 100"
-check fault-foreign-sa '[ "$(val $D foreign_sa)" -eq 100 ]' "foreign_sa=$(val $D foreign_sa) of 100"
-check fault-bad-field '[ "$(val $D field_error)" -eq 50 ]' "field_error=$(val $D field_error) of 50"
-check fault-repeated-counter '[ "$(val $D e2e_repeated)" -ge 49 ]' "e2e_repeated=$(val $D e2e_repeated) of 50 (the first syncs)"
-check fault-counter-jump '[ "$(val $D e2e_wrong_seq)" -ge 49 ]' "e2e_wrong_seq=$(val $D e2e_wrong_seq) of 50"
-check fault-sample-na '[ "$(val $D sample_na)" -eq 100 ]' "sample_na=$(val $D sample_na) of 100"
-check fault-error-frames '[ "$(val $D err_frames)" -eq 4 ] && [ "$(val $D bus_off)" -ge 1 ] && [ "$(val $D rx_overflow)" -ge 1 ] && [ "$(val $D bus_warning)" -ge 1 ]' \
+ok_if fault-bad-crc '[ "$(val $D e2e_error)" -eq 100 ]' "e2e_error=$(val $D e2e_error) of 100"
+ok_if fault-wrong-dlc '[ "$(val $D dlc_error)" -eq 100 ]' "dlc_error=$(val $D dlc_error) of 100"
+ok_if fault-foreign-sa '[ "$(val $D foreign_sa)" -eq 100 ]' "foreign_sa=$(val $D foreign_sa) of 100"
+ok_if fault-bad-field '[ "$(val $D field_error)" -eq 50 ]' "field_error=$(val $D field_error) of 50"
+ok_if fault-repeated-counter '[ "$(val $D e2e_repeated)" -ge 49 ]' "e2e_repeated=$(val $D e2e_repeated) of 50 (the first syncs)"
+ok_if fault-counter-jump '[ "$(val $D e2e_wrong_seq)" -ge 49 ]' "e2e_wrong_seq=$(val $D e2e_wrong_seq) of 50"
+ok_if fault-sample-na '[ "$(val $D sample_na)" -eq 100 ]' "sample_na=$(val $D sample_na) of 100"
+ok_if fault-error-frames '[ "$(val $D err_frames)" -eq 4 ] && [ "$(val $D bus_off)" -ge 1 ] && [ "$(val $D rx_overflow)" -ge 1 ] && [ "$(val $D bus_warning)" -ge 1 ]' \
     "err_frames=$(val $D err_frames) bus_off=$(val $D bus_off) rx_overflow=$(val $D rx_overflow) bus_warning=$(val $D bus_warning)"
-check fault-nothing-reached-estimator '[ "$(val $D est_samples_ok)" -eq 0 ] && [ "$(val $D est_rej_range)" -eq 0 ]' \
+ok_if fault-nothing-reached-estimator '[ "$(val $D est_samples_ok)" -eq 0 ] && [ "$(val $D est_rej_range)" -eq 0 ]' \
     "est_samples_ok=$(val $D est_samples_ok) est_rej_range=$(val $D est_rej_range)"
-check fault-ecu-still-answers '[ "$alive" -eq 2 ]' "$alive STATUS frames after the faults"
+ok_if fault-ecu-still-answers '[ "$alive" -eq 2 ]' "$alive STATUS frames after the faults"
 figure faults_injected "crc 100 dlc 100 foreign 100 badfield 50 repeat 50 jump 50 na 50 errframes 4"
 figure faults_counted "$(tr '\n' ' ' < "$D")"
 
-# ---- 8. cangen floods the input identifiers while the engine runs; then the pressure stops
-ecu_start flood
-"$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 30 > "$OUT/flood_play.txt" 2>&1 &
+# ---- 8. cangen floods the input identifiers while the engine runs; then the pressure stops.  The
+# engine is played paced by the ECU, whose input timeouts are 10 s ($LOSSLESS): how many cycles are
+# estimated does not depend on how fast the guest runs.  Stale pressure and speed are waited for (the
+# 10 s timeouts after the last frame), not slept for.
+ecu_start flood $LOSSLESS
+"$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 30 --rate ecu > "$OUT/flood_play.txt" 2>&1 &
 PL=$!
-sleep 0.5
+wait_until 60 'has_socket $PL' || warn "flood: the player opened no socket within 60 s"
 cangen "$IF" -g 0 -p 10 -e -I 08FF1000 -L 8 -D r -n 5000
 cangen "$IF" -g 0 -p 10 -e -I 08FF1000 -L r -D r -n 2000
 cangen "$IF" -g 0 -p 10 -e -I 0CF004AA -L 8 -D r -n 2000    # EEC1 from a foreign node
 wait $PL
-sleep 0.4   # pressure and speed stop: stale
-"$BIN/rw_hil" diag --can "$IF" > "$OUT/diag_flood.txt"
-alive=$(timeout 2 candump -n 2 "$IF,10FF23A0:1FFFFFFF" | wc -l)
+t0=$(now_ms)
+stale_seen() {
+    "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag_flood.txt"
+    [ "$(val "$OUT/diag_flood.txt" pcyl_stale)" -ge 1 ] && [ "$(val "$OUT/diag_flood.txt" speed_stale)" -ge 1 ]
+}
+wait_until 60 stale_seen
+figure flood_stale_after_ms "$(($(now_ms) - t0)) (input timeouts 10000 ms)"
+alive=$(timeout 20 candump -n 2 "$IF,10FF23A0:1FFFFFFF" | wc -l)
 kill -0 "$ECU_PID" 2>/dev/null && running=1 || running=0
 ecu_stop
 cat "$OUT/diag_flood.txt"
 F="$OUT/diag_flood.txt"
-check flood-ecu-survives '[ "$running" -eq 1 ] && [ "$alive" -eq 2 ]' "running=$running, $alive STATUS frames after the flood"
+ok_if flood-ecu-survives '[ "$running" -eq 1 ] && [ "$alive" -eq 2 ]' "running=$running, $alive STATUS frames after the flood"
 # every flood frame is counted as some fault, or as lost in the socket queue (rx_overflow), or passed E2E
 # by chance (CRC-8: 1/256, then the counter window: 3/15)
 sum=$(( $(val $F e2e_error) + $(val $F e2e_repeated) + $(val $F e2e_wrong_seq) + $(val $F field_error) + $(val $F dlc_error) + $(val $F foreign_sa) + $(val $F rx_overflow) ))
-check flood-counted '[ "$sum" -ge 8900 ] && [ "$(val $F e2e_error)" -ge 1000 ] && [ "$(val $F dlc_error)" -ge 100 ] && [ "$(val $F foreign_sa)" -ge 100 ]' \
+ok_if flood-counted '[ "$sum" -ge 8900 ] && [ "$(val $F e2e_error)" -ge 1000 ] && [ "$(val $F dlc_error)" -ge 100 ] && [ "$(val $F foreign_sa)" -ge 100 ]' \
     "9000 flood frames: e2e_error=$(val $F e2e_error) wrong_seq=$(val $F e2e_wrong_seq) dlc_error=$(val $F dlc_error) foreign_sa=$(val $F foreign_sa) rx_overflow=$(val $F rx_overflow), sum $sum"
-check flood-engine-still-estimated '[ "$(val $F est_cycles)" -ge 20 ]' "est_cycles=$(val $F est_cycles) of 29"
-check flood-stale-pressure '[ "$(val $F pcyl_stale)" -ge 1 ] && [ "$(val $F speed_stale)" -ge 1 ]' \
+ok_if flood-engine-still-estimated '[ "$(val $F est_cycles)" -ge 20 ]' "est_cycles=$(val $F est_cycles) of 29"
+ok_if flood-stale-pressure '[ "$(val $F pcyl_stale)" -ge 1 ] && [ "$(val $F speed_stale)" -ge 1 ]' \
     "pcyl_stale=$(val $F pcyl_stale) speed_stale=$(val $F speed_stale)"
 grep -q '^state [0-9]* faults 0x[0-9a-f]*[13579bdf]$' "$OUT/flood.ecu" && stale_dm1=1 || stale_dm1=0
-check flood-dm1-stale-active '[ "$stale_dm1" -eq 1 ]' "$(grep '^state' "$OUT/flood.ecu")"
+ok_if flood-dm1-stale-active '[ "$stale_dm1" -eq 1 ]' "$(grep '^state' "$OUT/flood.ecu")"
 figure flood_counted "$(tr '\n' ' ' < "$F")"
 
-# ---- 9. wear record and authenticated service (issue 8)
+# ---- 9. wear record and authenticated service
 [ -f "$BIN/svc_tests.sh" ] && . "$BIN/svc_tests.sh"
 
 echo "RW_HIL_RESULT pass=$pass fail=$fail"

@@ -6,7 +6,10 @@
 # busybox-static initramfs holding the test binaries and can-utils with
 # their shared libraries.  The guest runs tests/hil/guest_tests.sh and
 # reports on the serial console; the host then decodes the ECU's frames
-# with ringwear.dbc (tests/hil/dbc_check.py).  Last line: N passed, M failed.
+# with ringwear.dbc (tests/hil/dbc_check.py).  The guest scripts use the
+# helpers of tests/sh/lib.sh, copied beside them.  The guest's figures (times,
+# rates, drops) are printed as `note:` lines, never asserted.  Last line:
+# N passed, M failed.
 #   BUILD=build bash tests/hil/hil.sh        (make hil)
 set -uo pipefail
 BUILD=${BUILD:-build}
@@ -15,16 +18,21 @@ mkdir -p "$H"
 root=$(cd "$(dirname "$0")/../.." && pwd)
 cd "$root" || exit 1
 BOOT_TIMEOUT=${RW_HIL_TIMEOUT:-900}
-pass=0
-fail=0
-note() { echo "hil: $*"; }
+. tests/sh/lib.sh
+
+# stop: count a failure that ends the run before any test ran
+stop() {
+    bad "$1" "${2:-}"
+    summary
+    exit 1
+}
 
 make --no-print-directory BUILD="$BUILD" "$BUILD/ringwear-ecu" "$H/rw_hil" >"$H/build.log" 2>&1 || {
-    tail -20 "$H/build.log"; echo "0 passed, 1 failed"; exit 1; }
+    tail -20 "$H/build.log"; stop "hil build"; }
 mkdir -p "$H/bin"
-cp "$BUILD/ringwear-ecu" "$H/rw_hil" host_sim/engines/study_5ring.ini tests/hil/svc_tests.sh "$H/bin/"
+cp "$BUILD/ringwear-ecu" "$H/rw_hil" host_sim/engines/study_5ring.ini tests/hil/svc_tests.sh tests/sh/lib.sh "$H/bin/"
 
-tally() { # tally FILE: count ok / FAIL lines
+tally() { # tally FILE: count its ok / FAIL lines as cases
     local p f
     p=$(grep -c '^ok ' "$1"); f=$(grep -c '^FAIL ' "$1")
     pass=$((pass + p)); fail=$((fail + f))
@@ -54,11 +62,11 @@ else
         apt-get update -qq >/dev/null 2>&1
         pkg=$(apt-cache depends linux-image-amd64 2>/dev/null | awk '/Depends: linux-image-[0-9]/{print $2; exit}')
     fi
-    if [ -z "$pkg" ]; then echo "hil: no linux-image-amd64 package known to apt"; echo "0 passed, 1 failed"; exit 1; fi
+    if [ -z "$pkg" ]; then stop "guest kernel" "no linux-image-amd64 package known to apt"; fi
     if [ ! -f "$K/$pkg/done" ]; then
         rm -rf "$K/$pkg" && mkdir -p "$K/$pkg"
         (cd "$K/$pkg" && apt-get download "$pkg" >download.log 2>&1) || {
-            cat "$K/$pkg/download.log"; echo "0 passed, 1 failed"; exit 1; }
+            cat "$K/$pkg/download.log"; stop "guest kernel" "apt-get download $pkg failed"; }
         dpkg-deb -x "$K/$pkg"/*.deb "$K/$pkg/x" && rm -f "$K/$pkg"/*.deb && touch "$K/$pkg/done"
     fi
     X="$K/$pkg/x"
@@ -83,7 +91,7 @@ else
         done
         order+=("$name")
     }
-    for m in can can-raw can-dev vcan; do add_mod "$m" || { echo "0 passed, 1 failed"; exit 1; }; done
+    for m in can can-raw can-dev vcan; do add_mod "$m" || stop "guest modules" "module $m"; done
     # binaries with their shared libraries
     add_bin() {
         local src=$1 lib
@@ -96,7 +104,7 @@ else
     for a in $("$R/bin/busybox" --list); do [ -e "$R/bin/$a" ] || ln -s busybox "$R/bin/$a"; done
     for b in candump cangen cansend canplayer; do add_bin "$(command -v $b)"; done
     rm -f "$R/bin/ip" && add_bin "$(command -v ip)"   # iproute2: busybox's ip cannot create vcan links
-    cp "$H/bin/"* "$R/hil/" && cp tests/hil/guest_tests.sh "$R/hil/"
+    cp "$H/bin/"* "$R/hil/" && cp tests/hil/guest_tests.sh "$R/hil/"   # lib.sh is in $H/bin
     for l in "$R/hil/ringwear-ecu" "$R/hil/rw_hil"; do
         for lib in $(ldd "$l" 2>/dev/null | grep -o '/[^ ]*'); do
             [ -e "$R$lib" ] || { mkdir -p "$R$(dirname "$lib")"; cp -L "$lib" "$R$lib"; }
@@ -119,26 +127,59 @@ else
     else
         (cd "$R" && find . | busybox cpio -o -H newc 2>/dev/null | gzip -1) >"$H/initrd.gz"
     fi
-    accel=tcg
-    [ -w /dev/kvm ] && accel=kvm
+    # RW_HIL_ACCEL=tcg forces the emulator (as on a CI runner without KVM: the slow case)
+    accel=${RW_HIL_ACCEL:-}
+    if [ -z "$accel" ]; then
+        accel=tcg
+        [ -w /dev/kvm ] && accel=kvm
+    fi
     note "kernel $(basename "$vmlinuz"), modules: ${order[*]}, initramfs $(du -k "$H/initrd.gz" | cut -f1) KiB, accel $accel"
+    # boot ACCEL: run the guest to its end; qemu's status, or 125 when a KVM guest printed nothing
+    # within 120 s (a /dev/kvm that cannot run it, as on some nested hosts: KVM boots in seconds)
+    boot() {
+        : >"$H/console.log"
+        timeout "$BOOT_TIMEOUT" qemu-system-x86_64 -accel "$1" -m 1024 -smp 2 -cpu max -display none -no-reboot \
+            -monitor none -serial "file:$H/console.log" -kernel "$vmlinuz" -initrd "$H/initrd.gz" \
+            -append "console=ttyS0 quiet loglevel=3 panic=-1" >"$H/qemu.log" 2>&1 &
+        local qpid=$!
+        if [ "$1" = kvm ] && ! wait_until 120 'grep -q "^RW_HIL_BOOTED" "$H/console.log" || ! kill -0 $qpid 2>/dev/null'; then
+            kill "$qpid" 2>/dev/null
+            wait "$qpid" 2>/dev/null
+            return 125
+        fi
+        wait "$qpid"
+    }
     t0=$(date +%s.%N)
-    timeout "$BOOT_TIMEOUT" qemu-system-x86_64 -accel "$accel" -m 1024 -smp 2 -cpu max -display none -no-reboot \
-        -monitor none -serial "file:$H/console.log" -kernel "$vmlinuz" -initrd "$H/initrd.gz" \
-        -append "console=ttyS0 quiet loglevel=3 panic=-1" >"$H/qemu.log" 2>&1
+    boot "$accel"
     rc=$?
+    if [ $rc -eq 125 ]; then
+        note "the KVM guest printed nothing in 120 s: booting it again under TCG"
+        accel=tcg
+        t0=$(date +%s.%N)
+        boot tcg
+        rc=$?
+    fi
     t1=$(date +%s.%N)
     tr -d '\r' <"$H/console.log" >"$H/console.txt" && mv "$H/console.txt" "$H/console.log"
     [ $rc -eq 0 ] || note "qemu exit status $rc (124 = timeout after ${BOOT_TIMEOUT}s)"
     booted=$(grep -m1 '^RW_HIL_BOOTED' "$H/console.log" | awk '{print $3}')
-    note "guest: booted to tests at ${booted:-?} s guest uptime; qemu ran $(awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.1f", b - a}') s wall in total"
+    note "guest ($accel): booted to tests at ${booted:-?} s guest uptime; qemu ran $(awk -v a="$t0" -v b="$t1" 'BEGIN{printf "%.1f", b - a}') s wall in total"
     echo "RW_HIL_FIGURE guest_boot_s ${booted:-?}" >>"$H/console.log"
-    grep '^RW_HIL_ERROR' "$H/console.log" && fail=$((fail + 1))
+    if grep '^RW_HIL_ERROR' "$H/console.log"; then bad "guest setup" "$(grep '^RW_HIL_ERROR' "$H/console.log" | tr '\n' ' ')"; fi
 fi
 
-grep -E '^(ok |FAIL |RW_HIL_FIGURE|play )' "$H/console.log"
-grep -q '^RW_HIL_RESULT' "$H/console.log" || { note "no RW_HIL_RESULT line: the tests did not finish"; fail=$((fail + 1)); }
+grep -E '^(ok |FAIL |RW_HIL_WARN|play )' "$H/console.log"
+sed -n 's/^RW_HIL_FIGURE /note: /p' "$H/console.log"
+g_pass=$(grep -c '^ok ' "$H/console.log")
+g_fail=$(grep -c '^FAIL ' "$H/console.log")
 tally "$H/console.log"
+# the guest's own count must be what came through the console (no line lost or garbled on the way)
+result=$(grep '^RW_HIL_RESULT' "$H/console.log" | tail -n 1)
+if [ -z "$result" ]; then
+    bad "guest finished" "no RW_HIL_RESULT line: the tests did not finish"
+elif [ "$result" != "RW_HIL_RESULT pass=$g_pass fail=$g_fail" ]; then
+    bad "guest count" "guest says '$result', the console shows $g_pass ok and $g_fail FAIL lines"
+fi
 
 # the ECU's frames, recorded by candump in the guest, decoded with the DBC on the host
 rm -rf "$H/out" && mkdir -p "$H/out"
@@ -169,7 +210,7 @@ PYEOF
     cat "$H/ref_check.log"
     tally "$H/ref_check.log"
 else
-    note "no full-schedule play output or ringsim compare failed: $(head -c 300 "$H/compare.err" 2>/dev/null)"; fail=$((fail + 1))
+    bad "ecu-vs-reference" "no full-schedule play output or ringsim compare failed: $(head -c 300 "$H/compare.err" 2>/dev/null)"
 fi
 if [ -s "$H/out/ecu_out.log" ]; then
     python3 tests/hil/dbc_check.py ringwear.dbc "$H/out/ecu_out.log" --diag "$H/out/diag1.txt" \
@@ -177,15 +218,15 @@ if [ -s "$H/out/ecu_out.log" ]; then
     cat "$H/dbc_check.log"
     tally "$H/dbc_check.log"
 else
-    note "no ECU output log came back"; fail=$((fail + 1))
+    bad "dbc-check" "no ECU output log came back"
 fi
-# the service frames (issue 8, tests/hil/svc_tests.sh) decoded with the DBC too
+# the service frames (tests/hil/svc_tests.sh) decoded with the DBC too
 if [ -s "$H/out/svc_out.log" ]; then
     python3 tests/hil/dbc_check.py ringwear.dbc "$H/out/svc_out.log" >"$H/dbc_check_svc.log" 2>&1
     sed 's/^\(ok\|FAIL\) */&svc-/' "$H/dbc_check_svc.log"
     tally "$H/dbc_check_svc.log"
 else
-    note "no service output log came back"; fail=$((fail + 1))
+    bad "dbc-check-svc" "no service output log came back"
 fi
-echo "$pass passed, $fail failed"
-[ $fail -eq 0 ]
+summary
+exit $?

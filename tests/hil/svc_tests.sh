@@ -1,6 +1,8 @@
 #!/bin/sh
-# HIL tests of the wear record and the authenticated service (issue 8), sourced by
-# tests/hil/guest_tests.sh (uses its IF, BIN, OUT, ok/bad/check, ecu_start/ecu_stop).
+# HIL tests of the wear record and the authenticated service, sourced by
+# tests/hil/guest_tests.sh (uses its IF, BIN, OUT, ecu_start/ecu_stop, dump_start/dump_stop and the
+# ok / ok_if of tests/sh/lib.sh).  The sleeps wait out the ECU's own timers (failure delay, lockout):
+# each is at least the time the ECU must let pass, so a slow guest only makes them longer than needed.
 # The ECU keeps its record in a file (--nvm) and holds the key (--key-file); the tester is
 # `rw_hil service` (host_sim/bus/rs_service.c) and cansend from can-utils the independent replayer.
 # Checks: the right key writes; a wrong key, a replayed response (cansend, and against a fresh
@@ -30,34 +32,33 @@ tcover() {
 sres() { awk '$1 == "service" && $2 == "result" {v = $3} END {print (v == "" ? "none" : v)}' "$1"; }
 sread() { svc read > "$OUT/$1.txt" 2>&1; }
 
-candump -r 16777216 -L "$IF,000000A0:000000FF" > "$OUT/svc_out.log" &   # the ECU's frames, for the DBC check
-SCD=$!
+dump_start "$OUT/svc_out.log" -r 16777216 -L "$IF,000000A0:000000FF"   # the ECU's frames, for the DBC check
+SCD=$DUMP_PID
 ecu_start svc1 $SVC
 svc --key-file "$SK" write liner 5 1234 --save "$OUT/svc_write.frames" > "$OUT/svc_w1.txt" 2>&1; rc1=$?
 svc --key-file "$SK" write ring 2 777 > "$OUT/svc_w2.txt" 2>&1; rc2=$?
 sread svc_r0
-check svc-right-key-writes '[ $rc1 -eq 0 ] && [ $rc2 -eq 0 ] && [ "$(tsum $OUT/svc_r0.txt)" = "2:2011" ]' \
+ok_if svc-right-key-writes '[ $rc1 -eq 0 ] && [ $rc2 -eq 0 ] && [ "$(tsum $OUT/svc_r0.txt)" = "2:2011" ]' \
     "write liner 5 = 1234 pm: $(sres $OUT/svc_w1.txt), ring 2 = 777 pm: $(sres $OUT/svc_w2.txt); table read back nonzero:sum $(tsum $OUT/svc_r0.txt)"
 T0=$(tsum "$OUT/svc_r0.txt")
 
 # 1. a wrong key
 svc --key-file "$SB" clear > "$OUT/svc_bad.txt" 2>&1; rc=$?
 sread svc_r1
-check svc-wrong-key-fails '[ $rc -eq 1 ] && [ "$(sres $OUT/svc_bad.txt)" = bad_mac ] && [ "$(tsum $OUT/svc_r1.txt)" = "$T0" ]' \
+ok_if svc-wrong-key-fails '[ $rc -eq 1 ] && [ "$(sres $OUT/svc_bad.txt)" = bad_mac ] && [ "$(tsum $OUT/svc_r1.txt)" = "$T0" ]' \
     "clear with a wrong key: $(sres $OUT/svc_bad.txt), table $(tsum $OUT/svc_r1.txt)"
 
 # 2. a replayed response: the recorded frames of the write, by cansend with no challenge, then
 #    against a fresh challenge for the same write
 sleep 0.5
 sed -n '2,4p' "$OUT/svc_write.frames" | while read -r fr; do cansend "$IF" "$fr"; done
-sleep 0.3
-sread svc_r2
-check svc-replay-cansend-fails '[ "$(sval $OUT/svc_r2.txt no_challenge)" -eq 1 ] && [ "$(sval $OUT/svc_r2.txt auth_fail)" -eq 2 ] && [ "$(tsum $OUT/svc_r2.txt)" = "$T0" ]' \
+sread svc_r2   # the read request is handled after the replayed frames
+ok_if svc-replay-cansend-fails '[ "$(sval $OUT/svc_r2.txt no_challenge)" -eq 1 ] && [ "$(sval $OUT/svc_r2.txt auth_fail)" -eq 2 ] && [ "$(tsum $OUT/svc_r2.txt)" = "$T0" ]' \
     "no_challenge $(sval $OUT/svc_r2.txt no_challenge), auth_fail $(sval $OUT/svc_r2.txt auth_fail), table $(tsum $OUT/svc_r2.txt)"
 sleep 0.8
 svc replay "$OUT/svc_write.frames" --challenge > "$OUT/svc_replay.txt" 2>&1; rc=$?
 sread svc_r3
-check svc-replay-fresh-challenge-fails '[ $rc -eq 1 ] && [ "$(sres $OUT/svc_replay.txt)" = bad_mac ] && [ "$(tsum $OUT/svc_r3.txt)" = "$T0" ]' \
+ok_if svc-replay-fresh-challenge-fails '[ $rc -eq 1 ] && [ "$(sres $OUT/svc_replay.txt)" = bad_mac ] && [ "$(tsum $OUT/svc_r3.txt)" = "$T0" ]' \
     "old response to a new challenge: $(sres $OUT/svc_replay.txt), table $(tsum $OUT/svc_r3.txt)"
 
 # 3. a burst of guesses: lockout; even the right key is refused; an ECU restart keeps it
@@ -66,31 +67,31 @@ svc guess 20 > "$OUT/svc_guess.txt" 2>&1; rc=$?
 svc --key-file "$SK" clear > "$OUT/svc_locked.txt" 2>&1; rcl=$?
 sread svc_r4
 G=$(cat "$OUT/svc_guess.txt")
-check svc-burst-locks-out '[ $rc -eq 1 ] && grep -q " ok 0 " "$OUT/svc_guess.txt" && grep -q "status .* locked 1" "$OUT/svc_r4.txt" && [ "$(sval $OUT/svc_r4.txt lockouts)" -eq 1 ]' \
+ok_if svc-burst-locks-out '[ $rc -eq 1 ] && grep -q " ok 0 " "$OUT/svc_guess.txt" && grep -q "status .* locked 1" "$OUT/svc_r4.txt" && [ "$(sval $OUT/svc_r4.txt lockouts)" -eq 1 ]' \
     "$G; lockouts $(sval $OUT/svc_r4.txt lockouts)"
-check svc-right-key-refused-while-locked '[ $rcl -eq 1 ] && [ "$(sres $OUT/svc_locked.txt)" = locked ] && [ "$(tsum $OUT/svc_r4.txt)" = "$T0" ]' \
+ok_if svc-right-key-refused-while-locked '[ $rcl -eq 1 ] && [ "$(sres $OUT/svc_locked.txt)" = locked ] && [ "$(tsum $OUT/svc_r4.txt)" = "$T0" ]' \
     "right key during the lockout: $(sres $OUT/svc_locked.txt), table $(tsum $OUT/svc_r4.txt)"
 ecu_stop
 ecu_start svc2 $SVC
 svc --key-file "$SK" clear > "$OUT/svc_locked2.txt" 2>&1
 sread svc_r5
-check svc-lockout-survives-restart '[ "$(sres $OUT/svc_locked2.txt)" = locked ] && [ "$(tsum $OUT/svc_r5.txt)" = "$T0" ] && [ "$(sval $OUT/svc_r5.txt boots)" -eq 2 ]' \
+ok_if svc-lockout-survives-restart '[ "$(sres $OUT/svc_locked2.txt)" = locked ] && [ "$(tsum $OUT/svc_r5.txt)" = "$T0" ] && [ "$(sval $OUT/svc_r5.txt boots)" -eq 2 ]' \
     "after a restart: $(sres $OUT/svc_locked2.txt), table $(tsum $OUT/svc_r5.txt) (persisted), boots $(sval $OUT/svc_r5.txt boots)"
 
 # 4. the lockout ends; the right key clears; the log shows it (over CAN, and after a restart)
 sleep 5.5
 svc --key-file "$SK" clear > "$OUT/svc_clear.txt" 2>&1; rc=$?
 sread svc_r6
-check svc-right-key-clears '[ $rc -eq 0 ] && [ "$(sres $OUT/svc_clear.txt)" = ok ] && [ "$(tsum $OUT/svc_r6.txt)" = "0:0" ]' \
+ok_if svc-right-key-clears '[ $rc -eq 0 ] && [ "$(sres $OUT/svc_clear.txt)" = ok ] && [ "$(tsum $OUT/svc_r6.txt)" = "0:0" ]' \
     "clear after the lockout: $(sres $OUT/svc_clear.txt), table $(tsum $OUT/svc_r6.txt)"
-check svc-log-shows-clear 'grep -q "^service log age 0 op clear .* seq 3 .* entries 3$" "$OUT/svc_r6.txt"' \
+ok_if svc-log-shows-clear 'grep -q "^service log age 0 op clear .* seq 3 .* entries 3$" "$OUT/svc_r6.txt"' \
     "$(grep '^service log age 0' "$OUT/svc_r6.txt")"
 ecu_stop
-check svc-shutdown-commit 'grep -q "^nvm record_seq" "$OUT/svc2.ecu" && grep -q "commit_errors 0 " "$OUT/svc2.ecu"' \
+ok_if svc-shutdown-commit 'grep -q "^nvm record_seq" "$OUT/svc2.ecu" && grep -q "commit_errors 0 " "$OUT/svc2.ecu"' \
     "$(grep '^nvm' "$OUT/svc2.ecu")"
 ecu_start svc3 $SVC
 sread svc_r7
-check svc-clear-persisted '[ "$(tsum $OUT/svc_r7.txt)" = "0:0" ] && grep -q "^service log age 0 op clear" "$OUT/svc_r7.txt" && grep -q "^service log age 2 op write table 0 index 5" "$OUT/svc_r7.txt"' \
+ok_if svc-clear-persisted '[ "$(tsum $OUT/svc_r7.txt)" = "0:0" ] && grep -q "^service log age 0 op clear" "$OUT/svc_r7.txt" && grep -q "^service log age 2 op write table 0 index 5" "$OUT/svc_r7.txt"' \
     "after a restart: table $(tsum $OUT/svc_r7.txt), $(grep -c '^service log age' "$OUT/svc_r7.txt") log entries"
 
 # 5. power cut (kill -9) right after a write: the write was committed before its RESULT
@@ -99,16 +100,16 @@ kill -KILL "$ECU_PID" 2>/dev/null; wait "$ECU_PID" 2>/dev/null; ECU_PID=
 ecu_start svc4 $SVC
 sread svc_r8
 ecu_stop
-check svc-kill9-keeps-write '[ "$(sres $OUT/svc_w3.txt)" = ok ] && grep -q "^service liner 9 4242$" "$OUT/svc_r8.txt" && [ "$(tsum $OUT/svc_r8.txt)" = "1:4242" ]' \
+ok_if svc-kill9-keeps-write '[ "$(sres $OUT/svc_w3.txt)" = ok ] && grep -q "^service liner 9 4242$" "$OUT/svc_r8.txt" && [ "$(tsum $OUT/svc_r8.txt)" = "1:4242" ]' \
     "write then kill -9: $(sres $OUT/svc_w3.txt), after restart table $(tsum $OUT/svc_r8.txt)"
 
 # 6. a truncated NVM file: empty table, NVM fault in STATUS and DM1 (SPN 520196 = 0x7F004, FMI 12)
 truncate -s 100 "$NVM"
 ecu_start svc5 $SVC
-timeout 5 candump -n 6 "$IF,18FECAA0:1FFFFFFF" > "$OUT/svc_dm1.txt" 2>&1
+timeout 30 candump -n 6 "$IF,18FECAA0:1FFFFFFF" > "$OUT/svc_dm1.txt" 2>&1   # DM1 every 1 s
 sread svc_r9
 ecu_stop
-check svc-truncated-nvm-fault 'grep -q "status .* nvm_fault 1" "$OUT/svc_r9.txt" && [ "$(tsum $OUT/svc_r9.txt)" = "0:0" ] && grep -qi "04 F0 EC" "$OUT/svc_dm1.txt"' \
+ok_if svc-truncated-nvm-fault 'grep -q "status .* nvm_fault 1" "$OUT/svc_r9.txt" && [ "$(tsum $OUT/svc_r9.txt)" = "0:0" ] && grep -qi "04 F0 EC" "$OUT/svc_dm1.txt"' \
     "$(grep '^service status' "$OUT/svc_r9.txt"); DM1 520196 seen $(grep -ci '04 F0 EC' "$OUT/svc_dm1.txt") of $(grep -c . "$OUT/svc_dm1.txt") DM1 frames"
 # 7. the estimator's wear goes into the record: the engine played for 6 cycles, a shutdown
 #    (SIGTERM: the deferred wear deposited, then the commit), a restart: the table read back holds
@@ -127,9 +128,9 @@ sread est_r3
 ecu_stop
 n1=$(tsum "$OUT/est_r1.txt" | cut -d: -f1); s1=$(tsum "$OUT/est_r1.txt" | cut -d: -f2); s3=$(tsum "$OUT/est_r3.txt" | cut -d: -f2)
 s2=$(tsum "$OUT/est_r2.txt" | cut -d: -f2)
-check svc-estimator-wear-persists '[ "${n1:-0}" -gt 10 ] && tcover "$OUT/est_r2.txt" "$OUT/est_r1.txt" && [ "${s2:-0}" -gt "${s1:-0}" ] && [ "${s3:-0}" -gt "${s2:-0}" ]' \
+ok_if svc-estimator-wear-persists '[ "${n1:-0}" -gt 10 ] && tcover "$OUT/est_r2.txt" "$OUT/est_r1.txt" && [ "${s2:-0}" -gt "${s1:-0}" ] && [ "${s3:-0}" -gt "${s2:-0}" ]' \
     "after 6 cycles nonzero:sum $(tsum $OUT/est_r1.txt) pm, after a restart $(tsum $OUT/est_r2.txt), after 3 more cycles $(tsum $OUT/est_r3.txt)"
 
-kill $SCD 2>/dev/null; wait $SCD 2>/dev/null
+dump_stop $SCD "$OUT/svc_out.log" "1FFFFFA0#$MARK"
 emit "$OUT/svc_out.log" svc_out.log
 figure svc_counters_end "$(grep '^service counter' "$OUT/svc_r8.txt" | awk '{printf "%s %s ", $3, $4}')"
