@@ -50,14 +50,19 @@ softnet_dropped() {
 has_socket() { ls -l "/proc/$1/fd" 2>/dev/null | grep -q 'socket:'; }
 
 # dump_start FILE CANDUMP-ARGS...: candump -d (with drop counts) in the background into FILE, its pid
-# in DUMP_PID; returns once the kernel lists its filters (/proc/net/can/rcvlist_*, one per interface
-# argument): from then on it sees every frame.  (A fixed 0.2-0.3 s sleep raced on a slow guest.)
+# in DUMP_PID; returns once the kernel lists its filters (/proc/net/can/rcvlist_*, one per filter):
+# from then on it sees every frame.  (A fixed 0.2-0.3 s sleep raced on a slow guest.)  A log that is
+# replayed takes one interface argument with all its filters: one socket keeps the bus order, while
+# candump reads several sockets in turns, one frame each, and a starved candump reorders them.
 dump_start() {
     _f=$1
     shift
     _want=0
     for _a in "$@"; do
-        case "$_a" in "$IF" | "$IF",*) _want=$((_want + 1)) ;; esac
+        case "$_a" in
+            "$IF") _want=$((_want + 1)) ;;
+            "$IF",*) _want=$((_want + $(echo "${_a#*,}" | tr ',' '\n' | grep -c .))) ;;
+        esac
     done
     _before=$(raw_receivers)
     candump -d "$@" > "$_f" 2> "$_f.err" &
@@ -125,7 +130,7 @@ dump_stop() {
 # with its input timeouts lengthened to 10 s ($LOSSLESS), since a guest starved for more than 50 ms
 # would otherwise see the pressure / EEC1 go stale and drop samples (sample_nospeed, a gap, an
 # incomplete cycle).  The real-time run is kept as a measured figure (RW_HIL_FIGURE), not a check;
-# the timeouts themselves are checked in test 8.
+# the stale-input detection itself is checked in test 8 (on the lengthened timeouts).
 LOSSLESS="--timeouts 10000,10000,10000"
 CHUNK=64
 ecu_start() { # ecu_start NAME [ECU OPTIONS...]: returns once the ECU sends (its socket bound, filters set)
@@ -182,13 +187,13 @@ ecu_stop
 ecu_start play $LOSSLESS
 dump_start "$OUT/ecu_out.log" -r 16777216 -L "$IF,000000A0:000000FF"
 CD1=$DUMP_PID
-dump_start "$OUT/player.log" -r 16777216 -L "$IF,08FF1000:1FFFFFFF" "$IF,0CF00400:1FFFFFFF" "$IF,18FEEE00:1FFFFFFF"
+dump_start "$OUT/player.log" -r 16777216 -L "$IF,08FF1000:1FFFFFFF,0CF00400:1FFFFFFF,18FEEE00:1FFFFFFF"
 CD2=$DUMP_PID
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 20 --rate ecu --log "$OUT/play1.candump" > "$OUT/play1.txt" 2>&1
 "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag1.txt"
 ecu_stop
 dump_stop $CD1 "$OUT/ecu_out.log" "1FFFFFA0#$MARK"
-dump_stop $CD2 "$OUT/player.log" "08FF1000#$MARK" "0CF00400#$MARK" "18FEEE00#$MARK"
+dump_stop $CD2 "$OUT/player.log" "08FF1000#$MARK"
 pdrop=$DUMP_DROPPED
 cat "$OUT/play1.txt"
 ok_if play-classic-cycles '[ "$(val $OUT/play1.txt est_cycles)" -eq 19 ]' "est_cycles=$(val $OUT/play1.txt est_cycles)"
@@ -255,7 +260,8 @@ for c in "$OUT"/chunks/c*.log; do
     "$BIN/rw_hil" sync --can "$IF" "$nrx" > "$OUT/sync.txt" || { syncfail=$((syncfail + 1)); cat "$OUT/sync.txt"; }
     nrx=$((nrx + $(awk '{print $NF}' "$OUT/sync.txt")))
 done
-ok_if canplayer-chunks-synced '[ "$syncfail" -eq 0 ]' "$(ls "$OUT"/chunks | wc -l) chunks of $CHUNK frames, $syncfail syncs failed"
+nchunks=$(ls "$OUT"/chunks | wc -l)
+ok_if canplayer-chunks-synced '[ "$nchunks" -gt 0 ] && [ "$syncfail" -eq 0 ]' "$nchunks chunks of $CHUNK frames, $syncfail syncs failed"
 "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag_replay.txt"
 ecu_stop
 emit "$OUT/diag_replay.txt" diag_replay.txt
@@ -285,11 +291,11 @@ figure latency_fd_us_paced "$(grep '^play latency_us' "$OUT/play_fd.txt") (--rat
 
 # ---- 6. throughput: one sample per degree in classic frames (3150 frames/s at 1050 rpm in real time)
 ecu_start tp_play
-dump_start "$OUT/tp.log" -r 16777216 -L "$IF,08FF1000:1FFFFFFF" "$IF,0CF00400:1FFFFFFF"
+dump_start "$OUT/tp.log" -r 16777216 -L "$IF,08FF1000:1FFFFFFF,0CF00400:1FFFFFFF"
 CD=$DUMP_PID
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 40 --schedule full --rate max > "$OUT/tp_play.txt" 2>&1
 ecu_stop
-dump_stop $CD "$OUT/tp.log" "08FF1000#$MARK" "0CF00400#$MARK"
+dump_stop $CD "$OUT/tp.log" "08FF1000#$MARK"
 figure throughput_recorded "candump recorded $(grep -c '08FF1000#' "$OUT/tp.log") pressure frames, dropped $DUMP_DROPPED"
 figure throughput_player "$(grep '^play duration_s' "$OUT/tp_play.txt"), ECU accepted $(val $OUT/tp_play.txt pcyl_ok) of $(field $OUT/tp_play.txt 'play sent' pcyl), rx_overflow $(val $OUT/tp_play.txt rx_overflow)"
 # canplayer -t: the recorded frames back to back, faster than the bus player can make them
@@ -306,7 +312,7 @@ lost=$(( $(val $OUT/diag_tp.txt rx_overflow) + $(val $OUT/diag_tp.txt e2e_lost) 
 dt=$((t1 - t0)); [ "$dt" -gt 0 ] || dt=1
 figure throughput_canplayer "$n pressure frames in $dt ms = $((n * 1000 / dt)) frames/s offered; ECU accepted $okf, counted lost $lost (rx_overflow + e2e_lost + e2e_wrong_seq)"
 emit "$OUT/diag_tp.txt" diag_tp.txt
-ok_if throughput-no-silent-loss '[ $((okf + lost)) -ge "$n" ]' "accepted $okf + counted lost $lost >= $n offered"
+ok_if throughput-no-silent-loss '[ "$n" -gt 0 ] && [ $((okf + lost)) -ge "$n" ]' "accepted $okf + counted lost $lost >= $n offered"
 # the rate is a figure (speed is for benchmarks, not tests): real time needs 3150 frames/s
 figure throughput_canplayer_accepted_per_s "$((okf * 1000 / dt)) (real time needs 3150; accepted all: $([ "$okf" -eq "$n" ] && echo yes || echo no))"
 
@@ -354,12 +360,15 @@ cangen "$IF" -g 0 -p 10 -e -I 08FF1000 -L r -D r -n 2000
 cangen "$IF" -g 0 -p 10 -e -I 0CF004AA -L 8 -D r -n 2000    # EEC1 from a foreign node
 wait $PL
 t0=$(now_ms)
-stale_seen() {
-    "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag_flood.txt"
-    [ "$(val "$OUT/diag_flood.txt" pcyl_stale)" -ge 1 ] && [ "$(val "$OUT/diag_flood.txt" speed_stale)" -ge 1 ]
+# stale now: a STATUS frame with neither STATUS_PcylFresh nor STATUS_SpeedFresh (bits 16, 17) set (a
+# stale counter may have counted a pause of the player under load: the counters are no proof of now)
+stale_now() {
+    _st=$(timeout 20 candump -L -n 1 "$IF,10FF23A0:1FFFFFFF" | sed 's/.*#//')
+    [ -n "$_st" ] && [ $((0x$(echo "$_st" | cut -c5-6) & 3)) -eq 0 ]
 }
-wait_until 60 stale_seen
+wait_until 60 stale_now || warn "flood: pressure and speed still fresh 60 s after the play"
 figure flood_stale_after_ms "$(($(now_ms) - t0)) (input timeouts 10000 ms)"
+"$BIN/rw_hil" diag --can "$IF" > "$OUT/diag_flood.txt"
 alive=$(timeout 20 candump -n 2 "$IF,10FF23A0:1FFFFFFF" | wc -l)
 kill -0 "$ECU_PID" 2>/dev/null && running=1 || running=0
 ecu_stop

@@ -81,7 +81,7 @@ nr=0
 for i in 1 2 3 4 5; do head -1 "$T/warm/ring${i}_wear.csv" 2>/dev/null | grep -qx 'x_m,y_m,wear_m' && nr=$((nr + 1)); done
 [ "$nr" -eq 5 ] && ok "ring1..5_wear.csv" || bad "ring1..5_wear.csv" "$nr of 5"
 # total column = sum of the ring columns, every row
-awk -F, 'NR > 1 && NF > 1 { s = $4 + $5 + $6 + $7 + $8; d = s - $3; if (d < 0) d = -d; if (d > 1e-5 * ($3 + 1e-30) + 1e-15) bad++ } END { exit bad > 0 }' \
+awk -F, 'NR > 1 && NF > 1 { n++; s = $4 + $5 + $6 + $7 + $8; d = s - $3; if (d < 0) d = -d; if (d > 1e-5 * ($3 + 1e-30) + 1e-15) bad++ } END { exit bad > 0 || n == 0 }' \
     "$T/warm/liner_wear.csv" && ok "liner_wear.csv: total = sum of ring columns" || bad "liner_wear.csv: total = sum of ring columns"
 
 w160=$(jnum "$W" wear_at_160mm_m)
