@@ -108,6 +108,16 @@ void rw_test_run(const char *name, void (*fn)(void))
     rw_test_puts("\n");
 }
 
+void rw_test_fail(const char *name, const char *why)
+{
+    ++g_failed;
+    rw_test_puts("FAIL ");
+    rw_test_puts(name);
+    rw_test_puts(": ");
+    rw_test_puts(why);
+    rw_test_puts("\n");
+}
+
 static void rw_test_fail_head(const char *file, int line, const char *expr)
 {
     char b[32];

@@ -24,6 +24,8 @@ typedef void (*rw_test_write_fn)(const char *s);
 
 void rw_test_begin(rw_test_write_fn write, const char *suite);
 void rw_test_run(const char *name, void (*fn)(void));
+/* Count a failed case NAME that could not run, with the reason (e.g. the suite's setup failed). */
+void rw_test_fail(const char *name, const char *why);
 int rw_test_end(void);
 
 /* Check primitives (use the macros). */

@@ -127,15 +127,10 @@ else
     else
         (cd "$R" && find . | busybox cpio -o -H newc 2>/dev/null | gzip -1) >"$H/initrd.gz"
     fi
-    # RW_HIL_ACCEL=tcg forces the emulator (as on a CI runner without KVM: the slow case)
-    accel=${RW_HIL_ACCEL:-}
-    if [ -z "$accel" ]; then
-        accel=tcg
-        [ -w /dev/kvm ] && accel=kvm
-    fi
+    accel=${RW_HIL_ACCEL:-tcg}
     note "kernel $(basename "$vmlinuz"), modules: ${order[*]}, initramfs $(du -k "$H/initrd.gz" | cut -f1) KiB, accel $accel"
-    # boot ACCEL: run the guest to its end; qemu's status, or 125 when a KVM guest printed nothing
-    # within 120 s (a /dev/kvm that cannot run it, as on some nested hosts: KVM boots in seconds)
+    # boot ACCEL: run the guest to its end; qemu's status, or 125 when a KVM guest (RW_HIL_ACCEL=kvm)
+    # printed nothing within 120 s (a /dev/kvm that cannot run it, as on some nested hosts)
     boot() {
         : >"$H/console.log"
         timeout "$BOOT_TIMEOUT" qemu-system-x86_64 -accel "$1" -m 1024 -smp 2 -cpu max -display none -no-reboot \
