@@ -127,6 +127,9 @@ else
     else
         (cd "$R" && find . | busybox cpio -o -H newc 2>/dev/null | gzip -1) >"$H/initrd.gz"
     fi
+    # TCG by default: on this workplace's machines /dev/kvm exists but a KVM guest hangs before
+    # its init runs (no console output in 10 min), while TCG boots in ~3 s.  RW_HIL_ACCEL=kvm
+    # opts in where KVM works.
     accel=${RW_HIL_ACCEL:-tcg}
     note "kernel $(basename "$vmlinuz"), modules: ${order[*]}, initramfs $(du -k "$H/initrd.gz" | cut -f1) KiB, accel $accel"
     # boot ACCEL: run the guest to its end; qemu's status, or 125 when a KVM guest (RW_HIL_ACCEL=kvm)
