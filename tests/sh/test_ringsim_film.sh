@@ -388,11 +388,11 @@ expect "missing h0" 2 "missing --h0-m" "$RS" film --width-m 1e-3
 expect "missing face" 2 "missing the face" "$RS" film --h0-m 1e-6
 expect "unknown option" 2 "unknown option '--bogus'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --bogus
 expect "value missing" 2 "needs a value" "$RS" film --h0-m 1e-6 --width-m
-expect "bad number" 2 "option '--speed-mps': expected a number" "$RS" film --h0-m 1e-6 --width-m 1e-3 --speed-mps fast
-expect "negative width" 2 "option '--width-m'" "$RS" film --h0-m 1e-6 --width-m -1e-3
-expect "bad nx" 2 "option '--nx': expected an integer" "$RS" film --h0-m 1e-6 --width-m 1e-3 --nx 1
-expect "bad nx text" 2 "option '--nx'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --nx 10.5
-expect "bad cavitation" 2 "expected 'reynolds' or 'jfo'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --cavitation elrod
+expect "bad number" 2 "film: --speed-mps: expected a number in \[-100, 100\], got 'fast'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --speed-mps fast
+expect "negative width" 2 "film: --width-m: expected a number in \(0, 1\]" "$RS" film --h0-m 1e-6 --width-m -1e-3
+expect "bad nx" 2 "film: --nx: expected an integer in \[2, 100000\], got '1'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --nx 1
+expect "bad nx text" 2 "film: --nx: expected an integer .* got '10.5'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --nx 10.5
+expect "bad cavitation" 2 "--cavitation: expected reynolds or jfo, got 'elrod'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --cavitation elrod
 expect "fill without jfo" 2 "--fill-in needs --cavitation jfo" "$RS" film --h0-m 1e-6 --width-m 1e-3 --fill-in 0.5
 expect "crown too large" 2 "crown height" "$RS" film --h0-m 1e-6 --width-m 1e-3 --crown-m 2e-3
 expect "crown offset outside" 2 "crown position" "$RS" film --h0-m 1e-6 --width-m 1e-3 --crown-m 1e-6 --crown-offset-m 1e-3
@@ -402,14 +402,14 @@ expect "profile and crown" 2 "excludes" "$RS" film --h0-m 1e-6 --profile-file "$
 expect "p-cav above p-in" 2 "--p-cav-pa" "$RS" film --h0-m 1e-6 --width-m 1e-3 --p-cav-pa 1e5
 expect "smooth needs h0 > 0" 2 "--smooth needs" "$RS" film --h0-m -1e-7 --width-m 1e-3 --smooth
 expect "ring without engine" 2 "--ring needs --engine" "$RS" film --h0-m 1e-6 --ring 1
-expect "ring out of range" 2 "option '--ring'" "$RS" film --h0-m 1e-6 --engine "$ENGINE" --ring 6
+expect "ring out of range" 2 "film: --ring: expected 1..5" "$RS" film --h0-m 1e-6 --engine "$ENGINE" --ring 6
 expect "bore options with ny 1" 2 "need --ny > 1" "$RS" film --h0-m 1e-6 --width-m 1e-3 --bore-orders 2:1e-6:0
 expect "ny > 1 without length" 2 "needs --length-m" "$RS" film --h0-m 1e-6 --width-m 1e-3 --ny 8
-expect "bad bore orders" 2 "--bore-orders': expected K:AMP_M" "$RS" film --h0-m 1e-6 --width-m 1e-3 --ny 8 --bore-m 0.28 --bore-orders 2:1e-6
-expect "bad bore order number" 2 "--bore-orders'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --ny 8 --bore-m 0.28 --bore-orders 0:1e-6:0
+expect "bad bore orders" 2 "--bore-orders: expected K:AMP_M:PHASE_DEG.* got '2:1e-6'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --ny 8 --bore-m 0.28 --bore-orders 2:1e-6
+expect "bad bore order number" 2 "--bore-orders: expected .* got '0:1e-6:0'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --ny 8 --bore-m 0.28 --bore-orders 0:1e-6:0
 expect "length with bore" 2 "excludes the bore" "$RS" film --h0-m 1e-6 --width-m 1e-3 --ny 8 --length-m 0.1 --bore-m 0.28
 expect "e-star with e-ring" 2 "excludes" "$RS" film --h0-m 1e-6 --width-m 1e-3 --e-star-pa 1e11 --e-ring-pa 2e11
-expect "bad nu" 2 "option '--nu-ring'" "$RS" film --h0-m 1e-6 --width-m 1e-3 --nu-ring 0.5
+expect "bad nu" 2 "film: --nu-ring: expected a number in \[0, 0.5\)" "$RS" film --h0-m 1e-6 --width-m 1e-3 --nu-ring 0.5
 # ---- bad input files: exit 1, one line naming file and line
 printf 'x_m,dh_m\n0,0\n1e-3,abc\n' >"$T/bad1.csv"
 expect "profile bad number" 1 "bad1.csv:3: field 'dh_m'" "$RS" film --h0-m 1e-6 --profile-file "$T/bad1.csv"
@@ -418,7 +418,7 @@ expect "profile bad header" 1 "bad2.csv:2: expected header 'x_m,dh_m'" "$RS" fil
 printf 'x_m,dh_m\n0,0\n2e-3,1e-6\n1e-3,0\n' >"$T/bad3.csv"
 expect "profile not increasing" 1 "bad3.csv:4: field 'x_m'.*strictly increasing" "$RS" film --h0-m 1e-6 --profile-file "$T/bad3.csv"
 expect "profile too short for the face" 1 "does not cover the face" "$RS" film --h0-m 1e-6 --profile-file "$T/barrel.csv" --width-m 5e-3 --profile-x0-m 2.2e-3
-expect "profile missing" 1 "cannot open" "$RS" film --h0-m 1e-6 --profile-file "$T/none.csv"
+expect "profile missing" 3 "cannot open" "$RS" film --h0-m 1e-6 --profile-file "$T/none.csv"
 sed 's/^crown_offset_m = 0  /crown_offset_m = 1e-4/' "$ENGINE" >"$T/bad.ini"
 expect "engine with bad face key" 1 "bad.ini:[0-9]+: \[ring.2\] key 'crown_offset_m'" "$RS" film --h0-m 1e-6 --engine "$T/bad.ini" --ring 1
 # non-convergence: JSON printed, exit 1, one line

@@ -64,7 +64,7 @@ expect "bad stages" 2 "--stages: expected an integer" "$RS" wear --engine "$ENGI
 expect "bad fill" 2 "--fill-start: expected a number" "$RS" wear --engine "$ENGINE" --hours 1 --start cold --fill-start 0 --out "$T/never"
 expect "step not dividing 720" 2 "does not divide 720" "$RS" wear --engine "$ENGINE" --hours 1 --step-deg 0.7 --out "$T/never"
 expect "fit with out" 2 "--fit-kappa runs the warm reference only" "$RS" wear --engine "$ENGINE" --hours 400 --fit-kappa --out "$T/never"
-expect "missing engine file" 1 "^ringsim: .*nonexistent" "$RS" wear --engine "$T/nonexistent.ini" --hours 1 --out "$T/never" --quiet
+expect "missing engine file" 3 "^ringsim: .*nonexistent.*cannot open" "$RS" wear --engine "$T/nonexistent.ini" --hours 1 --out "$T/never" --quiet
 
 # ---- 400 h warm on the default mesh
 t0=$SECONDS
