@@ -16,7 +16,7 @@ BUILD=${BUILD:-build}
 export BUILD
 LOGS=$BUILD/test-logs
 mkdir -p "$LOGS"
-rm -f "$LOGS"/*.log   # no suite may read a log of an earlier run
+rm -f "$LOGS"/*.log "$LOGS"/*.rc   # no suite may read a log of an earlier run
 t_start=$SECONDS
 total_pass=0
 total_fail=0
@@ -51,7 +51,28 @@ run() {
     local log="$LOGS/$name.log"
     local t0=$SECONDS
     "$@" >"$log" 2>&1
-    local rc=$?
+    tally "$name" "$log" $? $((SECONDS - t0)) ""
+}
+
+# run_bg NAME CMD...: start a suite in the background (it waits on emulated hardware most of
+# the time); collect NAME adds its counts when it is done
+run_bg() {
+    local name=$1; shift
+    local log="$LOGS/$name.log"
+    ( t0=$SECONDS; "$@" >"$log" 2>&1; echo "$? $((SECONDS - t0))" >"$LOGS/$name.rc" ) &
+    bg_pids+=("$!")
+}
+collect() {
+    local name=$1 rc secs
+    wait "${bg_pids[@]}" 2>/dev/null
+    read -r rc secs <"$LOGS/$name.rc" || { rc=1; secs=0; }
+    tally "$name" "$LOGS/$name.log" "$rc" "$secs" ", in the background"
+}
+bg_pids=()
+
+# tally NAME LOG RC SECONDS NOTE: the counts of one finished suite
+tally() {
+    local name=$1 log=$2 rc=$3 secs=$4 how=$5
     local line p f
     line=$(grep -E '^([A-Za-z_-]+: )?[0-9]+ passed, [0-9]+ failed' "$log" | tail -n 1)
     if [ -n "$line" ]; then
@@ -68,17 +89,21 @@ run() {
     total_fail=$((total_fail + f))
     if [ "$f" -ne 0 ]; then
         failed_names+=("$name")
-        printf 'FAIL %-28s %4d passed, %d failed (%ds) - last lines of %s:\n' "$name" "$p" "$f" $((SECONDS - t0)) "$log"
+        printf 'FAIL %-28s %4d passed, %d failed (%ds%s) - last lines of %s:\n' "$name" "$p" "$f" "$secs" "$how" "$log"
         tail -n 25 "$log" | sed 's/^/    /'
     else
-        printf 'ok   %-28s %4d passed (%ds)\n' "$name" "$p" $((SECONDS - t0))
+        printf 'ok   %-28s %4d passed (%ds%s)\n' "$name" "$p" "$secs" "$how"
     fi
     return 0
 }
 
 prereq deps bash tests/tools/ensure_deps.sh
+hil_started=0
 if prereq host-build make --no-print-directory -j2 BUILD="$BUILD" all &&
     host_tests=$(make -s --no-print-directory BUILD="$BUILD" print-host-tests) && [ -n "$host_tests" ]; then
+    # the HIL guest (QEMU, TCG) beside the other suites: its checks are robust to a loaded host
+    run_bg hil make --no-print-directory BUILD="$BUILD" hil
+    hil_started=1
     run unit-host "$BUILD/tests/unit_host"
     for t in $host_tests; do
         run "host-$(basename "$t")" "$t"
@@ -98,11 +123,15 @@ run target-test make --no-print-directory BUILD="$BUILD" target-test
 run target-counts-match-host bash -c "h=\$(grep -E '^[0-9]+ passed' '$LOGS/unit-host.log'); t=\$(grep -E '^[0-9]+ passed' '$LOGS/target-test.log'); echo \"host=[\$h] target=[\$t]\"; [ -n \"\$h\" ] && [ \"\$h\" = \"\$t\" ]"
 run lint make --no-print-directory BUILD="$BUILD" lint
 run fuzz make --no-print-directory BUILD="$BUILD" fuzz
-run hil make --no-print-directory BUILD="$BUILD" hil
 for t in tests/sh/test_*.sh; do
     [ -f "$t" ] || continue
     run "sh-$(basename "$t" .sh)" bash "$t"
 done
+if [ "$hil_started" -eq 1 ]; then
+    collect hil
+else
+    skip hil "the host build failed"
+fi
 
 if [ ${#failed_names[@]} -ne 0 ]; then
     echo "failed suites: ${failed_names[*]}"

@@ -267,7 +267,7 @@ static int emit(const cycle_args_t *a, const rs_pipeline_t *pl, const rs_cycle_r
     rs_err_t err;
     rs_status_t st;
     err.msg[0] = '\0';
-    if (rs_mkdir1(a->out) != 0 || (st = rs_cycle_write(a->out, res, &err)) != RS_OK) {
+    if (rs_mkdir1(a->out) != 0 || rs_cycle_write(a->out, res, &err) != RS_OK) {
         fprintf(stderr, "ringsim: cycle: cannot write to '%s'%s%s\n", a->out, err.msg[0] ? ": " : "", err.msg);
         return RS_EXIT_IO;
     }

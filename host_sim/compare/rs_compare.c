@@ -64,8 +64,10 @@ rs_status_t rs_compare_ref_liner(const rs_config_t *cfg, const rw_cal_t *cal, co
     return RS_OK;
 }
 
+/* one estimator sample per ring and crank degree (cppcheck misses the reads through e->rec) */
 typedef struct {
-    double h_min_m, w_asp_n, f_n, h0_m;
+    // cppcheck-suppress unusedStructMember
+    double h_min_m, w_asp_n, f_n;
 } cmp_rec_t;
 
 /* The command line. */
@@ -148,7 +150,6 @@ static rs_status_t run_estimator(const cmp_args_t *a, const rs_pipeline_t *pl, c
             const long s = k - (n - 719L);
             for (r = 0; r < (int)RW_CAL_RINGS; ++r) {
                 e->rec[r][s].h_min_m = e->model.out[r].h_min_m;
-                e->rec[r][s].h0_m = e->model.out[r].h0_m;
                 e->rec[r][s].w_asp_n = e->model.out[r].w_asp_n;
                 e->rec[r][s].f_n = e->model.out[r].f_hydro_n + e->model.out[r].f_asp_n;
             }

@@ -60,22 +60,22 @@ typedef enum {
 
 /** One option.  `given` is set by rs_cli_parse (count of occurrences). */
 typedef struct {
-    const char *name; /**< "--engine"; NULL ends the table */
-    rs_cli_kind_t kind;
+    const char *name;     /**< "--engine"; NULL ends the table */
     void *dst;
     double lo, hi;        /**< RS_CLI_DBL / RS_CLI_INT range (INT: whole numbers, |x| < 2^31) */
-    unsigned bounds;      /**< RS_CLI_LO_OPEN | RS_CLI_HI_OPEN */
     const char *choices;  /**< RS_CLI_CHOICE: names separated by '|' */
+    rs_cli_kind_t kind;
+    unsigned bounds;      /**< RS_CLI_LO_OPEN | RS_CLI_HI_OPEN */
     int given;
 } rs_cli_opt_t;
 
-#define RS_OPT_FLAG(n, p) {(n), RS_CLI_FLAG, (p), 0.0, 0.0, 0u, NULL, 0}
-#define RS_OPT_STR(n, p) {(n), RS_CLI_STR, (p), 0.0, 0.0, 0u, NULL, 0}
-#define RS_OPT_DBL(n, p, lo, hi) {(n), RS_CLI_DBL, (p), (lo), (hi), 0u, NULL, 0}
-#define RS_OPT_DBLB(n, p, lo, hi, b) {(n), RS_CLI_DBL, (p), (lo), (hi), (b), NULL, 0}
-#define RS_OPT_INT(n, p, lo, hi) {(n), RS_CLI_INT, (p), (double)(lo), (double)(hi), 0u, NULL, 0}
-#define RS_OPT_CHOICE(n, p, ch) {(n), RS_CLI_CHOICE, (p), 0.0, 0.0, 0u, (ch), 0}
-#define RS_OPT_END {NULL, RS_CLI_FLAG, NULL, 0.0, 0.0, 0u, NULL, 0}
+#define RS_OPT_FLAG(n, p) {(n), (p), 0.0, 0.0, NULL, RS_CLI_FLAG, 0u, 0}
+#define RS_OPT_STR(n, p) {(n), (p), 0.0, 0.0, NULL, RS_CLI_STR, 0u, 0}
+#define RS_OPT_DBL(n, p, lo, hi) {(n), (p), (lo), (hi), NULL, RS_CLI_DBL, 0u, 0}
+#define RS_OPT_DBLB(n, p, lo, hi, b) {(n), (p), (lo), (hi), NULL, RS_CLI_DBL, (b), 0}
+#define RS_OPT_INT(n, p, lo, hi) {(n), (p), (double)(lo), (double)(hi), NULL, RS_CLI_INT, 0u, 0}
+#define RS_OPT_CHOICE(n, p, ch) {(n), (p), 0.0, 0.0, (ch), RS_CLI_CHOICE, 0u, 0}
+#define RS_OPT_END {NULL, NULL, 0.0, 0.0, NULL, RS_CLI_FLAG, 0u, 0}
 
 /** A program (or verb) for the parser. */
 typedef struct {
