@@ -15,7 +15,7 @@ bash host_sim/plots/plot_cycle.sh "$OUT/cycle" "$OUT"
 # several minutes (docs/LUBRICATION.md)
 "$BUILD/ringsim" cycle --engine "$ENGINE" --out "$OUT/cycle_gap" --ny 8 --rigid --quiet > /dev/null
 bash host_sim/plots/plot_cycle.sh --fields-only "$OUT/cycle_gap" "$OUT"
-# wear (issue 5): 400 h warm on the default mesh (Table 2's hours; Figs. 17, 19, 20, 22) and a
+# wear: 400 h warm on the default mesh (Table 2's hours; Figs. 17, 19, 20, 22) and a
 # 150 s cold start (Fig. 21) on the coarser mesh of tests/sh/test_ringsim_wear.sh (run time)
 "$BUILD/ringsim" wear --engine "$ENGINE" --hours 400 --ntheta 180 --out "$OUT/wear" --quiet > /dev/null   # 2-deg bins show the gaps; summary: $OUT/wear/wear.json
 "$BUILD/ringsim" wear --engine "$ENGINE" --hours 1 --start cold --duration-s 150 --nx 40 --step-deg 2 --rigid \
