@@ -4,6 +4,7 @@
 #include "rs_play.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -387,25 +388,45 @@ static int parse_log_line(const char *line, double *t_s, rw_can_frame_t *f)
     return rw_can_len_valid(f->len, (f->flags & RW_CAN_F_FD) != 0) ? 0 : -1;
 }
 
+/* the longest log a replay paces: a day after its first frame [s] */
+#define REPLAY_SPAN_MAX_S 86400.0
+
+/* Send a candump -L log; returns an exit status: RS_EXIT_OK, RS_EXIT_IO (cannot read the log),
+ * RS_EXIT_FAIL (a timestamp that is not finite, runs backwards or lies beyond
+ * REPLAY_SPAN_MAX_S after the first frame: FILE:LINE on stderr, nothing more is sent). */
 static int replay(play_t *p, const char *path, double speedup)
 {
     FILE *in = fopen(path, "r");
     char line[512];
-    double t_first = -1.0;
+    double t_first = 0.0;
+    double t_last = 0.0;
+    int have_first = 0;
+    unsigned long line_no = 0u;
     uint64_t t0 = now_us();
     rw_can_frame_t f;
     if (in == NULL) {
         fprintf(stderr, "%s: --replay %s: %s\n", p->prog, path, strerror(errno));
-        return -1;
+        return RS_EXIT_IO;
     }
     while (fgets(line, sizeof line, in) != NULL) {
         double t;
+        line_no++;
         if (parse_log_line(line, &t, &f) != 0) {
             continue;
         }
-        if (t_first < 0.0) {
-            t_first = t;
+        if (!isfinite(t) || t < 0.0 || (have_first && (t < t_last || t - t_first > REPLAY_SPAN_MAX_S))) {
+            fprintf(stderr, "%s: %s:%lu: timestamp %g s %s\n", p->prog, path, line_no, t,
+                    !isfinite(t) || t < 0.0 ? "is not a time"
+                    : t < t_last             ? "is before the previous frame's"
+                                             : "lies more than a day after the first frame");
+            fclose(in);
+            return RS_EXIT_FAIL;
         }
+        if (!have_first) {
+            t_first = t;
+            have_first = 1;
+        }
+        t_last = t;
         if (speedup > 0.0) {
             sleep_until_us(t0 + (uint64_t)((t - t_first) * 1e6 / speedup));
         }
@@ -418,7 +439,7 @@ static int replay(play_t *p, const char *path, double speedup)
         drain(p);
     }
     fclose(in);
-    return 0;
+    return RS_EXIT_OK;
 }
 
 static void request_diag(play_t *p, unsigned wait_ms)
@@ -845,7 +866,7 @@ int rs_play_cmd(const char *prog, int argc, char **argv)
     }
     t_start = now_us();
     if (a.replay != NULL) {
-        rc = replay(&p, a.replay, a.speedup) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+        rc = replay(&p, a.replay, a.speedup);
     } else {
         rc = play_engine(&p, &a);
     }

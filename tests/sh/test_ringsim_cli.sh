@@ -119,5 +119,14 @@ fi
 "$RS" gas --engine "$ENGINE" --out "$T/run3" >"$T/json3" 2>"$T/err3"
 if grep -q "cycle 1:" "$T/err3" && [ "$(wc -l <"$T/json3")" -eq 1 ]; then ok "progress on stderr"; else bad "progress on stderr"; fi
 
+# play --replay: a timestamp that is not finite, runs backwards or lies beyond a day after the
+# first frame is bad input, named by file and line (it used to hang or overflow the pacing clock)
+printf '(1700000000.000000) vcan0 18FF21F9#0102030405060708\n(nan) vcan0 18FF21F9#0102030405060708\n' >"$T/r_nan.log"
+printf '(1700000000.000000) vcan0 18FF21F9#0102030405060708\n(1699999990.000000) vcan0 18FF21F9#0102030405060708\n' >"$T/r_back.log"
+printf '(1700000000.000000) vcan0 18FF21F9#01020304\n(1e300) vcan0 18FF21F9#01020304\n' >"$T/r_huge.log"
+expect "replay nan timestamp" 1 "r_nan.log:2: timestamp" timeout 20 "$RS" play --can loopback --replay "$T/r_nan.log"
+expect "replay backward timestamp" 1 "r_back.log:2: timestamp .* before" timeout 20 "$RS" play --can loopback --replay "$T/r_back.log"
+expect "replay huge timestamp" 1 "r_huge.log:2: timestamp" timeout 20 "$RS" play --can loopback --replay "$T/r_huge.log"
+
 summary
 exit $?
