@@ -409,7 +409,10 @@ static int run_op(svc_tool_t *t, const char *prog, char **pos, int n, int challe
             fprintf(stderr, "%s: %s: expected liner or ring, got '%s'\n", prog, pos[0], pos[1]);
             return RS_EXIT_USAGE;
         }
-        if (rs_cli_long(prog, "INDEX", pos[2], 0, 255, &index) != 0 ||
+        /* liner entries: bin * sectors + sector; ring entries: one per ring of the record */
+        if (rs_cli_long(prog, "INDEX", pos[2], 0,
+                        ring ? (long)RW_WEAR_REC_RINGS - 1 : (long)(RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS) - 1,
+                        &index) != 0 ||
             rs_cli_num(prog, "PM", pos[3], 0.0, SVC_PM_MAX, 0u, &pm) != 0) {
             return RS_EXIT_USAGE;
         }

@@ -113,6 +113,13 @@ expect "play unknown option" 2 "ringsim play: unknown option '--speed'" "$RS" pl
 expect "service no truncation" 2 "ringsim service: --sa: expected an integer in \[0, 255\]" "$RS" service --can "$NOCAN" --sa 0x1F9 read
 expect "service trailing garbage" 2 "ringsim service: --timeout-ms: expected an integer" "$RS" service --can "$NOCAN" --timeout-ms 5s read
 expect "service bad argument" 2 "ringsim service: INDEX: expected an integer in \[0, 255\]" "$RS" service --can "$NOCAN" write liner 256 1
+# the cases of the service-write finding: an index past the table is not truncated into it
+# (300 used to write entry 44), a negative value is not wrapped (-1 used to become 4.3 mm)
+expect "service write liner 300 refused" 2 "ringsim service: INDEX: expected an integer in \[0, 255\], got '300'" "$RS" service --can "$NOCAN" write liner 300 5
+expect "service write ring 5 refused" 2 "ringsim service: INDEX: expected an integer in \[0, 4\], got '5'" "$RS" service --can "$NOCAN" write ring 5 5
+expect "service write -1 refused" 2 "ringsim service: .*'-1'" "$RS" service --can "$NOCAN" write liner 3 -1
+expect "service ecu address checked" 2 "ringsim service: --ecu: expected an integer in \[0, 255\], got '999'" "$RS" service --can "$NOCAN" --ecu 999 read
+expect "service timeout checked" 2 "ringsim service: --timeout-ms: expected an integer in \[1, 3600000\], got '0'" "$RS" service --can "$NOCAN" --timeout-ms 0 read
 expect "service unknown option" 2 "ringsim service: unknown option '--key'" "$RS" service --can "$NOCAN" --key k read
 expect "ringwear-ecu integer trailing garbage" 2 "ringwear-ecu: --commit-cycles: expected an integer" "$ECU" --can "$NOCAN" --nvm "$T/n" --commit-cycles 10x
 expect "ringwear-ecu out of range" 2 "ringwear-ecu: --timeouts: expected P,S,E" "$ECU" --can "$NOCAN" --timeouts 50,100,70000
