@@ -15,6 +15,7 @@ SB="$OUT/svc_bad.key"
 NVM="$OUT/svc.nvm"
 printf '000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1f\n' > "$SK"
 printf '000102030405060708090a0b0c0d0e0f101112131415161718191a1b1c1d1e1e\n' > "$SB"
+chmod 600 "$SK" "$SB"   # the tools refuse a key file others may write
 rm -f "$NVM"
 # failure delay 300 ms (doubling), lockout 5 s, no challenge gap: short enough for a test
 SVC="--nvm $NVM --key-file $SK --svc-times 300,5000,0"

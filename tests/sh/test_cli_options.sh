@@ -144,6 +144,14 @@ expect "ringwear-ecu missing key file" 3 "nope.key" "$ECU" --can "$NOCAN" --nvm 
 expect "rw_hil service missing key file" 3 "nope.key" "$HIL" service --can "$NOCAN" --key-file "$T/nope.key" clear
 printf 'zz\n' >"$T/bad.key"
 expect "key file with bad contents: 1" 1 "bad.key" "$ECU" --can "$NOCAN" --nvm "$T/n" --key-file "$T/bad.key"
+# a key file others may write, or an all-zero placeholder, is not a key
+printf '000102030405060708090a0b0c0d0e0f\n' >"$T/ww.key"
+chmod 666 "$T/ww.key"
+expect "world-writable key file refused" 1 "ww.key': writable by group or others" "$ECU" --can "$NOCAN" --nvm "$T/n" --key-file "$T/ww.key"
+expect "world-writable key file refused (service)" 1 "ww.key': writable by group or others" "$RS" service --can "$NOCAN" --key-file "$T/ww.key" clear
+printf '00000000000000000000000000000000\n' >"$T/zero.key"
+chmod 600 "$T/zero.key"
+expect "all-zero key file refused" 1 "zero.key': all bytes zero" "$ECU" --can "$NOCAN" --nvm "$T/n" --key-file "$T/zero.key"
 
 # ---- progress: one updating line on a terminal (script(1) gives the program a pty), nothing else
 W="wear --engine $E --hours 1 --start cold --duration-s 20 --stages 2 --nx 4 --step-deg 10 --cycles 2 --rigid"
