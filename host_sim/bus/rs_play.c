@@ -713,7 +713,9 @@ static int play_engine(play_t *p, const play_args_t *a)
     }
     rpm = cfg.speed_rpm;
     if (a->trace != NULL) {
-        if ((st = rs_trace_load(a->trace, &tr, &err)) != RS_OK) {
+        if ((st = rs_trace_load(a->trace, &tr, &err)) != RS_OK ||
+            (st = rs_trace_check_cycle(&tr, a->trace, &err)) != RS_OK) {
+            rs_trace_free(&tr);
             return rs_cli_error(p->prog, st, &err);
         }
         if (tr.has_speed) {

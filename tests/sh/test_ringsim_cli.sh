@@ -119,6 +119,14 @@ fi
 "$RS" gas --engine "$ENGINE" --out "$T/run3" >"$T/json3" 2>"$T/err3"
 if grep -q "cycle 1:" "$T/err3" && [ "$(wc -l <"$T/json3")" -eq 1 ]; then ok "progress on stderr"; else bad "progress on stderr"; fi
 
+# a trace that cannot stand for a whole cycle (2 samples, or only 0..9.5 deg) is refused, not
+# interpolated across 710 deg and reported converged
+printf 'crank_deg,p_cyl_pa\n0,1e5\n360,1e7\n' >"$T/two.csv"
+awk 'BEGIN { print "crank_deg,p_cyl_pa"; for (i = 0; i <= 19; ++i) printf "%.1f,%g\n", i * 0.5, 1e5 + 1e4 * i }' >"$T/short_span.csv"
+expect "gas: 2-sample trace refused" 1 "two.csv: 2 samples leave a gap of 360 deg" "$RS" gas --engine "$ENGINE" --trace "$T/two.csv" --out "$T/never1" --quiet
+expect "gas: 0..9.5 deg trace refused" 1 "short_span.csv: 20 samples leave a gap of 710.5 deg after 9.5 deg" "$RS" gas --engine "$ENGINE" --trace "$T/short_span.csv" --out "$T/never2" --quiet
+expect "play: 0..9.5 deg trace refused" 1 "short_span.csv: 20 samples leave a gap" timeout 20 "$RS" play --can loopback --engine "$ENGINE" --trace "$T/short_span.csv"
+
 # play --replay: a timestamp that is not finite, runs backwards or lies beyond a day after the
 # first frame is bad input, named by file and line (it used to hang or overflow the pacing clock)
 printf '(1700000000.000000) vcan0 18FF21F9#0102030405060708\n(nan) vcan0 18FF21F9#0102030405060708\n' >"$T/r_nan.log"

@@ -46,7 +46,8 @@ rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double l
         return st;
     }
     if (trace_path != NULL) {
-        if ((st = rs_trace_load(trace_path, &pl->trace, err)) != RS_OK) {
+        if ((st = rs_trace_load(trace_path, &pl->trace, err)) != RS_OK ||
+            (st = rs_trace_check_cycle(&pl->trace, trace_path, err)) != RS_OK) {
             return st;
         }
         pl->rpm = (rpm > 0.0) ? rpm : (pl->trace.has_speed ? pl->trace.speed_rpm : pl->cfg.speed_rpm);

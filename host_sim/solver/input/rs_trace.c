@@ -202,6 +202,30 @@ out:
     return st;
 }
 
+rs_status_t rs_trace_check_cycle(const rs_trace_t *tr, const char *name, rs_err_t *err)
+{
+    size_t i;
+    size_t at = 0;
+    double widest = 0.0;
+    if (tr == NULL || tr->n < 1) {
+        return rs_fail(err, RS_E_VALUE, "%s: no samples", name);
+    }
+    for (i = 0; i < tr->n; ++i) {
+        const double next = i + 1 < tr->n ? tr->crank_deg[i + 1] : tr->crank_deg[0] + 720.0;
+        if (next - tr->crank_deg[i] > widest) {
+            widest = next - tr->crank_deg[i];
+            at = i;
+        }
+    }
+    if (widest > RS_TRACE_CYCLE_MAX_GAP_DEG) {
+        return rs_fail(err, RS_E_VALUE,
+                       "%s: %lu samples leave a gap of %.4g deg after %.4g deg; a cycle trace needs a "
+                       "sample at least every %g deg over 0..720 deg",
+                       name, (unsigned long)tr->n, widest, tr->crank_deg[at], RS_TRACE_CYCLE_MAX_GAP_DEG);
+    }
+    return RS_OK;
+}
+
 rs_status_t rs_trace_load(const char *path, rs_trace_t *tr, rs_err_t *err)
 {
     char *buf = NULL;

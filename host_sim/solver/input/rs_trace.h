@@ -54,6 +54,18 @@ rs_status_t rs_trace_parse(const char *name, const char *text, rs_trace_t *tr, r
 /** Release the arrays; tr becomes empty.  NULL-safe. */
 void rs_trace_free(rs_trace_t *tr);
 
+/** The widest gap a trace used as one periodic cycle may have [deg] (the synthetic trace's
+ *  coarsest step): a wider one would be interpolated across, silently. */
+#define RS_TRACE_CYCLE_MAX_GAP_DEG 10.0
+
+/**
+ * Check that tr can stand for one whole periodic cycle: no gap between neighbouring samples,
+ * the wrap from the last sample to the first + 720 deg included, wider than
+ * RS_TRACE_CYCLE_MAX_GAP_DEG (so at least 72 samples).  RS_OK, or RS_E_VALUE with a line
+ * "NAME: ..." naming the widest gap.
+ */
+rs_status_t rs_trace_check_cycle(const rs_trace_t *tr, const char *name, rs_err_t *err);
+
 /** Periodic linear interpolation at any crank angle [deg] (reduced mod 720). */
 double rs_trace_p_pa(const rs_trace_t *tr, double crank_deg);
 
