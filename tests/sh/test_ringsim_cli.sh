@@ -127,6 +127,10 @@ expect "gas: 2-sample trace refused" 1 "two.csv: 2 samples leave a gap of 360 de
 expect "gas: 0..9.5 deg trace refused" 1 "short_span.csv: 20 samples leave a gap of 710.5 deg after 9.5 deg" "$RS" gas --engine "$ENGINE" --trace "$T/short_span.csv" --out "$T/never2" --quiet
 expect "play: 0..9.5 deg trace refused" 1 "short_span.csv: 20 samples leave a gap" timeout 20 "$RS" play --can loopback --engine "$ENGINE" --trace "$T/short_span.csv"
 
+# a trace in bar under the p_cyl_pa header (1..133 "Pa") is refused, not run to negative blowby
+"$RS" trace --engine "$ENGINE" 2>/dev/null | awk -F, 'NR == 1 { print; next } { printf "%s,%.4f,%s\n", $1, $2 / 1e5, $3 }' >"$T/bar.csv"
+expect "gas: trace in bar refused" 1 "bar.csv: p_cyl_pa .* below 10000 Pa absolute.*bar or MPa" "$RS" gas --engine "$ENGINE" --trace "$T/bar.csv" --out "$T/never3" --quiet
+
 # play --replay: a timestamp that is not finite, runs backwards or lies beyond a day after the
 # first frame is bad input, named by file and line (it used to hang or overflow the pacing clock)
 printf '(1700000000.000000) vcan0 18FF21F9#0102030405060708\n(nan) vcan0 18FF21F9#0102030405060708\n' >"$T/r_nan.log"

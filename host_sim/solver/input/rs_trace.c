@@ -217,6 +217,14 @@ rs_status_t rs_trace_check_cycle(const rs_trace_t *tr, const char *name, rs_err_
             at = i;
         }
     }
+    for (i = 0; i < tr->n; ++i) {
+        if (tr->p_pa[i] < RS_TRACE_CYCLE_P_MIN_PA) {
+            return rs_fail(err, RS_E_VALUE,
+                           "%s: p_cyl_pa %.4g Pa at %.4g deg is below %g Pa absolute: p_cyl_pa is the absolute "
+                           "pressure in Pa (is the trace in bar or MPa?)",
+                           name, tr->p_pa[i], tr->crank_deg[i], RS_TRACE_CYCLE_P_MIN_PA);
+        }
+    }
     if (widest > RS_TRACE_CYCLE_MAX_GAP_DEG) {
         return rs_fail(err, RS_E_VALUE,
                        "%s: %lu samples leave a gap of %.4g deg after %.4g deg; a cycle trace needs a "

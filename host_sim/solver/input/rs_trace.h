@@ -57,12 +57,16 @@ void rs_trace_free(rs_trace_t *tr);
 /** The widest gap a trace used as one periodic cycle may have [deg] (the synthetic trace's
  *  coarsest step): a wider one would be interpolated across, silently. */
 #define RS_TRACE_CYCLE_MAX_GAP_DEG 10.0
+/** The lowest absolute cylinder pressure a cycle trace may hold [Pa]: 0.1 bar, well below any
+ *  intake stroke; a trace written in bar (1..200) or MPa (0.1..20) falls below it. */
+#define RS_TRACE_CYCLE_P_MIN_PA 1.0e4
 
 /**
  * Check that tr can stand for one whole periodic cycle: no gap between neighbouring samples,
  * the wrap from the last sample to the first + 720 deg included, wider than
- * RS_TRACE_CYCLE_MAX_GAP_DEG (so at least 72 samples).  RS_OK, or RS_E_VALUE with a line
- * "NAME: ..." naming the widest gap.
+ * RS_TRACE_CYCLE_MAX_GAP_DEG (so at least 72 samples), and no pressure below
+ * RS_TRACE_CYCLE_P_MIN_PA (a trace in bar or MPa).  RS_OK, or RS_E_VALUE with a line
+ * "NAME: ..." naming the widest gap or the lowest pressure.
  */
 rs_status_t rs_trace_check_cycle(const rs_trace_t *tr, const char *name, rs_err_t *err);
 
