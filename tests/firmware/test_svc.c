@@ -26,6 +26,24 @@ static rw_loopback_bus_t g_bus;
 static rw_app_t g_app;
 static rw_app_cfg_t g_app_cfg;
 
+/* rw_app on port 0 of a fresh loopback bus with g_svc attached (g_svc initialised by the caller);
+ * *tool is port 1, the tester's side.  Returns 1 when rw_app_init succeeded. */
+static int app_boot(rw_hal_can_t *tool)
+{
+    rw_hal_can_t ecu;
+    rw_hal_time_t tm;
+    rw_loopback_init(&g_bus);
+    (void)rw_loopback_port(&g_bus, 0u, &ecu);
+    (void)rw_loopback_port(&g_bus, 1u, tool);
+    rw_loopback_time(&g_bus, &tm);
+    rw_app_cfg_default(&g_app_cfg);
+    if (rw_app_init(&g_app, &g_app_cfg, &ecu, &tm) != RW_OK) {
+        return 0;
+    }
+    rw_app_attach_svc(&g_app, &g_svc);
+    return 1;
+}
+
 typedef struct {
     uint8_t chal[RW_SVC_CHAL_BYTES];
     uint8_t mac[RW_SVC_MAC_BYTES];
@@ -456,9 +474,7 @@ static void test_svc_needs_entropy(void)
 /* through rw_app: an ECU without entropy raises DM1 SPN 520197 FMI 12 from the power-up */
 static void test_svc_entropy_fault_in_app(void)
 {
-    rw_hal_can_t ecu;
     rw_hal_can_t tool;
-    rw_hal_time_t tm;
     rw_can_frame_t f;
     rw_svc_entropy_t none;
     uint32_t k;
@@ -467,13 +483,7 @@ static void test_svc_entropy_fault_in_app(void)
     none.fill = NULL;
     setup();
     RW_CHECK(rw_svc_init(&g_svc, &g_cfg, &g_hal, g_key, 32u, &none, g_now) == RW_OK);
-    rw_loopback_init(&g_bus);
-    (void)rw_loopback_port(&g_bus, 0u, &ecu);
-    (void)rw_loopback_port(&g_bus, 1u, &tool);
-    rw_loopback_time(&g_bus, &tm);
-    rw_app_cfg_default(&g_app_cfg);
-    RW_CHECK(rw_app_init(&g_app, &g_app_cfg, &ecu, &tm) == RW_OK);
-    rw_app_attach_svc(&g_app, &g_svc);
+    RW_CHECK(app_boot(&tool));
     for (k = 0u; k < 1100u; ++k) {
         rw_loopback_advance_us(&g_bus, 1000u);
         (void)rw_app_poll(&g_app);
@@ -651,9 +661,7 @@ static void test_svc_read_open(void)
 
 static void test_svc_in_app(void)
 {
-    rw_hal_can_t ecu;
     rw_hal_can_t tool;
-    rw_hal_time_t tm;
     rw_can_frame_t f;
     uint8_t b[6] = {RW_SVC_READ_LOG, 0xFFu, 0xFFu, 0xFFu, 0xFFu, 0xFFu};
     uint32_t k;
@@ -665,13 +673,7 @@ static void test_svc_in_app(void)
         g_img[i] = 0x00u; /* nothing valid */
     }
     RW_CHECK(svc_boot(g_key, 32u) == RW_E_CORRUPT);
-    rw_loopback_init(&g_bus);
-    (void)rw_loopback_port(&g_bus, 0u, &ecu);
-    (void)rw_loopback_port(&g_bus, 1u, &tool);
-    rw_loopback_time(&g_bus, &tm);
-    rw_app_cfg_default(&g_app_cfg);
-    RW_CHECK(rw_app_init(&g_app, &g_app_cfg, &ecu, &tm) == RW_OK);
-    rw_app_attach_svc(&g_app, &g_svc);
+    RW_CHECK(app_boot(&tool));
     (void)rw_svc_frame(RW_PGN_SVC_CMD, TESTER_SA, RW_SVC_CMD_READ, b, 0u, &f);
     RW_CHECK(tool.send(tool.ctx, &f) == RW_OK);
     for (k = 0u; k < 1100u; ++k) {
@@ -710,19 +712,10 @@ static void test_svc_in_app(void)
  * emulated target); everything after is driven through the public calls. */
 static int life_boot(void)
 {
-    rw_hal_can_t ecu;
-    rw_hal_time_t tm;
+    rw_hal_can_t tool;
     setup();
     g_cfg.commit_every_cycles = 4u;
-    rw_loopback_init(&g_bus);
-    (void)rw_loopback_port(&g_bus, 0u, &ecu);
-    rw_loopback_time(&g_bus, &tm);
-    rw_app_cfg_default(&g_app_cfg);
-    if (rw_app_init(&g_app, &g_app_cfg, &ecu, &tm) != RW_OK || svc_boot(g_key, 32u) != RW_OK) {
-        return 0;
-    }
-    rw_app_attach_svc(&g_app, &g_svc);
-    return 1;
+    return svc_boot(g_key, 32u) == RW_OK && app_boot(&tool);
 }
 
 /* n engine cycles of the input stage (4 samples a cycle: the estimator counts the wraps), the
