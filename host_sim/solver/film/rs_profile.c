@@ -255,27 +255,6 @@ rs_status_t rs_profile_analytic(rs_profile_t *p, double width_m, double crown_m,
 
 /* ---------------------------------------------------------------- measured table */
 
-static char *trim(char *s)
-{
-    char *e;
-    while (*s == ' ' || *s == '\t') {
-        ++s;
-    }
-    e = s + strlen(s);
-    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) {
-        *--e = '\0';
-    }
-    return s;
-}
-
-static int num(const char *s, double *v)
-{
-    char *end = NULL;
-    errno = 0;
-    *v = strtod(s, &end);
-    return s[0] != '\0' && end != s && *end == '\0' && errno != ERANGE && isfinite(*v);
-}
-
 /* Fritsch-Butland PCHIP slopes with the usual one-sided, shape-preserving ends. */
 static void pchip_slopes(const double *x, const double *y, double *d, size_t n)
 {
@@ -380,7 +359,7 @@ rs_status_t rs_profile_table_parse(rs_profile_t *p, const char *name, const char
         memcpy(line, s, len);
         line[len] = '\0';
         s = nl != NULL ? nl + 1 : s + len;
-        t = trim(line);
+        t = rs_trim(line);
         if (*t == '\0' || *t == '#') {
             continue;
         }
@@ -400,14 +379,14 @@ rs_status_t rs_profile_table_parse(rs_profile_t *p, const char *name, const char
             goto out;
         }
         *comma = '\0';
-        fx = trim(t);
-        fh = trim(comma + 1);
-        if (!num(fx, &x) || fabs(x) > 1.0) {
+        fx = rs_trim(t);
+        fh = rs_trim(comma + 1);
+        if (!rs_num(fx, &x) || fabs(x) > 1.0) {
             st = rs_fail(err, RS_E_VALUE, "%s:%d: field 'x_m': expected a number in [-1, 1] m, got '%.40s'",
                          name, ln, fx);
             goto out;
         }
-        if (!num(fh, &dh) || fabs(dh) > RS_PROFILE_MAX_DH_M) {
+        if (!rs_num(fh, &dh) || fabs(dh) > RS_PROFILE_MAX_DH_M) {
             st = rs_fail(err, RS_E_VALUE,
                          "%s:%d: field 'dh_m': expected a number in [-%g, %g] m, got '%.40s'", name,
                          ln, RS_PROFILE_MAX_DH_M, RS_PROFILE_MAX_DH_M, fh);

@@ -219,19 +219,6 @@ static void range_text(const key_t_ *k, char *buf, size_t n)
              k->lo_open ? '(' : '[', k->lo, k->hi, k->hi_open ? ')' : ']');
 }
 
-static char *trim(char *s)
-{
-    char *e;
-    while (*s == ' ' || *s == '\t') {
-        ++s;
-    }
-    e = s + strlen(s);
-    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n')) {
-        *--e = '\0';
-    }
-    return s;
-}
-
 /* Set one value; sec_name is the full section name for messages. */
 static rs_status_t set_value(ctx_t *c, int line, const char *sec_name, const key_t_ *k,
                              void *base, const char *val)
@@ -473,14 +460,14 @@ rs_status_t rs_config_parse(const char *name, const char *text, rs_config_t *cfg
         memcpy(line, p, len);
         line[len] = '\0';
         p = nl != NULL ? nl + 1 : p + len;
-        s = trim(line);
+        s = rs_trim(line);
         if (*s == '\0' || *s == '#' || *s == ';') {
             continue;
         }
         if (*s == '[') {
             char *e = strchr(s, ']');
             char *dot;
-            const char *rest = e != NULL ? trim(e + 1) : NULL;
+            const char *rest = e != NULL ? rs_trim(e + 1) : NULL;
             if (e == NULL || (*rest != '\0' && *rest != '#' && *rest != ';') || e == s + 1 ||
                 (size_t)(e - s) >= sizeof sec) {
                 st = fail(err, RS_E_SYNTAX, "%s:%d: expected a section header '[name]', got '%s'",
@@ -573,7 +560,7 @@ rs_status_t rs_config_parse(const char *name, const char *text, rs_config_t *cfg
                 break;
             }
             *eq = '\0';
-            key = trim(s);
+            key = rs_trim(s);
             val = eq + 1;
             hash = val;
             /* inline comment: '#' or ';' preceded by whitespace */
@@ -584,7 +571,7 @@ rs_status_t rs_config_parse(const char *name, const char *text, rs_config_t *cfg
                 }
                 ++hash;
             }
-            val = trim(val);
+            val = rs_trim(val);
             if (idx >= 0) {
                 snprintf(full, sizeof full, "%s.%d", sec, idx + 1);
             } else {

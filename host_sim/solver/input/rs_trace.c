@@ -19,45 +19,6 @@ void rs_trace_free(rs_trace_t *tr)
     memset(tr, 0, sizeof *tr);
 }
 
-static char *trim(char *s)
-{
-    char *e;
-    while (*s == ' ' || *s == '\t') {
-        ++s;
-    }
-    e = s + strlen(s);
-    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r')) {
-        *--e = '\0';
-    }
-    return s;
-}
-
-/* Split s at commas into at most max fields; returns the field count (max + 1 if more). */
-static int split(char *s, char **f, int max)
-{
-    int n = 0;
-    for (;;) {
-        char *c = strchr(s, ',');
-        if (n == max) {
-            return max + 1;
-        }
-        f[n++] = trim(s);
-        if (c == NULL) {
-            return n;
-        }
-        *c = '\0';
-        s = c + 1;
-    }
-}
-
-static int num(const char *s, double *v)
-{
-    char *end = NULL;
-    errno = 0;
-    *v = strtod(s, &end);
-    return s[0] != '\0' && end != s && *end == '\0' && errno != ERANGE && isfinite(*v);
-}
-
 /* p_why NULL: p_cyl_pa in (0, 1e9); else in (0, p_max_pa], p_why saying what the bound is */
 static rs_status_t parse_text(const char *name, const char *text, double p_max_pa, const char *p_why,
                               rs_trace_t *tr, rs_err_t *err)
@@ -91,7 +52,7 @@ static rs_status_t parse_text(const char *name, const char *text, double p_max_p
         memcpy(line, p, len);
         line[len] = '\0';
         p = nl != NULL ? nl + 1 : p + len;
-        s = trim(line);
+        s = rs_trim(line);
         if (*s == '\0' || *s == '#') {
             continue;
         }
@@ -110,19 +71,19 @@ static rs_status_t parse_text(const char *name, const char *text, double p_max_p
             }
             continue;
         }
-        nf = split(s, f, 3);
+        nf = rs_split_csv(s, f, 3);
         if (nf != ncol) {
             st = rs_fail(err, RS_E_SYNTAX, "%s:%d: expected %d comma-separated fields, got %s%d",
                          name, ln, ncol, nf > 3 ? "more than " : "", nf > 3 ? 3 : nf);
             goto out;
         }
-        if (!num(f[0], &th) || th < 0.0 || th > 720.0) {
+        if (!rs_num(f[0], &th) || th < 0.0 || th > 720.0) {
             st = rs_fail(err, RS_E_VALUE,
                          "%s:%d: field 'crank_deg': expected a number in [0, 720], got '%.40s'",
                          name, ln, f[0]);
             goto out;
         }
-        if (!num(f[1], &pr) || !(pr > 0.0) || !(pr < 1e9)) {
+        if (!rs_num(f[1], &pr) || !(pr > 0.0) || !(pr < 1e9)) {
             st = rs_fail(err, RS_E_VALUE,
                          "%s:%d: field 'p_cyl_pa': expected a number in (0, 1e9) Pa, got '%.40s'",
                          name, ln, f[1]);
@@ -135,7 +96,7 @@ static rs_status_t parse_text(const char *name, const char *text, double p_max_p
             goto out;
         }
         if (ncol == 3) {
-            if (!num(f[2], &sp) || !(sp > 0.0) || !(sp <= 20000.0)) {
+            if (!rs_num(f[2], &sp) || !(sp > 0.0) || !(sp <= 20000.0)) {
                 st = rs_fail(err, RS_E_VALUE,
                              "%s:%d: field 'speed_rpm': expected a number in (0, 20000], got '%.40s'",
                              name, ln, f[2]);
@@ -429,41 +390,38 @@ static double open_p(const synth_t *s, double th)
     return pe + (s->p_int - pe) * w;
 }
 
-rs_status_t rs_trace_synth(const rs_config_t *cfg, double load, double rpm, double step_deg,
-                           rs_trace_t *out, rs_synth_info_t *info, rs_err_t *err)
+static void synth_init(const rs_config_t *cfg, synth_t *s)
 {
-    synth_t s;
-    double vd;
-    double q_lo = 0.0;
-    double q_hi;
-    double pmax;
-    double pmax_deg = 0.0;
-    double nsteps_d;
-    size_t n;
-    size_t i;
-    int it;
-    double speed_f;
-    rs_synth_info_t inf;
-    if (cfg == NULL || out == NULL || err == NULL) {
-        return RS_E_ARG;
-    }
-    memset(out, 0, sizeof *out);
-    if (!(load > 0.0) || !(load <= 1.2)) {
-        return rs_fail(err, RS_E_VALUE, "--load: expected a number in (0, 1.2], got %.6g", load);
-    }
-    if (!(rpm > 0.0) || !(rpm <= 20000.0)) {
-        return rs_fail(err, RS_E_VALUE, "--rpm: expected a number in (0, 20000], got %.6g", rpm);
-    }
-    nsteps_d = 720.0 / step_deg;
+    s->cfg = cfg;
+    s->ap_m2 = 0.25 * 3.14159265358979323846 * cfg->bore_m * cfg->bore_m;
+    s->vc_m3 = s->ap_m2 * cfg->stroke_m / (cfg->compression_ratio - 1.0);
+}
+
+/* step_deg a divisor of 720 in (0, 10]: RS_OK with the samples of a cycle in *n */
+static rs_status_t check_step(double step_deg, size_t *n, rs_err_t *err)
+{
+    const double nsteps_d = 720.0 / step_deg;
     if (!(step_deg > 0.0) || step_deg > 10.0 || fabs(nsteps_d - floor(nsteps_d + 0.5)) > 1e-9) {
         return rs_fail(err, RS_E_VALUE, "step: expected a divisor of 720 in (0, 10], got %.6g",
                        step_deg);
     }
-    n = (size_t)floor(nsteps_d + 0.5);
-    s.cfg = cfg;
-    s.ap_m2 = 0.25 * 3.14159265358979323846 * cfg->bore_m * cfg->bore_m;
-    vd = s.ap_m2 * cfg->stroke_m;
-    s.vc_m3 = vd / (cfg->compression_ratio - 1.0);
+    *n = (size_t)floor(nsteps_d + 0.5);
+    return RS_OK;
+}
+
+rs_status_t rs_trace_calibrate(const rs_config_t *cfg, double *q_full_j, rs_err_t *err)
+{
+    synth_t s;
+    double q_lo = 0.0;
+    double q_hi;
+    double pmax;
+    double pmax_deg = 0.0;
+    int it;
+    if (cfg == NULL || q_full_j == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    *q_full_j = 0.0;
+    synth_init(cfg, &s);
     /* calibration at full load, rated speed */
     s.p_int = cfg->p_intake_pa;
     s.p_exh = cfg->p_exhaust_pa;
@@ -489,21 +447,85 @@ rs_status_t rs_trace_synth(const rs_config_t *cfg, double load, double rpm, doub
             q_lo = s.q_j;
         }
     }
-    inf.q_full_j = 0.5 * (q_lo + q_hi);
     /* a peak the heat release cannot reach (no step sees the burn, no bracket) ends here */
-    s.q_j = inf.q_full_j;
+    s.q_j = 0.5 * (q_lo + q_hi);
     pmax = closed_cycle(&s, &pmax_deg, NULL, NULL, 0);
     if (!(fabs(pmax - cfg->p_peak_pa) <= RS_TRACE_CALIB_RTOL * cfg->p_peak_pa)) {
         return rs_fail(err, RS_E_SOLVER,
                        "[combustion] heat-release calibration failed: peak %.6g Pa with %.6g J per cycle, "
                        "not p_peak_pa %.6g Pa within %g relative (burn_duration_deg, wiebe_a, wiebe_m, soc_deg)",
-                       pmax, inf.q_full_j, cfg->p_peak_pa, RS_TRACE_CALIB_RTOL);
+                       pmax, s.q_j, cfg->p_peak_pa, RS_TRACE_CALIB_RTOL);
     }
+    *q_full_j = s.q_j;
+    return RS_OK;
+}
+
+rs_status_t rs_trace_synth(const rs_config_t *cfg, double load, double rpm, double step_deg,
+                           rs_trace_t *out, rs_synth_info_t *info, rs_err_t *err)
+{
+    double q_full_j;
+    size_t n;
+    rs_status_t st;
+    if (cfg == NULL || out == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    memset(out, 0, sizeof *out);
+    if (!(load > 0.0) || !(load <= 1.2)) {
+        return rs_fail(err, RS_E_VALUE, "--load: expected a number in (0, 1.2], got %.6g", load);
+    }
+    if (!(rpm > 0.0) || !(rpm <= 20000.0)) {
+        return rs_fail(err, RS_E_VALUE, "--rpm: expected a number in (0, 20000], got %.6g", rpm);
+    }
+    if ((st = check_step(step_deg, &n, err)) != RS_OK) {
+        return st;
+    }
+    if ((st = rs_trace_calibrate(cfg, &q_full_j, err)) != RS_OK) {
+        return st;
+    }
+    return rs_trace_synth_q(cfg, q_full_j, load, load, rpm, step_deg, out, info, err);
+}
+
+rs_status_t rs_trace_synth_q(const rs_config_t *cfg, double q_full_j, double load, double boost_load, double rpm,
+                             double step_deg, rs_trace_t *out, rs_synth_info_t *info, rs_err_t *err)
+{
+    synth_t s;
+    double vd;
+    double pmax;
+    double pmax_deg = 0.0;
+    size_t n;
+    size_t i;
+    double speed_f;
+    rs_synth_info_t inf;
+    rs_status_t st;
+    if (cfg == NULL || out == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    memset(out, 0, sizeof *out);
+    if (!(q_full_j > 0.0) || !isfinite(q_full_j)) {
+        return rs_fail(err, RS_E_VALUE, "heat release: expected a calibrated q_full_j > 0 J, got %.6g", q_full_j);
+    }
+    if (!(load >= 0.0) || !(load <= RS_TRACE_SYNTH_MAX_LOAD)) {
+        return rs_fail(err, RS_E_VALUE, "load: expected a number in [0, %g], got %.6g", RS_TRACE_SYNTH_MAX_LOAD,
+                       load);
+    }
+    if (!(boost_load >= 0.0) || !(boost_load <= RS_TRACE_SYNTH_MAX_LOAD)) {
+        return rs_fail(err, RS_E_VALUE, "boost load: expected a number in [0, %g], got %.6g",
+                       RS_TRACE_SYNTH_MAX_LOAD, boost_load);
+    }
+    if (!(rpm > 0.0) || !(rpm <= 20000.0)) {
+        return rs_fail(err, RS_E_VALUE, "--rpm: expected a number in (0, 20000], got %.6g", rpm);
+    }
+    if ((st = check_step(step_deg, &n, err)) != RS_OK) {
+        return st;
+    }
+    synth_init(cfg, &s);
+    vd = s.ap_m2 * cfg->stroke_m;
+    inf.q_full_j = q_full_j;
     /* this trace */
     speed_f = rpm / cfg->speed_rpm;
     s.q_j = inf.q_full_j * load;
-    s.p_int = cfg->p_ambient_pa + (cfg->p_intake_pa - cfg->p_ambient_pa) * load * speed_f * speed_f;
-    s.p_exh = cfg->p_ambient_pa + (cfg->p_exhaust_pa - cfg->p_ambient_pa) * load * speed_f * speed_f;
+    s.p_int = cfg->p_ambient_pa + (cfg->p_intake_pa - cfg->p_ambient_pa) * boost_load * speed_f * speed_f;
+    s.p_exh = cfg->p_ambient_pa + (cfg->p_exhaust_pa - cfg->p_ambient_pa) * boost_load * speed_f * speed_f;
     out->crank_deg = (double *)calloc(n, sizeof(double));
     out->p_pa = (double *)calloc(n, sizeof(double));
     if (out->crank_deg == NULL || out->p_pa == NULL) {

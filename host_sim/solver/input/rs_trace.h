@@ -103,6 +103,29 @@ double rs_trace_p_pa(const rs_trace_t *tr, double crank_deg);
 rs_status_t rs_trace_synth(const rs_config_t *cfg, double load, double rpm, double step_deg,
                            rs_trace_t *out, rs_synth_info_t *info, rs_err_t *err);
 
+/** Largest load of rs_trace_synth_q: the overload points above the CLI's 1.2 (a peak of
+ *  16 MPa on the study engine needs more). */
+#define RS_TRACE_SYNTH_MAX_LOAD 2.0
+
+/** The first step of rs_trace_synth alone: the full-load heat release per cycle [J] that gives
+ *  cfg->p_peak_pa at [engine] speed_rpm (bisection, RS_TRACE_CALIB_RTOL), with its errors.  It is
+ *  the costly part (~60 closed-cycle integrations): a log of many cycles calls it once and passes
+ *  the result to rs_trace_synth_q. */
+rs_status_t rs_trace_calibrate(const rs_config_t *cfg, double *q_full_j, rs_err_t *err);
+
+/**
+ * rs_trace_synth with the calibration given (q_full_j > 0 from rs_trace_calibrate; info->q_full_j
+ * is it) and the charge air apart from the heat release: the heat release is q_full_j * load,
+ * load in [0, RS_TRACE_SYNTH_MAX_LOAD], load 0 = a motored cycle (no combustion: a misfire, whose
+ * peak is the compression peak); the charge-air and exhaust gauge pressures scale with
+ * boost_load * (rpm / rated)^2, boost_load in [0, RS_TRACE_SYNTH_MAX_LOAD] (rs_trace_synth:
+ * boost_load = load; a misfiring cylinder keeps the turbocharger's boost of the running load).
+ * rs_trace_synth(cfg, L, ...) is rs_trace_calibrate then rs_trace_synth_q(cfg, q, L, L, ...),
+ * sample for sample.  Same step and rpm bounds as rs_trace_synth.
+ */
+rs_status_t rs_trace_synth_q(const rs_config_t *cfg, double q_full_j, double load, double boost_load, double rpm,
+                             double step_deg, rs_trace_t *out, rs_synth_info_t *info, rs_err_t *err);
+
 /** Write tr as CSV with header crank_deg,p_cyl_pa[,speed_rpm]; returns RS_E_IO on error. */
 rs_status_t rs_trace_write(FILE *f, const rs_trace_t *tr);
 

@@ -2,6 +2,7 @@
 #include "rs_util.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -137,4 +138,61 @@ int rs_mkdir1(const char *dir)
         return S_ISDIR(st.st_mode) ? 0 : -1;
     }
     return mkdir(dir, 0777) == 0 ? 0 : -1;
+}
+
+char *rs_trim(char *s)
+{
+    char *e;
+    while (*s == ' ' || *s == '\t') {
+        ++s;
+    }
+    e = s + strlen(s);
+    while (e > s && (e[-1] == ' ' || e[-1] == '\t' || e[-1] == '\r' || e[-1] == '\n')) {
+        *--e = '\0';
+    }
+    return s;
+}
+
+int rs_split_csv(char *s, char **f, int max)
+{
+    int n = 0;
+    for (;;) {
+        char *c = strchr(s, ',');
+        if (n == max) {
+            return max + 1;
+        }
+        f[n++] = rs_trim(s);
+        if (c == NULL) {
+            return n;
+        }
+        *c = '\0';
+        s = c + 1;
+    }
+}
+
+int rs_num(const char *s, double *v)
+{
+    char *end = NULL;
+    errno = 0;
+    *v = strtod(s, &end);
+    return s[0] != '\0' && end != s && *end == '\0' && errno != ERANGE && isfinite(*v);
+}
+
+uint64_t rs_rand_u64(uint64_t *state)
+{
+    uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+    return z ^ (z >> 31);
+}
+
+double rs_rand_open01(uint64_t *state)
+{
+    return ((double)(rs_rand_u64(state) >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+}
+
+double rs_rand_normal(uint64_t *state)
+{
+    const double r = sqrt(-2.0 * log(rs_rand_open01(state)));
+    return r * cos(2.0 * 3.14159265358979323846 * rs_rand_open01(state));
 }

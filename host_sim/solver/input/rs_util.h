@@ -1,12 +1,14 @@
 /**
  * @file rs_util.h
  * @brief Small hosted helpers shared by host_sim modules: whole-file read,
- *        error formatting, atomic file replacement.
+ *        error formatting, atomic file replacement, the text-field and number
+ *        parsers of the line readers, a seeded random-number generator.
  */
 #ifndef RS_UTIL_H
 #define RS_UTIL_H
 
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include "rs_config.h"
@@ -42,5 +44,29 @@ void rs_atomic_abort(rs_atomic_t *a);
 
 /** Create directory dir (one level) unless it is one already: 0, or -1. */
 int rs_mkdir1(const char *dir);
+
+/* ---- line readers --------------------------------------------------------- */
+
+/** s without leading blanks / tabs and trailing blanks, tabs, CR, LF (in place: writes a NUL). */
+char *rs_trim(char *s);
+
+/** Split s at commas (in place) into at most max trimmed fields in f[max]: the field count, or
+ *  max + 1 when there are more (f then holds the first max). */
+int rs_split_csv(char *s, char **f, int max);
+
+/** The whole of s a finite number (strtod, no trailing characters, not empty, no overflow): 1 with *v,
+ *  else 0. */
+int rs_num(const char *s, double *v);
+
+/* ---- seeded random numbers ------------------------------------------------ */
+
+/** splitmix64 (Steele, Lea & Flood, "Fast splittable pseudorandom number generators", OOPSLA 2014;
+ *  the reference constants of Vigna's splitmix64.c): the next 64 bits; *state advances.  Any seed. */
+uint64_t rs_rand_u64(uint64_t *state);
+/** Uniform in the open interval (0, 1) from the top 53 bits of rs_rand_u64: never 0 or 1. */
+double rs_rand_open01(uint64_t *state);
+/** One standard normal deviate, Box-Muller (Box & Muller 1958, Ann. Math. Stat. 29(2) 610):
+ *  sqrt(-2 ln u1) cos(2 pi u2), two uniforms a deviate (the sine partner is not kept: no state). */
+double rs_rand_normal(uint64_t *state);
 
 #endif /* RS_UTIL_H */

@@ -4,6 +4,7 @@
 
 #include "rs_elastic.h" /* radix-2 FFT */
 #include "rs_micro.h"
+#include "rs_util.h"
 
 #define RS_PI 3.14159265358979323846
 
@@ -37,18 +38,6 @@ rs_status_t rs_micro_sine(rs_micro_t *m, int surface, rs_micro_sine_t kind, doub
     return RS_OK;
 }
 
-/* splitmix64 (Steele, Lea & Flood 2014): the white noise of rs_micro_gauss */
-static uint64_t next_u64(uint64_t *state)
-{
-    uint64_t z = (*state += 0x9E3779B97F4A7C15ull);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-    return z ^ (z >> 31);
-}
-
-/* uniform in (0, 1): never 0, so the logarithm below is finite */
-static double next_open01(uint64_t *state) { return ((double)(next_u64(state) >> 11) + 0.5) * (1.0 / 9007199254740992.0); }
-
 /* signed frequency of DFT index a of length n */
 static int freq(int a, int n) { return (a < (n + 1) / 2) ? a : a - n; }
 
@@ -65,8 +54,8 @@ static rs_status_t base_spectrum(int nx0, int ny0, uint64_t seed, double *z)
     size_t c;
     rs_status_t s = (scratch == NULL) ? RS_E_MEM : RS_OK;
     for (c = 0; c < nw; c += 2) {
-        /* Box-Muller: two normal deviates per pair of uniforms (imaginary parts stay 0) */
-        const double r = sqrt(-2.0 * log(next_open01(&st))), t = 2.0 * RS_PI * next_open01(&st);
+        /* Box-Muller on rs_util's splitmix64: two normal deviates per pair of uniforms (imaginary parts stay 0) */
+        const double r = sqrt(-2.0 * log(rs_rand_open01(&st))), t = 2.0 * RS_PI * rs_rand_open01(&st);
         z[2 * c] = r * cos(t);
         if (c + 1 < nw) {
             z[2 * (c + 1)] = r * sin(t);
