@@ -11,6 +11,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "rs_candump.h"
 #include "rs_cli.h"
 #include "rs_config.h"
 #include "rs_ecu_sim.h"
@@ -88,31 +89,16 @@ static void sleep_until_us(uint64_t t)
     }
 }
 
-/* candump -L line: (sec.usec) iface ID#DATA, ID##F DATA for FD */
+/* one candump -L line (rs_candump.h) at the wall-clock time, as candump stamps what it receives */
 static void log_frame(play_t *p, const rw_can_frame_t *f, uint64_t t_us)
 {
     struct timespec rt;
-    unsigned i;
     if (p->log == NULL) {
         return;
     }
     clock_gettime(CLOCK_REALTIME, &rt);
     (void)t_us;
-    fprintf(p->log, "(%lld.%06ld) %s ", (long long)rt.tv_sec, rt.tv_nsec / 1000L, p->iface);
-    if (f->flags & RW_CAN_F_ERR) {
-        fprintf(p->log, "%08lX#", (unsigned long)(f->id | 0x20000000u));
-    } else if (f->flags & RW_CAN_F_EXT) {
-        fprintf(p->log, "%08lX#", (unsigned long)f->id);
-    } else {
-        fprintf(p->log, "%03lX#", (unsigned long)f->id);
-    }
-    if (f->flags & RW_CAN_F_FD) {
-        fprintf(p->log, "#%X", (f->flags & RW_CAN_F_BRS) ? 1u : 0u);
-    }
-    for (i = 0; i < f->len; ++i) {
-        fprintf(p->log, "%02X", f->data[i]);
-    }
-    fputc('\n', p->log);
+    (void)rs_candump_write(p->log, (uint64_t)rt.tv_sec * 1000000u + (uint64_t)rt.tv_nsec / 1000u, p->iface, f);
 }
 
 static void handle_rx(play_t *p, const rw_can_frame_t *f)
@@ -308,67 +294,16 @@ static int parse_rate(const char *prog, const char *s, double *speedup)
     return -1;
 }
 
-/* parse one candump -L line into f; returns 0, or -1 when it is not a frame line */
+/* one candump -L line (rs_candump.h) into f; returns 0, or -1 when it is not a frame line or an
+ * error frame (error frames cannot be sent through the HAL) */
 static int parse_log_line(const char *line, double *t_s, rw_can_frame_t *f)
 {
-    char iface[32];
-    char frame[300];
-    char *hash;
-    const char *data;
-    size_t idlen;
-    unsigned long id;
-    size_t i;
-    size_t n;
-    memset(f, 0, sizeof *f);
-    if (sscanf(line, " (%lf) %31s %299s", t_s, iface, frame) != 3) {
+    if (rs_candump_parse(line, f, NULL, NULL, 0) != RS_OK || (f->flags & RW_CAN_F_ERR)) {
         return -1;
     }
-    hash = strchr(frame, '#');
-    if (hash == NULL) {
-        return -1;
-    }
-    idlen = (size_t)(hash - frame);
-    *hash = '\0';
-    id = strtoul(frame, NULL, 16);
-    data = hash + 1;
-    if (idlen == 8) {
-        if (id & 0x20000000ul) {
-            return -1; /* error frames cannot be sent through the HAL */
-        }
-        f->flags = RW_CAN_F_EXT;
-        f->id = (uint32_t)(id & 0x1FFFFFFFul);
-    } else if (idlen == 3) {
-        f->id = (uint32_t)(id & 0x7FFul);
-    } else {
-        return -1;
-    }
-    if (*data == '#') {
-        unsigned fl;
-        f->flags |= RW_CAN_F_FD;
-        if (sscanf(data + 1, "%1x", &fl) != 1) {
-            return -1;
-        }
-        if (fl & 1u) {
-            f->flags |= RW_CAN_F_BRS;
-        }
-        data += 2;
-    } else if (*data == 'R') {
-        f->flags |= RW_CAN_F_RTR;
-        return 0;
-    }
-    n = strlen(data);
-    if (n % 2 != 0 || n / 2 > RW_CAN_MAX_DLEN) {
-        return -1;
-    }
-    for (i = 0; i < n / 2; ++i) {
-        unsigned b;
-        if (sscanf(data + 2 * i, "%2x", &b) != 1) {
-            return -1;
-        }
-        f->data[i] = (uint8_t)b;
-    }
-    f->len = (uint8_t)(n / 2);
-    return rw_can_len_valid(f->len, (f->flags & RW_CAN_F_FD) != 0) ? 0 : -1;
+    *t_s = (double)f->t_us * 1e-6;
+    f->t_us = 0;
+    return 0;
 }
 
 /* the longest log a replay paces: a day after its first frame [s] */
