@@ -131,7 +131,21 @@ rs_status_t rs_candump_parse(const char *line, rw_can_frame_t *f, char *iface, c
     }
     memcpy(frame, p, k + 1);
     s = rs_trim(frame);
-    if (*s == '\0' || strchr(s, ' ') != NULL || strchr(s, '\t') != NULL) {
+    {
+        /* an optional extra field after the frame (log2asc reads it; asc2log writes the direction R / T) */
+        char *blank = strpbrk(s, " \t");
+        if (blank != NULL) {
+            char *x = blank;
+            while (*x == ' ' || *x == '\t') {
+                ++x;
+            }
+            if (strpbrk(x, " \t") != NULL) {
+                return bad(why, why_len, "expected one frame 'ID#DATA' or 'ID##FDATA' and at most one field after it");
+            }
+            *blank = '\0';
+        }
+    }
+    if (*s == '\0') {
         return bad(why, why_len, "expected one frame 'ID#DATA' or 'ID##FDATA' after the interface");
     }
     while (hexval(s[nid]) >= 0 && nid < 9) {

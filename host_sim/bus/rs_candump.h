@@ -14,7 +14,8 @@
  *  - `ID##FDATA`  CAN FD frame: F one hex digit of canfd_frame.flags (bit 0 CANFD_BRS, 1 CANFD_ESI,
  *                 2 CANFD_FDF in newer kernels), DATA 0..64 bytes;
  *  - an 8-digit ID with bit 0x20000000 (CAN_ERR_FLAG) is an error frame.
- * CAN XL frames are not read (an error).  Hex digits are read in either case and written in upper
+ * One more blank-separated field after the frame is allowed and ignored (log2asc.c reads it as
+ * extra info; asc2log writes the direction, R or T).  CAN XL frames are not read (an error).  Hex digits are read in either case and written in upper
  * case (put_hex_byte).
  *
  * Reentrant, no allocation, O(line length).

@@ -37,6 +37,7 @@ static const verb_t g_verbs[] = {
     {"compare", "reference solver vs the ECU estimator on one trace: per-ring errors (JSON)", rs_compare_main},
     {"play", "play the engine onto a CAN bus and record what comes back", rs_play_main},
     {"service", "read / clear / write the ECU's wear table (authenticated, docs/NVM.md)", rs_service_main},
+    {"log", "a synthetic multi-cycle engine log of a scenario or sensor fault (CSV, candump -L)", rs_log_main},
     {"soak", "the ECU program over H engine hours with power cuts: the wear record's checks (JSON)", rs_soak_main},
 };
 #define N_VERBS (sizeof g_verbs / sizeof g_verbs[0])

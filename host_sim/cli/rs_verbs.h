@@ -17,4 +17,7 @@ int rs_film_main(int argc, char **argv);
 /** `ringsim soak`: the ECU program over many engine hours with power cuts (JSON, rs_soak.h). */
 int rs_soak_main(int argc, char **argv);
 
+/** `ringsim log`: a synthetic multi-cycle engine log of a named scenario (CSV or candump -L, rs_scenario.h). */
+int rs_log_main(int argc, char **argv);
+
 #endif /* RS_VERBS_H */

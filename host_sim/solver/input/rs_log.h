@@ -16,18 +16,34 @@
  *    read as one cycle at constant speed, time from the speed (rs_log_t.periodic
  *    = 1: the file stands for a periodic cycle, the old meaning).
  *  - `candump -L` logs (can-utils: `(SEC.USEC) IFACE ID#DATA` / `ID##FDATA`) of
- *    the ringwear bus: PCYL / PCYL_FD samples (crank angle, pressure; the speed
- *    and temperatures from the latest EEC1 / ET1 before each sample), decoded
- *    with firmware/can/rw_proto; sample time = frame time (every slot of a
- *    frame at the frame's time plus its crank advance at the speed).  Other
- *    frames are skipped (counted in rs_log_t.frames_skipped).
+ *    the ringwear bus (line syntax: rs_candump.h): PCYL / PCYL_FD samples (crank
+ *    angle, pressure; the speed and temperatures from the latest EEC1 / ET1
+ *    before each sample), decoded with firmware/can/rw_proto; sample time = frame
+ *    time for the frame's last sample, earlier slots earlier by their crank
+ *    advance at the speed (a frame leaves when its last sample is taken, as
+ *    host_sim/bus/rs_engine_bus sends it); times are the log's (absolute).
+ *    A slot "not available" (raw > 0xFAFF) is a NaN sample when a later slot
+ *    of the frame is available or its angle lies before the next pressure
+ *    frame's first one; otherwise it is the padding of a short frame and
+ *    dropped.  Samples before the first valid EEC1 speed (or after one saying
+ *    "not available") are dropped, counted in rs_log_t.samples_skipped; an
+ *    EEC1 of 0 rpm is an error.  A ringwear frame that does not decode (length,
+ *    E2E CRC) is an error.  Frames of other PGNs or source addresses, remote and
+ *    error frames are skipped (counted in rs_log_t.frames_skipped).  Temperature
+ *    arrays exist once an ET1 was seen (NaN before it).
  *
  * Cycles: a new cycle starts at the first sample whose crank angle is below
  * the previous sample's by more than 360 deg (a wrap).  theta_deg is the
  * unwrapped crank angle (crank_deg + 720 cycle), non-decreasing except where
  * the encoder went backwards.
  *
- * Errors: one line `FILE:LINE: ...` in rs_err_t.
+ * CSV bounds: p_cyl_pa |p| < 1e9 Pa or nan (a dead sensor's 0 Pa is a value),
+ * speed_rpm in (0, 20000], t_oil_k / t_coolant_k in [150, 1000] K or nan (a value
+ * in Celsius falls below), lines shorter than 512 characters.
+ *
+ * Errors: one line `FILE:LINE: ...` in rs_err_t (truncated line, bad number,
+ * time not increasing, crank outside [0, 720), speed <= 0, too many samples,
+ * empty file, undecodable frame).
  * Ownership: rs_log_t owns its arrays (malloc); free with rs_log_free().
  */
 #ifndef RS_LOG_H
@@ -57,19 +73,30 @@ typedef struct {
     rs_log_src_t src;
     int periodic;         /**< 1: a one-cycle trace standing for a periodic cycle (RS_LOG_CSV_CYCLE) */
     size_t frames_skipped; /**< candump: frames not of the ringwear inputs */
+    size_t samples_skipped; /**< candump: pressure samples dropped for want of a valid EEC1 speed */
 } rs_log_t;
 
 /** Read a log file (any source above).  On error log is left empty and err holds one line. */
 rs_status_t rs_log_load(const char *path, rs_log_t *log, rs_err_t *err);
 /** Same, from text (name used in messages). */
 rs_status_t rs_log_parse(const char *name, const char *text, rs_log_t *log, rs_err_t *err);
+/** rs_log_parse with at most max_samples samples (0 or above RS_LOG_MAX_SAMPLES: RS_LOG_MAX_SAMPLES). */
+rs_status_t rs_log_parse_max(const char *name, const char *text, size_t max_samples, rs_log_t *log, rs_err_t *err);
 /** Release the arrays; log becomes empty.  NULL-safe. */
 void rs_log_free(rs_log_t *log);
 
-/** The log of a one-cycle trace (periodic = 1), time from tr's speed or rpm (> 0). */
+/** The log of a one-cycle trace (periodic = 1, src RS_LOG_CSV_CYCLE, no temperatures): time_s =
+ *  (crank - first crank) / (6 rpm), at rpm when rpm > 0, else at tr's speed_rpm (an error when
+ *  it has none). */
 rs_status_t rs_log_from_trace(const rs_trace_t *tr, double rpm, rs_log_t *log, rs_err_t *err);
 
-/** Write log as CSV (header with the temperature columns when the log has them); RS_E_IO on error. */
+/** theta_deg and the cycles (n_cycles, cycle_start) of a log whose other arrays are set (a log
+ *  built in memory, e.g. rs_scenario.h), replacing any there: RS_OK or RS_E_MEM. */
+rs_status_t rs_log_index(rs_log_t *log, rs_err_t *err);
+
+/** Write log as CSV (header with the temperature columns when the log has them; time_s %.9f,
+ *  crank_deg %.6f, p_cyl_pa and speed_rpm %.9g, temperatures %.6f, NaN as `nan`); RS_E_IO on
+ *  error.  rs_log_parse reads it back to these digits, and a second write is byte-identical. */
 rs_status_t rs_log_write_csv(FILE *f, const rs_log_t *log);
 
 #endif /* RS_LOG_H */
