@@ -296,10 +296,22 @@ static int parse_rate(const char *prog, const char *s, double *speedup)
 
 /* one candump -L line (rs_candump.h) into f; returns 0, or -1 when it is not a frame line or an
  * error frame (error frames cannot be sent through the HAL) */
-static int parse_log_line(const char *line, double *t_s, rw_can_frame_t *f)
+/* 0: a frame to send; 1: a line with nothing to send (blank, comment, error frame); -1: a line
+ * that is not candump -L (why says what) */
+static int parse_log_line(const char *line, double *t_s, rw_can_frame_t *f, char *why, size_t why_len)
 {
-    if (rs_candump_parse(line, f, NULL, NULL, 0) != RS_OK || (f->flags & RW_CAN_F_ERR)) {
+    const char *s = line;
+    while (*s == ' ' || *s == '\t') {
+        ++s;
+    }
+    if (*s == '\0' || *s == '\n' || *s == '\r' || *s == '#') {
+        return 1;
+    }
+    if (rs_candump_parse(line, f, NULL, why, why_len) != RS_OK) {
         return -1;
+    }
+    if (f->flags & RW_CAN_F_ERR) {
+        return 1;
     }
     *t_s = (double)f->t_us * 1e-6;
     f->t_us = 0;
@@ -328,9 +340,17 @@ static int replay(play_t *p, const char *path, double speedup)
     }
     while (fgets(line, sizeof line, in) != NULL) {
         double t;
+        char why[96];
+        int pr;
         line_no++;
-        if (parse_log_line(line, &t, &f) != 0) {
+        if ((pr = parse_log_line(line, &t, &f, why, sizeof why)) > 0) {
             continue;
+        }
+        if (pr < 0) {
+            /* a malformed line is an error, not skipped: e.g. a timestamp '(nan)' or '(1e300)' */
+            fprintf(stderr, "%s: %s:%lu: timestamp or frame not in candump -L form: %s\n", p->prog, path, line_no, why);
+            fclose(in);
+            return RS_EXIT_FAIL;
         }
         if (!isfinite(t) || t < 0.0 || (have_first && (t < t_last || t - t_first > REPLAY_SPAN_MAX_S))) {
             fprintf(stderr, "%s: %s:%lu: timestamp %g s %s\n", p->prog, path, line_no, t,

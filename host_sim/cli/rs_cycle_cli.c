@@ -9,6 +9,7 @@
 #include "rs_cli.h"
 #include "rs_cli_progress.h"
 #include "rs_json.h"
+#include "rs_log.h"
 #include "rs_util.h"
 
 #define PROG "ringsim cycle"
@@ -24,7 +25,11 @@ static const char *const g_help_cycle =
     "\n"
     "options:\n"
     "  --engine FILE        engine configuration (host_sim/engines/*.ini)\n"
-    "  --trace FILE         cylinder pressure CSV (crank_deg,p_cyl_pa[,speed_rpm]); default synthetic\n"
+    "  --trace FILE         cylinder pressure: a one-cycle CSV (crank_deg,p_cyl_pa[,speed_rpm]), or a\n"
+    "                       multi-cycle log (CSV time_s,crank_deg,p_cyl_pa,speed_rpm[,t_oil_k,t_coolant_k]\n"
+    "                       or candump -L, docs/LOGS.md): then every ring steps through the log, no\n"
+    "                       periodicity assumed (spun up on its first complete cycle; rs_transient.h),\n"
+    "                       and DIR/ring<i>.csv has one row per sample (time_s,cycle,...); default synthetic\n"
     "  --load FRAC          load of the synthetic trace, (0, 1.2] (default 1)\n"
     "  --rpm N              engine speed [rev/min] (default: trace or configuration)\n"
     "  --out DIR            output directory (created)\n"
@@ -206,7 +211,7 @@ rs_status_t rs_cycle_check_step(const char *prog, double step_deg)
 typedef struct {
     const char *engine, *trace, *out, *snap;
     double load, rpm;
-    int quiet;
+    int quiet, have_rpm, have_step;
     rs_cycle_opt_t opt;
 } cycle_args_t;
 
@@ -253,6 +258,8 @@ static int parse(int argc, char **argv, cycle_args_t *a)
     if (a->engine == NULL || a->out == NULL) {
         return rs_cli_usage(PROG, "missing %s", a->engine == NULL ? "--engine FILE" : "--out DIR");
     }
+    a->have_rpm = rs_cli_given(opts, "--rpm");
+    a->have_step = rs_cli_given(opts, "--step-deg");
     if (a->trace != NULL && rs_cli_given(opts, "--load")) {
         fprintf(stderr, PROG ": --load applies to the synthetic trace only, not with --trace\n");
         return RS_EXIT_USAGE;
@@ -296,6 +303,23 @@ int rs_cycle_main(int argc, char **argv)
     int rc = parse(argc, argv, &a);
     if (rc != RS_CLI_GO) {
         return rc;
+    }
+    if (a.trace != NULL) {
+        /* a multi-cycle log (time stamps): the transient reference */
+        rs_log_t log;
+        int periodic;
+        if ((st = rs_log_load(a.trace, &log, &err)) != RS_OK) {
+            return rs_cli_error("ringsim", st, &err);
+        }
+        periodic = log.periodic;
+        rs_log_free(&log);
+        if (!periodic) {
+            if (a.have_rpm || a.have_step || a.snap != NULL) {
+                fprintf(stderr, PROG ": --rpm, --step-deg and --snap-deg do not apply to a log with time stamps\n");
+                return RS_EXIT_USAGE;
+            }
+            return rs_cycle_log_run(a.engine, a.trace, &a.opt, a.out, a.quiet);
+        }
     }
     rs_cli_progress_init(&prog, PROG, a.quiet, 1);
     rs_cli_progress_stage(&prog, "gas network", 0.0, 0.02);

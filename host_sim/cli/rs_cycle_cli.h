@@ -36,6 +36,15 @@ rs_status_t rs_cycle_write(const char *dir, const rs_cycle_res_t *res, rs_err_t 
 void rs_cycle_summary_json(FILE *f, const rs_pipeline_t *pl, const rs_cycle_opt_t *opt, const rs_cycle_res_t *res,
                            const char *out_dir);
 
+/**
+ * The transient reference through a multi-cycle log (rs_transient.h; rs_cycle_log_cli.c):
+ * writes DIR/ring<i>.csv (one row per log sample from the start cycle on: time_s, cycle,
+ * crank_deg, speed_rpm, p_cyl_pa, h_min_m, h0_m, w_asp_n, f_n, power_w, t_film_k, failed, used),
+ * DIR/liner_wear.csv (depth_m, the log's liner wear) and DIR/cycle.json, the summary per ring
+ * and per cycle that is also printed.  opt: mesh, deformation, cavitation, spin-up.
+ */
+int rs_cycle_log_run(const char *engine, const char *log_path, const rs_cycle_opt_t *opt, const char *out, int quiet);
+
 /** --step-deg must divide 720: RS_OK, or RS_E_ARG after "PROG: --step-deg S does not divide 720" on stderr. */
 rs_status_t rs_cycle_check_step(const char *prog, double step_deg);
 

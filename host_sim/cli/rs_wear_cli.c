@@ -14,7 +14,6 @@
 #include "rs_util.h"
 
 #define PROG "ringsim wear"
-#define RS_PI 3.14159265358979323846
 
 /* The study's calibration point (Table 2, "simulated result"): 0.030 mm at 160 mm after 400 h warm. */
 #define FIT_DEPTH_M 0.160

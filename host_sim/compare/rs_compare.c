@@ -9,7 +9,9 @@
 #include "rs_calgen.h"
 #include "rs_cli.h"
 #include "rs_cli_progress.h"
+#include "rs_compare_metric.h"
 #include "rs_json.h"
+#include "rs_log.h"
 #include "rs_cycle_cli.h"
 #include "rs_pipeline.h"
 #include "rs_util.h"
@@ -24,18 +26,28 @@ static const char *const g_help =
     "\n"
     "Runs the reference solver (ringsim cycle, nx 80, elastic unless --rigid) and the ECU\n"
     "estimator (the firmware, float32, calibration built from the same engine file) on the\n"
-    "same cylinder-pressure trace and prints one JSON object with, per ring, both values and\n"
+    "same cylinder pressure and prints one JSON object with, per ring, both values and\n"
     "the relative errors h_min_rel_err (relative to max(|h_min|, composite sigma)), h_rms_rel_err,\n"
     "w_asp_rel_err, friction_rel_err, and\n"
     "wear_max_rel_err for the liner wear of the cycle (docs/ESTIMATOR.md).\n"
     "\n"
+    "One cycle (a one-cycle trace crank_deg,p_cyl_pa[,speed_rpm], or the synthetic one): the\n"
+    "reference's periodic cycle against the estimator's last of --cycles.  A multi-cycle log\n"
+    "(CSV time_s,crank_deg,p_cyl_pa,speed_rpm[,t_oil_k,t_coolant_k] or candump -L, docs/LOGS.md):\n"
+    "the reference steps through the log (no periodicity assumed; spun up on its first complete\n"
+    "cycle, as the estimator is for --cycles cycles), the figures per cycle, the worst over the\n"
+    "cycles the estimator did not flag, and every counter of the estimator.  A cycle the reference\n"
+    "could not solve has null figures and the exit status is 1.\n"
+    "\n"
     "  --engine FILE   engine configuration (host_sim/engines/study_5ring.ini)\n"
-    "  --trace FILE    cylinder pressure CSV crank_deg,p_cyl_pa[,speed_rpm] (else synthetic)\n"
+    "  --trace FILE    one-cycle trace or multi-cycle log (else the synthetic trace)\n"
     "  --load F        synthetic trace load 0.001..1.2 (default 1)\n"
-    "  --rpm N         speed [rpm] (default: the trace's or the engine's)\n"
-    "  --cycles N      estimator cycles from its initial state, the last compared (default 12)\n"
+    "  --rpm N         speed [rpm] of a one-cycle trace (default: the trace's or the engine's)\n"
+    "  --cycles N      estimator cycles from its initial state, the last compared / spin-up\n"
+    "                  cycles before a log (default 12)\n"
     "  --rigid         reference without elastic deformation\n"
-    "  --out DIR       also write DIR/compare_ring<i>.csv and DIR/compare_liner.csv\n"
+    "  --out DIR       also write DIR/compare_ring<i>.csv and DIR/compare_liner.csv (one cycle)\n"
+    "                  or DIR/compare_log_ring<i>.csv (a log)\n"
     "  --quiet         no progress on stderr (docs/CLI.md)\n"
     "\n" RS_CLI_HELP_EXIT;
 
@@ -75,7 +87,7 @@ typedef struct {
 typedef struct {
     const char *engine, *trace, *out;
     double load, rpm;
-    int quiet, rigid, cycles;
+    int quiet, rigid, cycles, have_rpm;
 } cmp_args_t;
 
 /* The estimator's side of the comparison (large: static in rs_compare_main). */
@@ -87,12 +99,6 @@ typedef struct {
     double wear_ref[RW_WEAR_BINS], wear_est[RW_WEAR_BINS];
     uint64_t wear_start[RW_WEAR_BINS], ring_start[RW_CAL_RINGS];
 } cmp_est_t;
-
-static double relerr(double est, double ref)
-{
-    const double a = fabs(ref);
-    return a > 0.0 ? fabs(est - ref) / a : fabs(est - ref);
-}
 
 static int parse(int argc, char **argv, cmp_args_t *a)
 {
@@ -116,6 +122,7 @@ static int parse(int argc, char **argv, cmp_args_t *a)
     if (a->engine == NULL) {
         return rs_cli_usage(PROG, "missing --engine FILE");
     }
+    a->have_rpm = rs_cli_given(opts, "--rpm");
     if (a->trace != NULL && rs_cli_given(opts, "--load")) {
         fprintf(stderr, PROG ": --load applies to the synthetic trace only, not with --trace\n");
         return RS_EXIT_USAGE;
@@ -170,7 +177,7 @@ static rs_status_t run_estimator(const cmp_args_t *a, const rs_pipeline_t *pl, c
 static double ref_ring_wear_m(const rs_pipeline_t *pl, const rs_cycle_res_t *res, int r)
 {
     const rs_ring_t *rc = &pl->cfg.ring[r];
-    const double circ = 3.14159265358979323846 * pl->cfg.bore_m - rc->gap_width_m;
+    const double circ = RS_PI * pl->cfg.bore_m - rc->gap_width_m;
     double w = 0.0;
     size_t s;
     for (s = 0; s < res->n; ++s) {
@@ -182,53 +189,46 @@ static double ref_ring_wear_m(const rs_pipeline_t *pl, const rs_cycle_res_t *res
     return w;
 }
 
-static void emit_ring(rs_json_t *j, const rs_pipeline_t *pl, const rs_cycle_res_t *res, const cmp_est_t *e, int r)
+/* the reference could not solve ring r's cycle: no comparison (null figures, non-zero exit) */
+static int ref_failed(const rs_cycle_res_t *res, int r)
 {
-    double hmin_e = INFINITY, hmin_r = INFINITY, se = 0.0, sr = 0.0, we = 0.0, wr = 0.0, fe = 0.0, fr = 0.0;
-    const double rw_est = (double)(e->model.wear.ring_lsb[r] - e->ring_start[r]) * 1e-18;
-    const double dt = 1.0 / (6.0 * pl->rpm), nn = (double)res->n;
     size_t s;
+    if (res->failed_steps[r] > 0) {
+        return 1;
+    }
     for (s = 0; s < res->n; ++s) {
         const rs_ringdyn_out_t *o = &res->out[r][s];
-        const double he = e->rec[r][s].h_min_m;
-        hmin_e = fmin(hmin_e, he);
-        hmin_r = fmin(hmin_r, o->h_min_m);
-        se += (he - o->h_min_m) * (he - o->h_min_m);
-        sr += o->h_min_m * o->h_min_m;
-        we += e->rec[r][s].w_asp_n;
-        wr += o->w_asp_n;
-        fe += fabs(e->rec[r][s].f_n);
-        fr += fabs(o->f_hydro_n + o->f_asp_n);
+        if (!isfinite(o->h_min_m) || !isfinite(o->w_asp_n) || !isfinite(o->f_hydro_n + o->f_asp_n)) {
+            return 1;
+        }
+    }
+    return 0;
+}
+
+static void emit_ring(rs_json_t *j, const rs_pipeline_t *pl, const rs_cycle_res_t *res, const cmp_est_t *e, int r)
+{
+    const double rw_est = (double)(e->model.wear.ring_lsb[r] - e->ring_start[r]) * 1e-18;
+    const double dt = 1.0 / (6.0 * pl->rpm);
+    rs_cmp_acc_t acc;
+    size_t s;
+    rs_cmp_acc_init(&acc);
+    for (s = 0; s < res->n; ++s) {
+        const rs_ringdyn_out_t *o = &res->out[r][s];
+        rs_cmp_acc_add(&acc, dt, e->rec[r][s].h_min_m, e->rec[r][s].w_asp_n, e->rec[r][s].f_n, o->h_min_m, o->w_asp_n,
+                       o->f_hydro_n + o->f_asp_n);
     }
     rs_json_obj(j, NULL);
     rs_json_int(j, "ring", r + 1);
-    rs_json_obj(j, "h_min_m");
-    rs_json_num(j, "est", "%.5e", hmin_e);
-    rs_json_num(j, "ref", "%.5e", hmin_r);
-    rs_json_obj_end(j);
-    {
-        /* relative to the reference minimum, but no finer than the composite roughness: the
-         * nominal film of a ring in contact passes through 0 (a relative error of a film of a few nm
-         * is noise), and sigma is the scale on which the asperity load and the flow factors depend
-         * on h (H = h / sigma) */
-        const double sig = (double)e->calb.cal.ring[r].sigma_m;
-        rs_json_num(j, "h_min_rel_err", "%.4e", fabs(hmin_e - hmin_r) / fmax(fabs(hmin_r), sig));
+    if (ref_failed(res, r)) {
+        rs_json_int(j, "ref_failed_steps", res->failed_steps[r]);
+        rs_json_null(j, "h_min_rel_err");
+        rs_json_null(j, "h_rms_rel_err");
+        rs_json_null(j, "w_asp_rel_err");
+        rs_json_null(j, "friction_rel_err");
+        rs_json_obj_end(j);
+        return;
     }
-    rs_json_obj(j, "h_rms_m");
-    rs_json_num(j, "est_minus_ref", "%.5e", sqrt(se / nn));
-    rs_json_num(j, "ref", "%.5e", sqrt(sr / nn));
-    rs_json_obj_end(j);
-    rs_json_num(j, "h_rms_rel_err", "%.4e", sqrt(se / fmax(sr, 1e-300)));
-    rs_json_obj(j, "w_asp_int_ns");
-    rs_json_num(j, "est", "%.5e", we * dt);
-    rs_json_num(j, "ref", "%.5e", wr * dt);
-    rs_json_obj_end(j);
-    rs_json_num(j, "w_asp_rel_err", "%.4e", relerr(we, wr));
-    rs_json_obj(j, "friction_mean_n");
-    rs_json_num(j, "est", "%.5e", fe / nn);
-    rs_json_num(j, "ref", "%.5e", fr / nn);
-    rs_json_obj_end(j);
-    rs_json_num(j, "friction_rel_err", "%.4e", relerr(fe, fr));
+    rs_cmp_emit(j, &acc, (double)e->calb.cal.ring[r].sigma_m);
     rs_json_obj(j, "ring_wear_cycle_m");
     rs_json_num(j, "est", "%.5e", rw_est);
     rs_json_num(j, "ref", "%.5e", ref_ring_wear_m(pl, res, r));
@@ -247,7 +247,7 @@ static void emit_liner_gas(rs_json_t *j, const rs_pipeline_t *pl, const cmp_est_
     }
     for (i = 0; i < (int)RW_WEAR_BINS; ++i) {
         if (e->wear_ref[i] > 0.1 * wmax) {
-            emax = fmax(emax, relerr(e->wear_est[i], e->wear_ref[i]));
+            emax = fmax(emax, rs_cmp_relerr(e->wear_est[i], e->wear_ref[i]));
             ++n_used;
         }
     }
@@ -374,9 +374,26 @@ int rs_compare_main(int argc, char **argv)
     rs_cli_progress_t prog;
     rs_err_t err;
     rs_status_t st;
-    int rc = parse(argc, argv, &a);
+    int i, rc = parse(argc, argv, &a);
     if (rc != RS_CLI_GO) {
         return rc;
+    }
+    if (a.trace != NULL) {
+        /* a multi-cycle log (time stamps): the transient comparison */
+        rs_log_t log;
+        int periodic;
+        if ((st = rs_log_load(a.trace, &log, &err)) != RS_OK) {
+            return rs_cli_error("ringsim", st, &err);
+        }
+        periodic = log.periodic;
+        rs_log_free(&log);
+        if (!periodic) {
+            if (a.have_rpm) {
+                fprintf(stderr, PROG ": --rpm does not apply to a log with time stamps (its speeds are the log's)\n");
+                return RS_EXIT_USAGE;
+            }
+            return rs_compare_log(a.engine, a.trace, a.cycles, a.rigid, a.quiet, a.out);
+        }
     }
     rs_cli_progress_init(&prog, PROG, a.quiet, 1);
     rs_cli_progress_stage(&prog, "gas network", 0.0, 0.02);
@@ -425,6 +442,12 @@ int rs_compare_main(int argc, char **argv)
         rc = fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
         if (rc == RS_EXIT_OK && a.out != NULL) {
             rc = emit_csv(a.out, &res, &e);
+        }
+        for (i = 0; i < res.rings && rc == RS_EXIT_OK; ++i) {
+            if (ref_failed(&res, i)) {
+                fprintf(stderr, PROG ": the reference could not solve ring %d's cycle: no comparison (null)\n", i + 1);
+                rc = RS_EXIT_FAIL;
+            }
         }
     }
     rs_cycle_res_free(&res);

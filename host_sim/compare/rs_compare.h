@@ -36,6 +36,20 @@
 rs_status_t rs_compare_ref_liner(const rs_config_t *cfg, const rw_cal_t *cal, const rs_cycle_res_t *res,
                                  double *wear_m, rs_err_t *err);
 
+/**
+ * The transient comparison (rs_compare_log.c): `--trace LOG` with a multi-cycle log (rs_log.h).
+ * The reference steps through the log (rs_transient.h, nx 80, elastic unless rigid); the
+ * estimator runs `spinup` cycles of the log's start cycle from its initial state (as the
+ * reference is spun up on it), then every sample of the log from that cycle on.  Per log
+ * cycle: today's keys (rs_compare_metric.h), the liner wear of the cycle, whether the
+ * estimator flagged it (it refused a sample or bridged a gap in it) and whether the reference
+ * solved it; the worst of each key over the compared cycles (complete, solved, not flagged);
+ * every counter of the estimator.  A cycle the reference could not solve is never a
+ * comparison: its figures are null and the exit status is RS_EXIT_FAIL; so it is when no
+ * cycle could be compared.  out != NULL: DIR/compare_log_ring<i>.csv.
+ */
+int rs_compare_log(const char *engine, const char *log_path, int spinup, int rigid, int quiet, const char *out);
+
 /** Verb entry; argv[0] = "compare".  Exit codes of rs_cli.h. */
 int rs_compare_main(int argc, char **argv);
 

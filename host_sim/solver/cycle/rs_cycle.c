@@ -10,7 +10,6 @@
 #include "rw_gt.h"
 #include "rw_kin.h"
 
-#define RS_PI 3.14159265358979323846
 
 void rs_cycle_opt_default(rs_cycle_opt_t *opt)
 {
@@ -117,6 +116,20 @@ static void gas_at(const rs_gas_result_t *g, double th, double *pcyl, double *p)
     *pcyl = (1.0 - w) * g->p_cyl_pa[k] + w * g->p_cyl_pa[k + 1];
     for (c = 0; c < g->n_ch; ++c) {
         p[c] = (1.0 - w) * g->p_pa[k * (size_t)g->n_ch + (size_t)c] + w * g->p_pa[(k + 1) * (size_t)g->n_ch + (size_t)c];
+    }
+}
+
+void rs_cycle_mesh_fracs(const rs_ringdyn_t *r, const rs_ringdyn_model_t *m, double *x_frac, double *dy_frac)
+{
+    const rs_film_t *f = rs_ringdyn_film(r);
+    double yf = 0.0;
+    int i;
+    for (i = 0; i < m->nx; ++i) {
+        x_frac[i] = rs_film_xc(f, i) / m->width_m;
+    }
+    for (i = 0; i < m->ny; ++i) {
+        dy_frac[i] = 2.0 * (rs_film_yc(f, i) - yf) / m->circ_m;
+        yf += dy_frac[i] * m->circ_m;
     }
 }
 
@@ -231,16 +244,7 @@ rs_status_t rs_cycle_run(const rs_config_t *cfg, const rs_gas_result_t *gas, con
         if (ring == 0) {
             /* the mesh is the same for every ring of the pack (same nx, ny, grading over
              * each ring's own width and length): stored as fractions of B and L */
-            const rs_film_t *f = rs_ringdyn_film(r);
-            double yf = 0.0;
-            int i;
-            for (i = 0; i < opt->nx; ++i) {
-                res->x_frac[i] = rs_film_xc(f, i) / m.width_m;
-            }
-            for (i = 0; i < opt->ny; ++i) {
-                res->dy_frac[i] = 2.0 * (rs_film_yc(f, i) - yf) / m.circ_m;
-                yf += res->dy_frac[i] * m.circ_m;
-            }
+            rs_cycle_mesh_fracs(r, &m, res->x_frac, res->dy_frac);
         }
         for (cyc = 0; cyc < opt->cycles; ++cyc) {
             double dmax = 0.0, hsum = 0.0;

@@ -90,4 +90,8 @@ void rs_cycle_res_free(rs_cycle_res_t *res);
 /** Ring model of ring `ring` from the configuration (exposed for tests). */
 void rs_cycle_ring_model(const rs_config_t *cfg, int ring, const rs_cycle_opt_t *opt, rs_ringdyn_model_t *m);
 
+/** The film mesh of ring solver r (model m) as fractions: x_frac[m->nx] cell centres / B (-0.5 top ..
+ *  0.5 bottom), dy_frac[m->ny] cell sizes / L (sum 1). */
+void rs_cycle_mesh_fracs(const rs_ringdyn_t *r, const rs_ringdyn_model_t *m, double *x_frac, double *dy_frac);
+
 #endif

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "rs_transient.h"
 #include "rs_util.h"
 
 static double pl_trace_cb(void *ctx, double th)
@@ -34,31 +35,12 @@ static void pl_progress(void *ctx, int cycle, double change)
     p->cb->fn(p->cb->ctx, &ev);
 }
 
-rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double load, double rpm,
-                            const rs_progress_t *progress, rs_pipeline_t *pl, rs_err_t *err)
+/* the periodic gas solution of pl->trace at pl->rpm (the operating point of the run) */
+static rs_status_t pipeline_gas(rs_pipeline_t *pl, const rs_progress_t *progress, rs_err_t *err)
 {
     rs_gas_net_t net;
     rs_status_t st;
     pl_progress_t prog;
-    memset(pl, 0, sizeof *pl);
-    pl->load = NAN;
-    if ((st = rs_config_load(engine, &pl->cfg, err)) != RS_OK) {
-        return st;
-    }
-    if (trace_path != NULL) {
-        if ((st = rs_trace_load(trace_path, &pl->trace, err)) != RS_OK ||
-            (st = rs_trace_check_cycle(&pl->trace, trace_path, err)) != RS_OK) {
-            return st;
-        }
-        pl->rpm = (rpm > 0.0) ? rpm : (pl->trace.has_speed ? pl->trace.speed_rpm : pl->cfg.speed_rpm);
-    } else {
-        pl->rpm = (rpm > 0.0) ? rpm : pl->cfg.speed_rpm;
-        pl->load = load;
-        if ((st = rs_trace_synth(&pl->cfg, load, pl->rpm, 0.5, &pl->trace, NULL, err)) != RS_OK) {
-            return st;
-        }
-    }
-    pl->have_trace = 1;
     pl->cfg.speed_rpm = pl->rpm; /* the operating point of this run */
     if ((st = rs_gas_net_from_config(&pl->cfg, &net, err)) != RS_OK) {
         rs_pipeline_free(pl);
@@ -85,6 +67,54 @@ rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double l
     return RS_OK;
 }
 
+rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double load, double rpm,
+                            const rs_progress_t *progress, rs_pipeline_t *pl, rs_err_t *err)
+{
+    rs_status_t st;
+    memset(pl, 0, sizeof *pl);
+    pl->load = NAN;
+    if ((st = rs_config_load(engine, &pl->cfg, err)) != RS_OK) {
+        return st;
+    }
+    if (trace_path != NULL) {
+        if ((st = rs_trace_load(trace_path, &pl->trace, err)) != RS_OK ||
+            (st = rs_trace_check_cycle(&pl->trace, trace_path, err)) != RS_OK) {
+            return st;
+        }
+        pl->rpm = (rpm > 0.0) ? rpm : (pl->trace.has_speed ? pl->trace.speed_rpm : pl->cfg.speed_rpm);
+    } else {
+        pl->rpm = (rpm > 0.0) ? rpm : pl->cfg.speed_rpm;
+        pl->load = load;
+        if ((st = rs_trace_synth(&pl->cfg, load, pl->rpm, 0.5, &pl->trace, NULL, err)) != RS_OK) {
+            return st;
+        }
+    }
+    pl->have_trace = 1;
+    return pipeline_gas(pl, progress, err);
+}
+
+rs_status_t rs_pipeline_run_log(const char *engine, const char *log_path, const rs_progress_t *progress,
+                                rs_pipeline_t *pl, rs_err_t *err)
+{
+    rs_status_t st;
+    memset(pl, 0, sizeof *pl);
+    pl->load = NAN;
+    if ((st = rs_config_load(engine, &pl->cfg, err)) != RS_OK) {
+        return st;
+    }
+    if ((st = rs_log_load(log_path, &pl->log, err)) != RS_OK) {
+        return st;
+    }
+    pl->have_log = 1;
+    if ((st = rs_trans_start_cycle(&pl->log, log_path, &pl->start_cycle, &pl->trace, err)) != RS_OK) {
+        rs_pipeline_free(pl);
+        return st;
+    }
+    pl->have_trace = 1;
+    pl->rpm = pl->trace.speed_rpm;
+    return pipeline_gas(pl, progress, err);
+}
+
 void rs_pipeline_free(rs_pipeline_t *pl)
 {
     if (pl->have_gas) {
@@ -93,6 +123,10 @@ void rs_pipeline_free(rs_pipeline_t *pl)
     if (pl->have_trace) {
         rs_trace_free(&pl->trace);
     }
+    if (pl->have_log) {
+        rs_log_free(&pl->log);
+    }
+    pl->have_log = 0;
     pl->have_gas = 0;
     pl->have_trace = 0;
 }

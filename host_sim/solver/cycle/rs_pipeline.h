@@ -14,6 +14,7 @@
 
 #include "rs_config.h"
 #include "rs_gas.h"
+#include "rs_log.h"
 #include "rs_progress.h"
 #include "rs_trace.h"
 
@@ -25,6 +26,9 @@ typedef struct {
     int have_gas;
     double rpm;
     double load;          /**< synthetic trace load (NAN with a trace file) */
+    rs_log_t log;         /**< rs_pipeline_run_log: the log */
+    int have_log;
+    size_t start_cycle;   /**< rs_pipeline_run_log: the log's cycle in trace (rs_trans_start_cycle) */
 } rs_pipeline_t;
 
 /**
@@ -36,6 +40,13 @@ typedef struct {
  */
 rs_status_t rs_pipeline_run(const char *engine, const char *trace_path, double load, double rpm,
                             const rs_progress_t *progress, rs_pipeline_t *pl, rs_err_t *err);
+/**
+ * A multi-cycle log (rs_log.h) instead: load the configuration and the log, take the log's
+ * first complete cycle as trace (rs_trans_start_cycle; rpm its mean speed) and run the gas
+ * network to periodic steady state on it (the start of rs_trans_run).
+ */
+rs_status_t rs_pipeline_run_log(const char *engine, const char *log_path, const rs_progress_t *progress,
+                                rs_pipeline_t *pl, rs_err_t *err);
 void rs_pipeline_free(rs_pipeline_t *pl);
 
 #endif

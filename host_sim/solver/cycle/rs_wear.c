@@ -9,7 +9,6 @@
 #include "rw_kin.h"
 #include "rs_util.h"
 
-#define RS_PI 3.14159265358979323846
 
 double rs_wear_archard_depth_m(double kappa, double sigma_s_pa, double p_pa, double s_m)
 {
@@ -124,11 +123,11 @@ static void row_angle_fracs(const rs_wear_t *w, const rs_config_t *cfg, int ring
     }
 }
 
-/* Travel sub-sweeps of the step ending at crank angle th (deg) of length step: split at a dead centre. */
-static int step_sweeps(const rs_config_t *cfg, double th, double step, double xlo[2], double xhi[2])
+/* Travel sub-sweeps of the step from crank angle th0 to th1 (deg, 0 < th1 - th0 <= 180): split at
+ * the dead centre inside it. */
+static int step_sweeps(const rs_config_t *cfg, double th0, double th, double xlo[2], double xhi[2])
 {
     rw_kin_f64_t k0, k1, kd;
-    const double th0 = th - step;
     const double dc = 180.0 * ceil(th0 / 180.0 + 1e-12);
     (void)rw_kin_eval_f64(cfg->stroke_m, cfg->rod_m, cfg->speed_rpm, th0, &k0);
     (void)rw_kin_eval_f64(cfg->stroke_m, cfg->rod_m, cfg->speed_rpm, th, &k1);
@@ -145,13 +144,72 @@ static int step_sweeps(const rs_config_t *cfg, double th, double step, double xl
     return 1;
 }
 
+/* One step of ring r with the step's asperity field pstep [ny][nx] over the sweep th0 -> th1:
+ * ring face wear (times n_cycles), the liner rows rowacc[ny][nz] += p overlap / dz; returns the
+ * step's sum of p x cell area x sliding [N m] and its sliding distance in *s_out. */
+static double ring_step(rs_wear_t *w, const rs_config_t *cfg, int r, const double *pstep, double th0, double th1,
+                        double n_cycles, double kappa, double *rowacc, double *s_out)
+{
+    const rs_ring_t *rc = &cfg->ring[r];
+    const double b = rc->axial_height_m, lrow = RS_PI * cfg->bore_m - rc->gap_width_m;
+    const double kr = kappa / (3.0 * rc->yield_pa), half = 0.5 / w->nx;
+    double xlo[2], xhi[2], s_step = 0.0, wa_s = 0.0;
+    const int nsw = step_sweeps(cfg, th0, th1, xlo, xhi);
+    int q, i, j;
+    for (q = 0; q < nsw; ++q) {
+        s_step += xhi[q] - xlo[q];
+    }
+    for (j = 0; j < w->ny; ++j) {
+        const double area = b / w->nx * w->dy_frac[j] * lrow;
+        for (i = 0; i < w->nx; ++i) {
+            const double p = pstep[(size_t)j * (size_t)w->nx + (size_t)i];
+            const double za = rc->position_m + (w->x_frac[i] - half + 0.5) * b;
+            const double zb = rc->position_m + (w->x_frac[i] + half + 0.5) * b;
+            if (!(p > 0.0)) {
+                continue;
+            }
+            w->ring_wear_m[r][(size_t)j * (size_t)w->nx + (size_t)i] += n_cycles * kr * p * s_step;
+            wa_s += p * area * s_step;
+            for (q = 0; q < nsw; ++q) {
+                int iz0 = (int)floor((za + xlo[q]) / w->dz_m), iz1 = (int)floor((zb + xhi[q]) / w->dz_m), iz;
+                if (iz0 < 0) iz0 = 0;
+                if (iz1 > w->nz - 1) iz1 = w->nz - 1;
+                for (iz = iz0; iz <= iz1; ++iz) {
+                    const double ov = rs_wear_overlap_m2(iz * w->dz_m, (iz + 1) * w->dz_m, za, zb, xlo[q], xhi[q]);
+                    rowacc[(size_t)j * (size_t)w->nz + (size_t)iz] += p * ov / w->dz_m;
+                }
+            }
+        }
+    }
+    *s_out = s_step;
+    return wa_s;
+}
+
+/* Liner rows of ring r -> its angle bins (frac from row_angle_fracs), times n_cycles k_liner. */
+static void rows_to_bins(rs_wear_t *w, int r, const double *rowacc, const double *frac, double scale)
+{
+    int j, t, iz;
+    for (j = 0; j < w->ny; ++j) {
+        for (t = 0; t < w->nt; ++t) {
+            const double f = frac[(size_t)j * (size_t)w->nt + (size_t)t];
+            double *lw = &w->liner_wear_m[r][(size_t)t * (size_t)w->nz];
+            if (f <= 0.0) {
+                continue;
+            }
+            for (iz = 0; iz < w->nz; ++iz) {
+                lw[iz] += scale * f * rowacc[(size_t)j * (size_t)w->nz + (size_t)iz];
+            }
+        }
+    }
+}
+
 rs_status_t rs_wear_add_cycle(rs_wear_t *w, const rs_config_t *cfg, const rs_cycle_res_t *res, double kappa,
                               double n_cycles, rs_err_t *err)
 {
     const size_t ncell = (size_t)w->nx * (size_t)w->ny;
     const double step = (res->n > 0) ? 720.0 / (double)res->n : 0.0;
     double *rowacc = NULL, *frac = NULL, *pstep = NULL;
-    int r, i, j;
+    int r;
     size_t k;
     if (res->nx != w->nx || res->ny != w->ny || res->rings != w->rings || res->n < 2 || !(kappa >= 0.0) ||
         !(n_cycles >= 0.0) || !(cfg->liner_yield_pa > 0.0)) {
@@ -172,70 +230,62 @@ rs_status_t rs_wear_add_cycle(rs_wear_t *w, const rs_config_t *cfg, const rs_cyc
         return rs_fail(err, RS_E_MEM, "wear: out of memory");
     }
     for (r = 0; r < w->rings; ++r) {
-        const rs_ring_t *rc = &cfg->ring[r];
-        const double b = rc->axial_height_m, lrow = RS_PI * cfg->bore_m - rc->gap_width_m;
-        const double kl = kappa / (3.0 * cfg->liner_yield_pa), kr = kappa / (3.0 * rc->yield_pa);
-        const double half = 0.5 / w->nx;
+        const double kl = kappa / (3.0 * cfg->liner_yield_pa), kr = kappa / (3.0 * cfg->ring[r].yield_pa);
         double wa_s = 0.0; /* sum p * cell area * sliding */
         memset(rowacc, 0, (size_t)w->ny * (size_t)w->nz * sizeof(double));
         row_angle_fracs(w, cfg, r, frac);
         for (k = 0; k < res->n; ++k) {
             const double *p1 = &res->p_asp_pa[r][k * ncell];
             const double *p0 = &res->p_asp_pa[r][((k + res->n - 1) % res->n) * ncell];
-            double xlo[2], xhi[2], s_step = 0.0;
-            int nsw, q;
+            double s_step;
             size_t c;
-            nsw = step_sweeps(cfg, res->crank_deg[k], step, xlo, xhi);
-            for (q = 0; q < nsw; ++q) {
-                s_step += xhi[q] - xlo[q];
-            }
             for (c = 0; c < ncell; ++c) {
                 pstep[c] = 0.5 * (p0[c] + p1[c]); /* trapezoidal in time */
             }
+            wa_s += ring_step(w, cfg, r, pstep, res->crank_deg[k] - step, res->crank_deg[k], n_cycles, kappa, rowacc,
+                              &s_step);
             if (r == 0) {
                 w->sliding_m += n_cycles * s_step;
             }
-            for (j = 0; j < w->ny; ++j) {
-                const double area = b / w->nx * w->dy_frac[j] * lrow;
-                for (i = 0; i < w->nx; ++i) {
-                    const double p = pstep[(size_t)j * (size_t)w->nx + (size_t)i];
-                    const double za = rc->position_m + (w->x_frac[i] - half + 0.5) * b;
-                    const double zb = rc->position_m + (w->x_frac[i] + half + 0.5) * b;
-                    if (!(p > 0.0)) {
-                        continue;
-                    }
-                    w->ring_wear_m[r][(size_t)j * (size_t)w->nx + (size_t)i] += n_cycles * kr * p * s_step;
-                    wa_s += p * area * s_step;
-                    for (q = 0; q < nsw; ++q) {
-                        int iz0 = (int)floor((za + xlo[q]) / w->dz_m), iz1 = (int)floor((zb + xhi[q]) / w->dz_m), iz;
-                        if (iz0 < 0) iz0 = 0;
-                        if (iz1 > w->nz - 1) iz1 = w->nz - 1;
-                        for (iz = iz0; iz <= iz1; ++iz) {
-                            const double ov = rs_wear_overlap_m2(iz * w->dz_m, (iz + 1) * w->dz_m, za, zb, xlo[q], xhi[q]);
-                            rowacc[(size_t)j * (size_t)w->nz + (size_t)iz] += p * ov / w->dz_m;
-                        }
-                    }
-                }
-            }
         }
-        /* rows -> angle bins */
-        for (j = 0; j < w->ny; ++j) {
-            int t, iz;
-            for (t = 0; t < w->nt; ++t) {
-                const double f = frac[(size_t)j * (size_t)w->nt + (size_t)t];
-                double *lw = &w->liner_wear_m[r][(size_t)t * (size_t)w->nz];
-                if (f <= 0.0) {
-                    continue;
-                }
-                for (iz = 0; iz < w->nz; ++iz) {
-                    lw[iz] += n_cycles * kl * f * rowacc[(size_t)j * (size_t)w->nz + (size_t)iz];
-                }
-            }
-        }
+        rows_to_bins(w, r, rowacc, frac, n_cycles * kl);
         w->liner_volume_m3[r] += n_cycles * kl * wa_s;
         w->ring_volume_m3[r] += n_cycles * kr * wa_s;
     }
     w->cycles += n_cycles;
+    free(rowacc);
+    free(frac);
+    free(pstep);
+    return RS_OK;
+}
+
+rs_status_t rs_wear_add_step(rs_wear_t *w, const rs_config_t *cfg, int ring, const double *p0_pa,
+                             const double *p1_pa, double th0_deg, double th1_deg, double kappa, rs_err_t *err)
+{
+    const size_t ncell = (size_t)w->nx * (size_t)w->ny;
+    double *rowacc, *frac, *pstep, s_step, wa_s;
+    size_t c;
+    if (ring < 0 || ring >= w->rings || !(th1_deg - th0_deg > 0.0 && th1_deg - th0_deg <= 180.0) ||
+        !(kappa >= 0.0) || !(cfg->liner_yield_pa > 0.0) || !(cfg->ring[ring].yield_pa > 0.0)) {
+        return rs_fail(err, RS_E_ARG, "wear: bad step (ring, 0 < th1 - th0 <= 180 deg, kappa, yield)");
+    }
+    rowacc = calloc((size_t)w->ny * (size_t)w->nz, sizeof(double));
+    frac = calloc((size_t)w->ny * (size_t)w->nt, sizeof(double));
+    pstep = calloc(ncell, sizeof(double));
+    if (rowacc == NULL || frac == NULL || pstep == NULL) {
+        free(rowacc);
+        free(frac);
+        free(pstep);
+        return rs_fail(err, RS_E_MEM, "wear: out of memory");
+    }
+    for (c = 0; c < ncell; ++c) {
+        pstep[c] = 0.5 * (p0_pa[c] + p1_pa[c]);
+    }
+    row_angle_fracs(w, cfg, ring, frac);
+    wa_s = ring_step(w, cfg, ring, pstep, th0_deg, th1_deg, 1.0, kappa, rowacc, &s_step);
+    rows_to_bins(w, ring, rowacc, frac, kappa / (3.0 * cfg->liner_yield_pa));
+    w->liner_volume_m3[ring] += kappa / (3.0 * cfg->liner_yield_pa) * wa_s;
+    w->ring_volume_m3[ring] += kappa / (3.0 * cfg->ring[ring].yield_pa) * wa_s;
     free(rowacc);
     free(frac);
     free(pstep);

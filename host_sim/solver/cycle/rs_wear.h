@@ -91,6 +91,15 @@ void rs_wear_free(rs_wear_t *w);
 rs_status_t rs_wear_add_cycle(rs_wear_t *w, const rs_config_t *cfg, const rs_cycle_res_t *res, double kappa,
                               double n_cycles, rs_err_t *err);
 
+/**
+ * Add one step of ring `ring` (a transient, rs_transient.h): the asperity fields p0_pa at its
+ * start and p1_pa at its end ([ny][nx] on w's mesh, trapezoidal in time), the piston sweeping
+ * from crank angle th0_deg to th1_deg (0 < th1 - th0 <= 180; split at the dead centre inside).
+ * The same arithmetic per step as rs_wear_add_cycle; w->cycles and w->sliding_m unchanged (so
+ * different rings may be added from different threads).  RS_OK, RS_E_ARG or RS_E_MEM.
+ */
+rs_status_t rs_wear_add_step(rs_wear_t *w, const rs_config_t *cfg, int ring, const double *p0_pa,
+                             const double *p1_pa, double th0_deg, double th1_deg, double kappa, rs_err_t *err);
 /** Add b into a (same grid and mesh); returns RS_OK or RS_E_ARG. */
 rs_status_t rs_wear_add(rs_wear_t *a, const rs_wear_t *b);
 

@@ -10,7 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define RS_PI 3.14159265358979323846
+#include "rs_config.h" /* RS_PI */
+
 /* columns transformed together in the y-spectrum pass of rs_elastic_deform */
 #define COL_BLOCK ((size_t)8)
 

@@ -5,9 +5,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "rs_config.h" /* RS_PI */
 #include "rw_pc.h"
 
-#define RS_PI 3.14159265358979323846
 
 enum { FULL = 0, CAV = 1 };
 

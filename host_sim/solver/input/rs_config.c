@@ -395,20 +395,20 @@ static rs_status_t check_invariants(ctx_t *c)
                         c->name, ring_key_line(c, i, "edge_length_m"), i + 1,
                         0.5 * r->axial_height_m, r->edge_length_m);
         }
-        if (!(r->gap_width_m < 3.14159265358979323846 * g->bore_m)) {
+        if (!(r->gap_width_m < RS_PI * g->bore_m)) {
             return fail(c->err, RS_E_VALUE,
                         "%s:%d: [ring.%d] key 'gap_width_m': expected < pi bore_m = %.6g, got %.6g",
                         c->name, ring_key_line(c, i, "gap_width_m"), i + 1,
-                        3.14159265358979323846 * g->bore_m, r->gap_width_m);
+                        RS_PI * g->bore_m, r->gap_width_m);
         }
         if ((r->tip_lift_m != 0.0 && !(r->tip_length_m > 0.0)) ||
-            !(r->tip_length_m <= 0.5 * (3.14159265358979323846 * g->bore_m - r->gap_width_m))) {
+            !(r->tip_length_m <= 0.5 * (RS_PI * g->bore_m - r->gap_width_m))) {
             return fail(c->err, RS_E_VALUE,
                         "%s:%d: [ring.%d] key 'tip_length_m': expected in %s0, (pi bore_m - "
                         "gap_width_m)/2 = %.6g], got %.6g",
                         c->name, ring_key_line(c, i, "tip_length_m"), i + 1,
                         r->tip_lift_m != 0.0 ? "(" : "[",
-                        0.5 * (3.14159265358979323846 * g->bore_m - r->gap_width_m), r->tip_length_m);
+                        0.5 * (RS_PI * g->bore_m - r->gap_width_m), r->tip_length_m);
         }
         if (i > 0 && !(r->position_m >= g->ring[i - 1].position_m + g->ring[i - 1].axial_height_m)) {
             return fail(c->err, RS_E_VALUE,

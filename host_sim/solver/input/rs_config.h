@@ -34,6 +34,8 @@
 #include "rw_lube.h"
 #include "rw_port.h"
 
+/** pi, for every host_sim module (one definition) */
+#define RS_PI 3.14159265358979323846
 #define RS_MAX_RINGS 8
 #define RS_MAX_CHAMBERS (RS_MAX_RINGS - 1)
 #define RS_ERR_LEN 512

@@ -393,7 +393,7 @@ static double open_p(const synth_t *s, double th)
 static void synth_init(const rs_config_t *cfg, synth_t *s)
 {
     s->cfg = cfg;
-    s->ap_m2 = 0.25 * 3.14159265358979323846 * cfg->bore_m * cfg->bore_m;
+    s->ap_m2 = 0.25 * RS_PI * cfg->bore_m * cfg->bore_m;
     s->vc_m3 = s->ap_m2 * cfg->stroke_m / (cfg->compression_ratio - 1.0);
 }
 

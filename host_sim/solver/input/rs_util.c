@@ -194,5 +194,5 @@ double rs_rand_open01(uint64_t *state)
 double rs_rand_normal(uint64_t *state)
 {
     const double r = sqrt(-2.0 * log(rs_rand_open01(state)));
-    return r * cos(2.0 * 3.14159265358979323846 * rs_rand_open01(state));
+    return r * cos(2.0 * RS_PI * rs_rand_open01(state));
 }

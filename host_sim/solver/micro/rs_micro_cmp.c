@@ -37,7 +37,7 @@ double rs_micro_phi_f_gauss(double h_ratio, double eps_ratio)
         const double w = (k == 0 || k == n) ? 1.0 : (k % 2 != 0) ? 4.0 : 2.0;
         s += w * h_ratio * exp(-0.5 * z * z);
     }
-    return s * dt / 3.0 / sqrt(2.0 * 3.14159265358979323846);
+    return s * dt / 3.0 / sqrt(2.0 * RS_PI);
 }
 
 /* the rigid face: a parabola of crown c over the width b (c = 0: flat) */
@@ -287,10 +287,10 @@ static emt_mom_t emt_moments(double h_ratio, double eps_ratio, double kx)
         mo.b0 += w / (u3 + kx);
         mo.b1 += w * u / (u3 + kx);
     }
-    mo.m0 *= dt / 3.0 / sqrt(2.0 * 3.14159265358979323846);
-    mo.m1 *= dt / 3.0 / sqrt(2.0 * 3.14159265358979323846);
-    mo.b0 *= dt / 3.0 / sqrt(2.0 * 3.14159265358979323846);
-    mo.b1 *= dt / 3.0 / sqrt(2.0 * 3.14159265358979323846);
+    mo.m0 *= dt / 3.0 / sqrt(2.0 * RS_PI);
+    mo.m1 *= dt / 3.0 / sqrt(2.0 * RS_PI);
+    mo.b0 *= dt / 3.0 / sqrt(2.0 * RS_PI);
+    mo.b1 *= dt / 3.0 / sqrt(2.0 * RS_PI);
     return mo;
 }
 

@@ -2,11 +2,11 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "rs_config.h" /* RS_PI */
 #include "rs_elastic.h" /* radix-2 FFT */
 #include "rs_micro.h"
 #include "rs_util.h"
 
-#define RS_PI 3.14159265358979323846
 
 static int pow2(int n) { return n >= 1 && (n & (n - 1)) == 0; }
 
