@@ -161,11 +161,13 @@ int rs_split_csv(char *s, char **f, int max)
         if (n == max) {
             return max + 1;
         }
+        if (c != NULL) {
+            *c = '\0'; /* before the trim: blanks before a comma go too */
+        }
         f[n++] = rs_trim(s);
         if (c == NULL) {
             return n;
         }
-        *c = '\0';
         s = c + 1;
     }
 }
