@@ -16,6 +16,7 @@ void rs_scenario_defaults(rs_scn_opts_t *o)
     o->step_deg = 1.0;
     o->noise_frac = RS_SCN_NOISE_FRAC;
     o->noise_abs_pa = 0.0;
+    o->q_full_j = 0.0;
 }
 
 const char *rs_scenario_name(rs_scn_kind_t kind)
@@ -248,7 +249,8 @@ rs_status_t rs_scenario_log(const rs_config_t *cfg, const rs_scn_opts_t *o, rs_l
         in.fault_c0 = o->cycles / 4;
         in.fault_c1 = 3 * o->cycles / 4;
     }
-    if ((st = rs_trace_calibrate(cfg, &in.q_full_j, err)) != RS_OK) {
+    in.q_full_j = o->q_full_j;
+    if (!(o->q_full_j > 0.0) && (st = rs_trace_calibrate(cfg, &in.q_full_j, err)) != RS_OK) {
         return st;
     }
     if (o->kind == RS_SCN_OVERLOAD &&

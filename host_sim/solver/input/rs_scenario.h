@@ -73,9 +73,11 @@ typedef struct {
     double step_deg;     /**< sample spacing, a divisor of 720 in (0, 10] */
     double noise_frac;   /**< noise: sd / reading (>= 0); used when noise_abs_pa is 0 */
     double noise_abs_pa; /**< noise: absolute sd [Pa] (> 0: replaces noise_frac) */
+    double q_full_j;     /**< > 0: the full-load heat release to use (rs_trace_calibrate of the same
+                              engine: many logs, one calibration); 0: calibrated here */
 } rs_scn_opts_t;
 
-/** Defaults: steady, 20 cycles, seed 1, 1 deg, 2 % noise. */
+/** Defaults: steady, 20 cycles, seed 1, 1 deg, 2 % noise, calibrated here. */
 void rs_scenario_defaults(rs_scn_opts_t *o);
 
 /** Figures of a generated log (for the summary line and the tests). */
