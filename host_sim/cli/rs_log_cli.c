@@ -1,5 +1,6 @@
 /* ringsim log: synthetic multi-cycle engine logs of named scenarios.  See rs_verbs.h,
  * host_sim/solver/input/rs_scenario.h and docs/LOGS.md. */
+#include <math.h>
 #include <stdio.h>
 
 #include "rs_cli.h"
@@ -16,6 +17,8 @@ static const char *const g_help =
     "usage: ringsim log --engine FILE --scenario NAME [--cycles N] [--seed N] [--step DEG]\n"
     "                   [--noise FRAC | --noise-abs-pa SD] [--format csv|candump] [--fd]\n"
     "                   [--iface NAME] [--epoch-s SEC] [--out FILE]\n"
+    "       ringsim log --read LOG [--format csv|candump] [--fd] [--iface NAME] [--epoch-s SEC]\n"
+    "                   [--out FILE]\n"
     "\n"
     "Write a synthetic multi-cycle engine log: every sample continuous in time (the speed\n"
     "linear in time within a cycle), the pressure of each cycle from the engine's synthetic\n"
@@ -48,11 +51,15 @@ static const char *const g_help =
     "  --epoch-s SEC      candump: added to every time (default 0; can-utils' log2asc wants\n"
     "                     a first frame after second 0, e.g. --epoch-s 1700000000)\n"
     "  --out FILE         write FILE (atomically) instead of stdout\n"
-    "A summary line (samples, duration, peak, scenario figures) goes to stderr.\n"
+    "  --read LOG         no scenario: read LOG (the CSV above, a one-cycle trace with\n"
+    "                     speed_rpm, or a candump -L log of the engine's frames; rs_log.h)\n"
+    "                     and write it in --format (a converter; a malformed LOG: exit 1\n"
+    "                     with LOG:LINE)\n"
+    "A summary line (samples, cycles, duration, peak, scenario figures) goes to stderr.\n"
     "\n" RS_CLI_HELP_EXIT;
 
 typedef struct {
-    const char *engine, *out, *iface;
+    const char *engine, *out, *iface, *read;
     int scenario, cycles, seed, format, fd;
     double step, noise, noise_abs, epoch;
 } log_args_t;
@@ -71,6 +78,7 @@ static int parse(int argc, char **argv, log_args_t *a)
                            RS_OPT_STR("--iface", &a->iface),
                            RS_OPT_DBLB("--epoch-s", &a->epoch, 0.0, 1e11, RS_CLI_HI_OPEN),
                            RS_OPT_STR("--out", &a->out),
+                           RS_OPT_STR("--read", &a->read),
                            RS_OPT_END};
     rs_cli_t cli = {PROG, g_help, NULL, 0, 0};
     rs_scn_opts_t d;
@@ -78,6 +86,7 @@ static int parse(int argc, char **argv, log_args_t *a)
     rs_scenario_defaults(&d);
     a->engine = NULL;
     a->out = NULL;
+    a->read = NULL;
     a->iface = "can0";
     a->scenario = -1;
     a->cycles = d.cycles;
@@ -91,10 +100,18 @@ static int parse(int argc, char **argv, log_args_t *a)
     if ((r = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
         return r;
     }
-    if (a->engine == NULL) {
-        return rs_cli_usage(PROG, "missing --engine FILE");
-    }
-    if (a->scenario < 0) {
+    if (a->read != NULL) {
+        static const char *const gen_only[] = {"--engine", "--scenario", "--cycles", "--seed", "--step",
+                                               "--noise", "--noise-abs-pa"};
+        size_t k;
+        for (k = 0; k < sizeof gen_only / sizeof gen_only[0]; ++k) {
+            if (rs_cli_given(opts, gen_only[k])) {
+                return rs_cli_usage(PROG, "%s generates a log: not with --read", gen_only[k]);
+            }
+        }
+    } else if (a->engine == NULL) {
+        return rs_cli_usage(PROG, "missing --engine FILE (or --read LOG)");
+    } else if (a->scenario < 0) {
         return rs_cli_usage(PROG, "missing --scenario NAME");
     }
     if (rs_cli_given(opts, "--noise") && rs_cli_given(opts, "--noise-abs-pa")) {
@@ -117,6 +134,70 @@ static rs_status_t write_log(FILE *f, const log_args_t *a, const rs_log_t *log, 
     return rs_log_write_csv(f, log) == RS_OK ? RS_OK : rs_fail(err, RS_E_IO, "write error");
 }
 
+/* write log to --out (atomically) or stdout in --format, with the frame count on stderr for candump;
+ * frees log on failure */
+static int output(const log_args_t *a, rs_log_t *log)
+{
+    rs_err_t err;
+    rs_status_t st;
+    unsigned long frames = 0;
+    if (a->out != NULL) {
+        rs_atomic_t at;
+        if ((st = rs_atomic_open(&at, a->out, &err)) == RS_OK) {
+            if ((st = write_log(at.f, a, log, &frames, &err)) == RS_OK) {
+                st = rs_atomic_commit(&at, &err);
+            } else {
+                rs_atomic_abort(&at);
+            }
+        }
+    } else {
+        st = write_log(stdout, a, log, &frames, &err);
+        if (st == RS_OK && fflush(stdout) != 0) {
+            st = rs_fail(&err, RS_E_IO, "write error on stdout");
+        }
+    }
+    if (st != RS_OK) {
+        rs_log_free(log);
+        return rs_cli_error(PROG, st, &err);
+    }
+    if (a->format == 1) {
+        fprintf(stderr, "%s: %lu frames\n", PROG, frames);
+    }
+    return RS_EXIT_OK;
+}
+
+/* --read: a log in, the same log out in --format */
+static int convert(const log_args_t *a)
+{
+    static const char *const src[] = {"csv", "trace (periodic)", "candump"};
+    rs_log_t log;
+    rs_err_t err;
+    rs_status_t st;
+    size_t i;
+    size_t n_nan = 0;
+    double pk = 0.0;
+    int r;
+    if ((st = rs_log_load(a->read, &log, &err)) != RS_OK) {
+        return rs_cli_error(PROG, st, &err);
+    }
+    for (i = 0; i < log.n; ++i) {
+        n_nan += isnan(log.p_pa[i]) ? 1u : 0u;
+        pk = log.p_pa[i] > pk ? log.p_pa[i] : pk;
+    }
+    if ((r = output(a, &log)) != RS_EXIT_OK) {
+        return r;
+    }
+    fprintf(stderr,
+            "%s: read %s: %s, %lu samples, %lu cycles over %.6f s, peak %.5g MPa, %lu NaN pressures, "
+            "temperatures %s, frames skipped %lu, samples skipped %lu\n",
+            PROG, a->read, src[log.src], (unsigned long)log.n, (unsigned long)log.n_cycles,
+            log.time_s[log.n - 1] - log.time_s[0], pk * 1e-6, (unsigned long)n_nan,
+            log.t_oil_k != NULL ? "yes" : "no", (unsigned long)log.frames_skipped,
+            (unsigned long)log.samples_skipped);
+    rs_log_free(&log);
+    return RS_EXIT_OK;
+}
+
 int rs_log_main(int argc, char **argv)
 {
     static rs_config_t cfg; /* large; one per process */
@@ -126,11 +207,13 @@ int rs_log_main(int argc, char **argv)
     rs_log_t log;
     rs_err_t err;
     rs_status_t st;
-    unsigned long frames = 0;
     double t0;
     int r = parse(argc, argv, &a);
     if (r != RS_CLI_GO) {
         return r;
+    }
+    if (a.read != NULL) {
+        return convert(&a);
     }
     if ((st = rs_config_load(a.engine, &cfg, &err)) != RS_OK) {
         return rs_cli_error(PROG, st, &err);
@@ -146,24 +229,8 @@ int rs_log_main(int argc, char **argv)
     if ((st = rs_scenario_log(&cfg, &o, &log, &in, &err)) != RS_OK) {
         return rs_cli_error(PROG, st, &err);
     }
-    if (a.out != NULL) {
-        rs_atomic_t at;
-        if ((st = rs_atomic_open(&at, a.out, &err)) == RS_OK) {
-            if ((st = write_log(at.f, &a, &log, &frames, &err)) == RS_OK) {
-                st = rs_atomic_commit(&at, &err);
-            } else {
-                rs_atomic_abort(&at);
-            }
-        }
-    } else {
-        st = write_log(stdout, &a, &log, &frames, &err);
-        if (st == RS_OK && fflush(stdout) != 0) {
-            st = rs_fail(&err, RS_E_IO, "write error on stdout");
-        }
-    }
-    if (st != RS_OK) {
-        rs_log_free(&log);
-        return rs_cli_error(PROG, st, &err);
+    if ((r = output(&a, &log)) != RS_EXIT_OK) {
+        return r;
     }
     fprintf(stderr,
             "%s: %s, %d cycles, %lu samples over %.4f s; peak %.5g MPa; load %.6g; %d synthetic cycles computed "
@@ -176,9 +243,6 @@ int rs_log_main(int argc, char **argv)
     }
     if (in.fault_c1 > in.fault_c0) {
         fprintf(stderr, "; event cycles [%d, %d)", in.fault_c0, in.fault_c1);
-    }
-    if (a.format == 1) {
-        fprintf(stderr, "; %lu frames", frames);
     }
     fputc('\n', stderr);
     rs_log_free(&log);

@@ -50,7 +50,7 @@ version() {
 help "ringsim --help" "$RS" --help
 help "ringsim -h" "$RS" -h
 version "ringsim --version" "$RS" --version
-for v in trace gas film cycle wear compare play service soak; do
+for v in trace gas film cycle wear compare play service soak log; do
     help "ringsim $v --help" "$RS" $v --help
     help "ringsim $v -h" "$RS" $v -h
     version "ringsim $v --version" "$RS" $v --version
