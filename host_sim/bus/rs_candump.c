@@ -107,7 +107,8 @@ rs_status_t rs_candump_parse(const char *line, rw_can_frame_t *f, char *iface, c
         ++p;
     }
     if (parse_time(&p, &f->t_us) != 0) {
-        return bad(why, why_len, "expected a timestamp '(SEC.USEC)'");
+        (void)bad(why, why_len, "expected a timestamp '(SEC.USEC)'");
+        return RS_E_VALUE;
     }
     while (*p == ' ' || *p == '\t') {
         ++p;

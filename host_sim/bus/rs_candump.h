@@ -38,8 +38,10 @@
 /**
  * Parse one line (leading blanks allowed, a trailing newline too) into *f (t_us set to the
  * timestamp [us]: seconds * 1e6 + the first 6 fraction digits) and iface (NUL-terminated, at most
- * RS_CANDUMP_IFACE_MAX - 1 characters; iface may be NULL).  RS_OK, or RS_E_SYNTAX with a short
- * reason in why[why_len] (no file or line: the caller adds them), e.g. "expected '(SEC.USEC)'".
+ * RS_CANDUMP_IFACE_MAX - 1 characters; iface may be NULL).  RS_OK; RS_E_VALUE when the line does
+ * not start with a timestamp of decimal digits (SEC up to 12, FRAC 1..9: "(nan)", "(1e300)"),
+ * RS_E_SYNTAX when the rest is malformed, each with a short reason in why[why_len] (no file or
+ * line: the caller adds them; why may be NULL).
  * An error frame is returned with RW_CAN_F_ERR and the class bits in f->id.
  */
 rs_status_t rs_candump_parse(const char *line, rw_can_frame_t *f, char *iface, char *why, size_t why_len);

@@ -294,11 +294,20 @@ static int parse_rate(const char *prog, const char *s, double *speedup)
     return -1;
 }
 
-/* one candump -L line (rs_candump.h) into f; returns 0, or -1 when it is not a frame line or an
- * error frame (error frames cannot be sent through the HAL) */
+/* one candump -L line (rs_candump.h) into f; returns 0, -1 when it is not a frame line or an
+ * error frame (error frames cannot be sent through the HAL), -2 when a frame line's timestamp is
+ * not a time (a '(' not followed by SEC.USEC digits) */
 static int parse_log_line(const char *line, double *t_s, rw_can_frame_t *f)
 {
-    if (rs_candump_parse(line, f, NULL, NULL, 0) != RS_OK || (f->flags & RW_CAN_F_ERR)) {
+    const rs_status_t st = rs_candump_parse(line, f, NULL, NULL, 0);
+    const char *p = line;
+    while (*p == ' ' || *p == '\t') {
+        ++p;
+    }
+    if (st == RS_E_VALUE && *p == '(') {
+        return -2;
+    }
+    if (st != RS_OK || (f->flags & RW_CAN_F_ERR)) {
         return -1;
     }
     *t_s = (double)f->t_us * 1e-6;
@@ -310,7 +319,7 @@ static int parse_log_line(const char *line, double *t_s, rw_can_frame_t *f)
 #define REPLAY_SPAN_MAX_S 86400.0
 
 /* Send a candump -L log; returns an exit status: RS_EXIT_OK, RS_EXIT_IO (cannot read the log),
- * RS_EXIT_FAIL (a timestamp that is not finite, runs backwards or lies beyond
+ * RS_EXIT_FAIL (a timestamp that is not SEC.USEC digits, runs backwards or lies beyond
  * REPLAY_SPAN_MAX_S after the first frame: FILE:LINE on stderr, nothing more is sent). */
 static int replay(play_t *p, const char *path, double speedup)
 {
@@ -322,6 +331,7 @@ static int replay(play_t *p, const char *path, double speedup)
     unsigned long line_no = 0u;
     uint64_t t0 = now_us();
     rw_can_frame_t f;
+    int r;
     if (in == NULL) {
         fprintf(stderr, "%s: --replay %s: %s\n", p->prog, path, strerror(errno));
         return RS_EXIT_IO;
@@ -329,7 +339,15 @@ static int replay(play_t *p, const char *path, double speedup)
     while (fgets(line, sizeof line, in) != NULL) {
         double t;
         line_no++;
-        if (parse_log_line(line, &t, &f) != 0) {
+        r = parse_log_line(line, &t, &f);
+        if (r == -2) {
+            line[strcspn(line, ")\n")] = '\0';
+            fprintf(stderr, "%s: %s:%lu: timestamp '%.40s)' is not a time (SEC.USEC)\n", p->prog, path, line_no,
+                    line + strspn(line, " \t"));
+            fclose(in);
+            return RS_EXIT_FAIL;
+        }
+        if (r != 0) {
             continue;
         }
         if (!isfinite(t) || t < 0.0 || (have_first && (t < t_last || t - t_first > REPLAY_SPAN_MAX_S))) {
