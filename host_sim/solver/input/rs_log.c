@@ -44,6 +44,7 @@ typedef struct {
     size_t cap;
     size_t max;       /* most samples */
     const char *name; /* for messages */
+    const char *hint; /* appended to the time order error ("" or the candump note) */
 } build_t;
 
 static rs_status_t grow(double **a, size_t n)
@@ -65,8 +66,8 @@ static rs_status_t push(build_t *b, int line, double t_s, double crank_deg, doub
     rs_log_t *l = b->log;
     const size_t n = l->n;
     if (n > 0 && !(t_s > l->time_s[n - 1])) {
-        return rs_fail(err, RS_E_VALUE, "%s:%d: field 'time_s': expected > %.10g (strictly increasing), got %.10g",
-                       b->name, line, l->time_s[n - 1], t_s);
+        return rs_fail(err, RS_E_VALUE, "%s:%d: field 'time_s': expected > %.16g (strictly increasing), got %.16g%s",
+                       b->name, line, l->time_s[n - 1], t_s, b->hint);
     }
     if (!(crank_deg >= 0.0 && crank_deg < 720.0)) {
         return rs_fail(err, RS_E_VALUE, "%s:%d: field 'crank_deg': expected a number in [0, 720), got %.10g",
@@ -398,6 +399,7 @@ rs_status_t rs_log_from_trace(const rs_trace_t *tr, double rpm, rs_log_t *log, r
     b.cap = 0;
     b.max = RS_LOG_MAX_SAMPLES;
     b.name = "trace";
+    b.hint = "";
     if (!(sp > 0.0)) {
         st = rs_fail(err, RS_E_VALUE, "trace: a one-cycle trace needs its speed: no speed_rpm column and no rpm given");
     }
@@ -452,6 +454,7 @@ rs_status_t rs_log_parse_max(const char *name, const char *text, size_t max_samp
     b.cap = 0;
     b.max = max_samples > 0 && max_samples < RS_LOG_MAX_SAMPLES ? max_samples : RS_LOG_MAX_SAMPLES;
     b.name = name;
+    b.hint = "";
     first = first_line(text);
     if (first == NULL) {
         return rs_fail(err, RS_E_SYNTAX, "%s:1: empty log (no header '%s', trace header or candump -L line)", name,
@@ -475,6 +478,8 @@ rs_status_t rs_log_parse_max(const char *name, const char *text, size_t max_samp
         return st;
     }
     if (first[0] == '(') {
+        b.hint = " (a sample's time from its frame's and the EEC1 speed: the frames' times must follow the crank, "
+                 "as in a real-time recording)";
         st = parse_candump(&b, text, err);
         log->src = RS_LOG_CANDUMP;
     } else {
