@@ -189,11 +189,11 @@ static int convert(const log_args_t *a)
     }
     fprintf(stderr,
             "%s: read %s: %s, %lu samples, %lu cycles over %.6f s, peak %.5g MPa, %lu NaN pressures, "
-            "temperatures %s, frames skipped %lu, samples skipped %lu\n",
+            "temperatures %s, frames skipped %lu, samples skipped %lu, frames late %lu\n",
             PROG, a->read, src[log.src], (unsigned long)log.n, (unsigned long)log.n_cycles,
             log.time_s[log.n - 1] - log.time_s[0], pk * 1e-6, (unsigned long)n_nan,
             log.t_oil_k != NULL ? "yes" : "no", (unsigned long)log.frames_skipped,
-            (unsigned long)log.samples_skipped);
+            (unsigned long)log.samples_skipped, (unsigned long)log.frames_late);
     rs_log_free(&log);
     return RS_EXIT_OK;
 }

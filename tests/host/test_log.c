@@ -322,6 +322,50 @@ static void test_candump_nan_tail_and_padding(void)
 }
 
 /* the same frames in the other spellings of can-utils' format give the same log */
+/* receive jitter: a frame stamped 0.4 ms late (over two slots at 1000 rpm) is bounded by the next
+ * frame's stamp less the crank advance: its samples back at their times */
+static void test_candump_late_frame(void)
+{
+    rs_log_t a;
+    rs_log_t b;
+    rs_err_t err;
+    char *t;
+    char *q;
+    int k;
+    small_log(&a, 200, -1);
+    t = to_candump(&a, 0);
+    q = t;
+    for (k = 0; k < 12 && q != NULL; ++k) { /* the 10th pressure frame */
+        q = strstr(q + 1, " vcan0 08FF1000#");
+    }
+    if (q != NULL) {
+        char *ts = q;
+        unsigned long us;
+        while (ts > t && ts[-1] != '(') {
+            --ts;
+        }
+        us = strtoul(ts + 11, NULL, 10) + 400u;
+        ts[11 + snprintf(ts + 11, 7, "%06lu", us)] = ')';
+    }
+    RW_CHECK(q != NULL && rs_log_parse("j.log", t, &b, &err) == RS_OK);
+    RW_CHECK(b.n == 200 && b.frames_late == 1);
+    if (b.n == 200) {
+        size_t i;
+        int ok = 1;
+        for (i = 1; i < b.n; ++i) {
+            ok &= b.time_s[i] > b.time_s[i - 1] && b.crank_deg[i] == a.crank_deg[i];
+        }
+        RW_CHECK(ok);
+        /* the late frame's slots (samples 22, 23) at their times again */
+        RW_CHECK(same_as_encoded(&a, &b, 1.7e9));
+    } else {
+        printf("  %s\n", err.msg);
+    }
+    rs_log_free(&b);
+    free(t);
+    rs_log_free(&a);
+}
+
 static void test_candump_syntax_variants(void)
 {
     rw_msg_eec1_t e = {1000.0f, 1u, {0u, 0u, 0u}};
@@ -491,6 +535,7 @@ int main(void)
     RW_RUN(test_round_trip);
     RW_RUN(test_candump_classic_and_fd);
     RW_RUN(test_candump_nan_tail_and_padding);
+    RW_RUN(test_candump_late_frame);
     RW_RUN(test_candump_syntax_variants);
     RW_RUN(test_candump_errors_and_skips);
     return rw_test_end();

@@ -250,52 +250,116 @@ static rs_status_t parse_csv(build_t *b, const char *text, rs_err_t *err)
 
 typedef struct {
     rw_msg_pcyl_t m;
-    double t_s;              /* frame time */
+    double t_s;              /* frame time (of its last sample) */
     double rpm;              /* latest EEC1 before the frame (NaN: none valid) */
     double t_oil_k, t_cool_k;
     int line;
+    uint32_t keep; /* slots that are samples (kept_slots) */
 } pend_t;
 
-/* The samples of the pressure frame f (rs_log.h): slots up to the last available one, and past
- * it those before the next frame's first angle (a run of NaN samples), the rest being the
- * padding of a frame with fewer samples than slots (rw_proto_enc_pcyl).  next: the next pressure
- * frame, NULL at the end of the log. */
-static rs_status_t emit(build_t *b, const pend_t *f, const rw_msg_pcyl_t *next, rs_err_t *err)
+#define RAW_PER_DEG ((double)RW_PROTO_CRANK_RAW_CYCLE / 720.0)
+
+/* The slots of pressure frame f that are samples (rs_log.h): up to the last available one, and past
+ * it those before the next frame's first angle (a run of NaN samples), the rest being the padding
+ * of a frame with fewer samples than slots (rw_proto_enc_pcyl).  next: the next pressure frame,
+ * NULL at the end of the log. */
+static uint32_t kept_slots(const pend_t *f, const pend_t *next)
 {
     const uint32_t step_raw = (uint32_t)f->m.step_code * RW_PROTO_STEP_RAW;
-    const double raw_per_deg = (double)RW_PROTO_CRANK_RAW_CYCLE / 720.0;
     uint32_t keep = 0;
     uint32_t i;
-    rs_status_t st;
     for (i = 0; i < f->m.n_slots; ++i) {
         if (f->m.p_raw[i] <= RW_PROTO_U16_MAX_VALID) {
             keep = i + 1;
         } else if (next != NULL) {
             const uint32_t adv_next =
-                ((uint32_t)next->crank0_raw + RW_PROTO_CRANK_RAW_CYCLE - f->m.crank0_raw) % RW_PROTO_CRANK_RAW_CYCLE;
+                ((uint32_t)next->m.crank0_raw + RW_PROTO_CRANK_RAW_CYCLE - f->m.crank0_raw) % RW_PROTO_CRANK_RAW_CYCLE;
             if (i * step_raw < adv_next) {
                 keep = i + 1;
             }
         }
     }
-    if (keep == 0) {
+    return keep;
+}
+
+/* the time of slot i of f, whose kept slots end at keep - 1 at time f->t_s [s] */
+static double slot_time(const pend_t *f, uint32_t i)
+{
+    const double back_deg = (double)((f->keep - 1u - i) * (uint32_t)f->m.step_code * RW_PROTO_STEP_RAW) / RAW_PER_DEG;
+    return f->t_s - back_deg / (6.0 * f->rpm);
+}
+
+/* The samples of frame f: the frame leaves when its last sample is taken (rs_engine_bus.h), earlier
+ * slots earlier by their advance at the speed. */
+static rs_status_t emit(build_t *b, const pend_t *f, rs_err_t *err)
+{
+    uint32_t i;
+    rs_status_t st;
+    if (f->keep == 0) {
         return RS_OK;
     }
     if (isnan(f->rpm)) {
-        b->log->samples_skipped += keep;
+        b->log->samples_skipped += f->keep;
         return RS_OK;
     }
     if (!(f->rpm > 0.0)) {
         return rs_fail(err, RS_E_VALUE, "%s:%d: field 'speed_rpm': expected a number in (0, %g], got %.10g (the EEC1 "
                        "before this pressure frame)", b->name, f->line, LOG_RPM_MAX, f->rpm);
     }
-    for (i = 0; i < keep; ++i) {
-        /* the frame leaves when its last sample is taken (rs_engine_bus.h): earlier slots by their advance */
-        const double back_deg = (double)((keep - 1u - i) * step_raw) / raw_per_deg;
-        const double t_s = f->t_s - back_deg / (6.0 * f->rpm);
-        const double crank = (double)rw_msg_pcyl_crank_raw(&f->m, i) / raw_per_deg;
+    for (i = 0; i < f->keep; ++i) {
+        const double crank = (double)rw_msg_pcyl_crank_raw(&f->m, i) / RAW_PER_DEG;
         const double p = (double)rw_proto_p_from_raw(f->m.p_raw[i]);
-        if ((st = push(b, f->line, t_s, crank, p, f->rpm, f->t_oil_k, f->t_cool_k, err)) != RS_OK) {
+        if ((st = push(b, f->line, slot_time(f, i), crank, p, f->rpm, f->t_oil_k, f->t_cool_k, err)) != RS_OK) {
+            return st;
+        }
+    }
+    return RS_OK;
+}
+
+/* free the frames, return st */
+static rs_status_t lfail(pend_t *fr, rs_status_t st)
+{
+    free(fr);
+    return st;
+}
+
+/* Largest crank advance across which a later frame bounds an earlier one's time [deg]: beyond it,
+ * lost frames or a faulty encoder leave the advance unknown. */
+#define LOG_BOUND_MAX_ADV_DEG 90.0
+/* A frame is moved when a bound is earlier than its stamp by more than this [s]: two stamps'
+ * rounding to 1 us (candump -L) is no receive delay. */
+#define LOG_STAMP_SLACK_S 2e-6
+
+/* The samples of all n pressure frames.  A receive time is an upper bound of the frame's last
+ * sample time (a frame is received after it is sent, never before), and so is a later frame's
+ * first sample time less the crank advance between the two at the speed: each frame takes the
+ * earliest of these bounds over the frames after it (one pass backwards), which undoes the
+ * receive jitter of a real-time recording (frames_late counts the frames moved, by more than
+ * LOG_STAMP_SLACK_S). */
+static rs_status_t emit_all(build_t *b, pend_t *fr, size_t n, rs_err_t *err)
+{
+    size_t k;
+    rs_status_t st;
+    for (k = 0; k < n; ++k) {
+        fr[k].keep = kept_slots(&fr[k], k + 1 < n ? &fr[k + 1] : NULL);
+    }
+    for (k = n; k-- > 1;) {
+        const pend_t *nx = &fr[k];
+        pend_t *f = &fr[k - 1];
+        if (f->keep > 0 && nx->keep > 0 && f->rpm > 0.0 && nx->rpm > 0.0) {
+            const uint32_t last_raw = rw_msg_pcyl_crank_raw(&f->m, f->keep - 1u);
+            const double adv_deg =
+                (double)(((uint32_t)nx->m.crank0_raw + RW_PROTO_CRANK_RAW_CYCLE - last_raw) % RW_PROTO_CRANK_RAW_CYCLE) /
+                RAW_PER_DEG;
+            const double bound = slot_time(nx, 0) - adv_deg / (6.0 * f->rpm);
+            if (adv_deg <= LOG_BOUND_MAX_ADV_DEG && bound < f->t_s - LOG_STAMP_SLACK_S) {
+                f->t_s = bound;
+                b->log->frames_late++;
+            }
+        }
+    }
+    for (k = 0; k < n; ++k) {
+        if ((st = emit(b, &fr[k], err)) != RS_OK) {
             return st;
         }
     }
@@ -307,8 +371,9 @@ static rs_status_t parse_candump(build_t *b, const char *text, rs_err_t *err)
     const char *p = text;
     char line[LOG_LINE_MAX];
     int ln = 0;
-    pend_t pend;
-    int have_pend = 0;
+    pend_t *frames = NULL;
+    size_t nfr = 0;
+    size_t cap = 0;
     double rpm = NAN;
     double t_oil = NAN;
     double t_cool = NAN;
@@ -320,14 +385,14 @@ static rs_status_t parse_candump(build_t *b, const char *text, rs_err_t *err)
         uint32_t pgn;
         ++ln;
         if (next_line(&p, line) != 0) {
-            return rs_fail(err, RS_E_SYNTAX, "%s:%d: line longer than %d characters", b->name, ln, LOG_LINE_MAX - 1);
+            return lfail(frames, rs_fail(err, RS_E_SYNTAX, "%s:%d: line longer than %d characters", b->name, ln, LOG_LINE_MAX - 1));
         }
         s = rs_trim(line);
         if (*s == '\0' || *s == '#') {
             continue;
         }
         if (rs_candump_parse(s, &fr, NULL, why, sizeof why) != RS_OK) {
-            return rs_fail(err, RS_E_SYNTAX, "%s:%d: candump -L line: %s, got '%.80s'", b->name, ln, why, s);
+            return lfail(frames, rs_fail(err, RS_E_SYNTAX, "%s:%d: candump -L line: %s, got '%.80s'", b->name, ln, why, s));
         }
         pgn = RW_J1939_PGN(fr.id);
         if (!(fr.flags & RW_CAN_F_EXT) || (fr.flags & (RW_CAN_F_ERR | RW_CAN_F_RTR)) ||
@@ -339,16 +404,16 @@ static rs_status_t parse_candump(build_t *b, const char *text, rs_err_t *err)
         if (pgn == RW_PGN_EEC1) {
             rw_msg_eec1_t e;
             if (rw_proto_dec_eec1(&fr, &e) != RW_OK) {
-                return rs_fail(err, RS_E_VALUE, "%s:%d: EEC1 frame: wrong length or flags (rw_proto_dec_eec1)", b->name, ln);
+                return lfail(frames, rs_fail(err, RS_E_VALUE, "%s:%d: EEC1 frame: wrong length or flags (rw_proto_dec_eec1)", b->name, ln));
             }
             rpm = e.speed_ok ? (double)e.speed_rpm : NAN;
         } else if (pgn == RW_PGN_ET1) {
             rw_msg_et1_t t;
             if (rw_proto_dec_et1(&fr, &t) != RW_OK) {
-                return rs_fail(err, RS_E_VALUE, "%s:%d: ET1 frame: wrong length or flags (rw_proto_dec_et1)", b->name, ln);
+                return lfail(frames, rs_fail(err, RS_E_VALUE, "%s:%d: ET1 frame: wrong length or flags (rw_proto_dec_et1)", b->name, ln));
             }
             if ((st = build_temps(b, err)) != RS_OK) {
-                return st;
+                return lfail(frames, st);
             }
             t_oil = t.oil_ok ? (double)t.t_oil_k : NAN;
             t_cool = t.coolant_ok ? (double)t.t_coolant_k : NAN;
@@ -356,24 +421,31 @@ static rs_status_t parse_candump(build_t *b, const char *text, rs_err_t *err)
             pend_t nx;
             const rw_status_t ds = rw_proto_dec_pcyl(&fr, &nx.m);
             if (ds != RW_OK) {
-                return rs_fail(err, RS_E_VALUE, "%s:%d: %s frame: %s (rw_proto_dec_pcyl)", b->name, ln,
+                return lfail(frames, rs_fail(err, RS_E_VALUE, "%s:%d: %s frame: %s (rw_proto_dec_pcyl)", b->name, ln,
                                pgn == RW_PGN_PCYL ? "PCYL" : "PCYL_FD",
                                ds == RW_E_CORRUPT ? "E2E CRC or counter wrong, or crank angle out of range"
-                                                  : "wrong length or flags");
+                                                  : "wrong length or flags"));
             }
             nx.t_s = (double)fr.t_us * 1e-6;
             nx.rpm = rpm;
             nx.t_oil_k = t_oil;
             nx.t_cool_k = t_cool;
             nx.line = ln;
-            if (have_pend && (st = emit(b, &pend, &nx.m, err)) != RS_OK) {
-                return st;
+            if (nfr == cap) {
+                const size_t nc = cap == 0 ? 1024 : 2 * cap;
+                pend_t *g = (pend_t *)realloc(frames, nc * sizeof *g);
+                if (g == NULL) {
+                    return lfail(frames, rs_fail(err, RS_E_MEM, "%s:%d: out of memory", b->name, ln));
+                }
+                frames = g;
+                cap = nc;
             }
-            pend = nx;
-            have_pend = 1;
+            frames[nfr++] = nx;
         }
     }
-    if (have_pend && (st = emit(b, &pend, NULL, err)) != RS_OK) {
+    st = emit_all(b, frames, nfr, err);
+    free(frames);
+    if (st != RS_OK) {
         return st;
     }
     if (b->log->n == 0) {

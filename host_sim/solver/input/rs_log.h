@@ -21,7 +21,11 @@
  *    before each sample), decoded with firmware/can/rw_proto; sample time = frame
  *    time for the frame's last sample, earlier slots earlier by their crank
  *    advance at the speed (a frame leaves when its last sample is taken, as
- *    host_sim/bus/rs_engine_bus sends it); times are the log's (absolute).
+ *    host_sim/bus/rs_engine_bus sends it); times are the log's (absolute).  A
+ *    receive time bounds the sample times from above, and so does a later frame's
+ *    (less the crank advance at the speed, across at most 90 deg): every frame
+ *    takes the earliest bound, which undoes the receive jitter of a real-time
+ *    recording (frames moved by more than 2 us: rs_log_t.frames_late).
  *    A slot "not available" (raw > 0xFAFF) is a NaN sample when a later slot
  *    of the frame is available or its angle lies before the next pressure
  *    frame's first one; otherwise it is the padding of a short frame and
@@ -74,6 +78,7 @@ typedef struct {
     int periodic;         /**< 1: a one-cycle trace standing for a periodic cycle (RS_LOG_CSV_CYCLE) */
     size_t frames_skipped; /**< candump: frames not of the ringwear inputs */
     size_t samples_skipped; /**< candump: pressure samples dropped for want of a valid EEC1 speed */
+    size_t frames_late;   /**< candump: pressure frames moved earlier to a later frame's bound (received late) */
 } rs_log_t;
 
 /** Read a log file (any source above).  On error log is left empty and err holds one line. */
