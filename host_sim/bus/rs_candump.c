@@ -149,7 +149,7 @@ rs_status_t rs_candump_parse(const char *line, rw_can_frame_t *f, char *iface, c
     if (*s == '\0') {
         return bad(why, why_len, "expected one frame 'ID#DATA' or 'ID##FDATA' after the interface");
     }
-    while (hexval(s[nid]) >= 0 && nid < 9) {
+    while (nid < 9 && hexval(s[nid]) >= 0) {
         id = id * 16u + (unsigned long)hexval(s[nid]);
         ++nid;
     }
@@ -216,7 +216,7 @@ int rs_candump_format(char *buf, size_t n, uint64_t t_us, const char *iface, con
         w = snprintf(buf, n, "(%010llu.%06llu) %s %03lX#", (unsigned long long)(t_us / 1000000u),
                      (unsigned long long)(t_us % 1000000u), iface, (unsigned long)f->id);
     }
-    if (w < 0 || (size_t)w + 3u + 2u * f->len >= n) {
+    if (w < 0 || (size_t)w + 3u + (size_t)2u * f->len >= n) {
         return -1;
     }
     at = (size_t)w;

@@ -333,6 +333,7 @@ static void test_candump_late_frame(void)
     char *q;
     int k;
     small_log(&a, 200, -1);
+    memset(&b, 0, sizeof b);
     t = to_candump(&a, 0);
     q = t;
     for (k = 0; k < 12 && q != NULL; ++k) { /* the 10th pressure frame */

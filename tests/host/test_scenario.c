@@ -396,14 +396,14 @@ static void test_faults(void)
         if (kinds[k] == RS_SCN_CRANKJUMP) {
             RW_CHECK(n_moved == 540u);
             /* the logged wrap comes 30 deg early, the next cycle re-synchronised */
-            RW_CHECK(l.n_cycles == (size_t)nc && l.cycle_start[3] == 3u * 720u - 30u && l.cycle_start[4] == 4u * 720u);
+            RW_CHECK(l.n_cycles == (size_t)nc && l.cycle_start[3] == (size_t)3 * 720u - 30u && l.cycle_start[4] == (size_t)4 * 720u);
         }
         if (kinds[k] == RS_SCN_TDC10) {
             double at_f = 0.0;
             double at_s = 0.0;
             (void)cycle_peak(&l, 3, NULL);
             /* the peak's logged angle: 10 deg after the true one */
-            for (i = 3u * 720u; i < 4u * 720u; ++i) {
+            for (i = (size_t)3 * 720u; i < (size_t)4 * 720u; ++i) {
                 if (l.p_pa[i] == cycle_peak(&s, 3, &at_s)) {
                     at_f = l.crank_deg[i];
                 }

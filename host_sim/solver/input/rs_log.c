@@ -431,6 +431,7 @@ static rs_status_t parse_candump(build_t *b, const char *text, rs_err_t *err)
             nx.t_oil_k = t_oil;
             nx.t_cool_k = t_cool;
             nx.line = ln;
+            nx.keep = 0;
             if (nfr == cap) {
                 const size_t nc = cap == 0 ? 1024 : 2 * cap;
                 pend_t *g = (pend_t *)realloc(frames, nc * sizeof *g);

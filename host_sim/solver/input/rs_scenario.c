@@ -283,7 +283,7 @@ rs_status_t rs_scenario_log(const rs_config_t *cfg, const rs_scn_opts_t *o, rs_l
         const double rpm_mean = 0.5 * (n0 + n1);
         const cyc_t y = plan(cfg, o->kind, c, rpm_mean, overload, &in);
         size_t k;
-        if (y.load != prev.load || y.boost != prev.boost || rpm_mean != prev_rpm) {
+        if (tr.p_pa == NULL || y.load != prev.load || y.boost != prev.boost || rpm_mean != prev_rpm) {
             rs_trace_free(&tr);
             st = rs_trace_synth_q(cfg, in.q_full_j, y.load, y.boost, rpm_mean, o->step_deg, &tr, &si, err);
             in.synth_calls++;
@@ -335,6 +335,10 @@ rs_status_t rs_scenario_log(const rs_config_t *cfg, const rs_scn_opts_t *o, rs_l
     rs_trace_free(&tr);
     log->n = i;
     log->src = RS_LOG_CSV;
+    if (log->n == 0) { /* not reached: check() asks for a cycle of samples at least */
+        rs_log_free(log);
+        return rs_fail(err, RS_E_ARG, "scenario: no samples");
+    }
     if (o->kind == RS_SCN_OVERLOAD) {
         in.load_used = overload;
     }

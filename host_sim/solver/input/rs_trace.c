@@ -397,16 +397,15 @@ static void synth_init(const rs_config_t *cfg, synth_t *s)
     s->vc_m3 = s->ap_m2 * cfg->stroke_m / (cfg->compression_ratio - 1.0);
 }
 
-/* step_deg a divisor of 720 in (0, 10]: RS_OK with the samples of a cycle in *n */
-static rs_status_t check_step(double step_deg, size_t *n, rs_err_t *err)
+/* the samples of a cycle at step_deg, a divisor of 720 in (0, 10]; 0 (err set) when it is not */
+static size_t cycle_samples(double step_deg, rs_err_t *err)
 {
     const double nsteps_d = 720.0 / step_deg;
     if (!(step_deg > 0.0) || step_deg > 10.0 || fabs(nsteps_d - floor(nsteps_d + 0.5)) > 1e-9) {
-        return rs_fail(err, RS_E_VALUE, "step: expected a divisor of 720 in (0, 10], got %.6g",
-                       step_deg);
+        (void)rs_fail(err, RS_E_VALUE, "step: expected a divisor of 720 in (0, 10], got %.6g", step_deg);
+        return 0;
     }
-    *n = (size_t)floor(nsteps_d + 0.5);
-    return RS_OK;
+    return (size_t)floor(nsteps_d + 0.5);
 }
 
 rs_status_t rs_trace_calibrate(const rs_config_t *cfg, double *q_full_j, rs_err_t *err)
@@ -464,7 +463,6 @@ rs_status_t rs_trace_synth(const rs_config_t *cfg, double load, double rpm, doub
                            rs_trace_t *out, rs_synth_info_t *info, rs_err_t *err)
 {
     double q_full_j;
-    size_t n;
     rs_status_t st;
     if (cfg == NULL || out == NULL || err == NULL) {
         return RS_E_ARG;
@@ -476,8 +474,8 @@ rs_status_t rs_trace_synth(const rs_config_t *cfg, double load, double rpm, doub
     if (!(rpm > 0.0) || !(rpm <= 20000.0)) {
         return rs_fail(err, RS_E_VALUE, "--rpm: expected a number in (0, 20000], got %.6g", rpm);
     }
-    if ((st = check_step(step_deg, &n, err)) != RS_OK) {
-        return st;
+    if (cycle_samples(step_deg, err) == 0) {
+        return RS_E_VALUE;
     }
     if ((st = rs_trace_calibrate(cfg, &q_full_j, err)) != RS_OK) {
         return st;
@@ -496,7 +494,6 @@ rs_status_t rs_trace_synth_q(const rs_config_t *cfg, double q_full_j, double loa
     size_t i;
     double speed_f;
     rs_synth_info_t inf;
-    rs_status_t st;
     if (cfg == NULL || out == NULL || err == NULL) {
         return RS_E_ARG;
     }
@@ -515,8 +512,8 @@ rs_status_t rs_trace_synth_q(const rs_config_t *cfg, double q_full_j, double loa
     if (!(rpm > 0.0) || !(rpm <= 20000.0)) {
         return rs_fail(err, RS_E_VALUE, "--rpm: expected a number in (0, 20000], got %.6g", rpm);
     }
-    if ((st = check_step(step_deg, &n, err)) != RS_OK) {
-        return st;
+    if ((n = cycle_samples(step_deg, err)) == 0) {
+        return RS_E_VALUE;
     }
     synth_init(cfg, &s);
     vd = s.ap_m2 * cfg->stroke_m;
