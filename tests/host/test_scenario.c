@@ -465,7 +465,7 @@ static void test_every_scenario_coarse(void)
             ok = 0;
             continue;
         }
-        ok &= l.n == 4u * 144u && l.t_oil_k != NULL && l.t_coolant_k != NULL;
+        ok &= l.n == (size_t)4 * 144u && l.t_oil_k != NULL && l.t_coolant_k != NULL;
         rs_log_free(&l);
     }
     RW_CHECK(ok);
