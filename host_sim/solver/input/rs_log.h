@@ -14,7 +14,8 @@
  *    faulty encoder).  Lines starting with `#` and blank lines are ignored.
  *  - the one-cycle trace format of rs_trace.h (`crank_deg,p_cyl_pa[,speed_rpm]`):
  *    read as one cycle at constant speed, time from the speed (rs_log_t.periodic
- *    = 1: the file stands for a periodic cycle, the old meaning).
+ *    = 1: the file stands for a periodic cycle, the old meaning); a trace without
+ *    speed_rpm is an error here (rs_log_from_trace takes the speed as an argument).
  *  - `candump -L` logs (can-utils: `(SEC.USEC) IFACE ID#DATA` / `ID##FDATA`) of
  *    the ringwear bus (line syntax: rs_candump.h): PCYL / PCYL_FD samples (crank
  *    angle, pressure; the speed and temperatures from the latest EEC1 / ET1
