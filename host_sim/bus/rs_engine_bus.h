@@ -57,12 +57,13 @@ int rs_engine_slow_next(rs_engine_slow_t *s, double rpm, double t_engine_us, rw_
  * with interface iface, in time order, at the log's times + t0_s (an epoch: can-utils' log2asc
  * takes a first frame in second 0 for "no time yet"): pressure frames (fd: PCYL_FD, else
  * classic PCYL) of runs of consecutive samples at one crank spacing, a multiple of 0.5 deg up to
- * 7.5 deg (a run ends at a full frame or a change of spacing: a faulty encoder's jump), each at
+ * 7.5 deg (a run ends at a full frame or a change of spacing: a faulty encoder's jump; a wider
+ * spacing sends a frame per sample), each at
  * the time of its last sample rounded to 1 us, the E2E counter rolling over the frames; EEC1 at
  * the speed of the frame's last sample every 20 ms and ET1 with its temperatures every 1 s of log
  * time (rs_engine_slow_next).  NaN or out-of-range pressures go out as "not available" or
- * saturated (rw_proto_p_to_raw).  RS_OK, RS_E_VALUE (a crank angle off the 0.02 deg grid, a
- * spacing that no frame can carry: "sample N: ..."), RS_E_IO.  Frames written: *n_frames
+ * saturated (rw_proto_p_to_raw).  RS_OK, RS_E_VALUE (a crank angle off the 0.02 deg grid:
+ * "sample N: ..."), RS_E_IO.  Frames written: *n_frames
  * (may be NULL).
  */
 rs_status_t rs_engine_log_candump(FILE *out, const rs_log_t *log, int fd, const char *iface, double t0_s,

@@ -39,7 +39,7 @@ static const char *const g_help =
     "                     faults need >= 4)\n"
     "  --seed N           the noise's PRNG seed, 0..2147483647 (default 1)\n"
     "  --step DEG         sample spacing, a divisor of 720 in (0, 10] (default 1; candump:\n"
-    "                     a multiple of 0.5 up to 7.5)\n"
+    "                     on the 0.02 deg grid, a frame per sample above 7.5 deg)\n"
     "  --noise FRAC       noise: sd as a fraction of the reading, 0..1 (default 0.02)\n"
     "  --noise-abs-pa SD  noise: an absolute (full-scale) sd [Pa] instead, 0..1e7\n"
     "  --format F         csv (default; rs_log.h: time_s,crank_deg,p_cyl_pa,speed_rpm,\n"
