@@ -294,9 +294,8 @@ static int parse_rate(const char *prog, const char *s, double *speedup)
     return -1;
 }
 
-/* one candump -L line (rs_candump.h) into f; returns 0, or -1 when it is not a frame line or an
- * error frame (error frames cannot be sent through the HAL) */
-/* 0: a frame to send; 1: a line with nothing to send (blank, comment, error frame); -1: a line
+/* one candump -L line (rs_candump.h) into f.  0: a frame to send; 1: a line with nothing to
+ * send (blank, comment, error frame: error frames cannot be sent through the HAL); -1: a line
  * that is not candump -L (why says what) */
 static int parse_log_line(const char *line, double *t_s, rw_can_frame_t *f, char *why, size_t why_len)
 {

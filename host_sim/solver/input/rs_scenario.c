@@ -16,6 +16,7 @@ void rs_scenario_defaults(rs_scn_opts_t *o)
     o->step_deg = 1.0;
     o->noise_frac = RS_SCN_NOISE_FRAC;
     o->noise_abs_pa = 0.0;
+    o->q_full_j = 0.0;
 }
 
 const char *rs_scenario_name(rs_scn_kind_t kind)
@@ -248,7 +249,8 @@ rs_status_t rs_scenario_log(const rs_config_t *cfg, const rs_scn_opts_t *o, rs_l
         in.fault_c0 = o->cycles / 4;
         in.fault_c1 = 3 * o->cycles / 4;
     }
-    if ((st = rs_trace_calibrate(cfg, &in.q_full_j, err)) != RS_OK) {
+    in.q_full_j = o->q_full_j;
+    if (!(o->q_full_j > 0.0) && (st = rs_trace_calibrate(cfg, &in.q_full_j, err)) != RS_OK) {
         return st;
     }
     if (o->kind == RS_SCN_OVERLOAD &&
@@ -281,7 +283,7 @@ rs_status_t rs_scenario_log(const rs_config_t *cfg, const rs_scn_opts_t *o, rs_l
         const double rpm_mean = 0.5 * (n0 + n1);
         const cyc_t y = plan(cfg, o->kind, c, rpm_mean, overload, &in);
         size_t k;
-        if (y.load != prev.load || y.boost != prev.boost || rpm_mean != prev_rpm) {
+        if (tr.p_pa == NULL || y.load != prev.load || y.boost != prev.boost || rpm_mean != prev_rpm) {
             rs_trace_free(&tr);
             st = rs_trace_synth_q(cfg, in.q_full_j, y.load, y.boost, rpm_mean, o->step_deg, &tr, &si, err);
             in.synth_calls++;
@@ -333,6 +335,10 @@ rs_status_t rs_scenario_log(const rs_config_t *cfg, const rs_scn_opts_t *o, rs_l
     rs_trace_free(&tr);
     log->n = i;
     log->src = RS_LOG_CSV;
+    if (log->n == 0) { /* not reached: check() asks for a cycle of samples at least */
+        rs_log_free(log);
+        return rs_fail(err, RS_E_ARG, "scenario: no samples");
+    }
     if (o->kind == RS_SCN_OVERLOAD) {
         in.load_used = overload;
     }
