@@ -170,6 +170,25 @@ static void test_out_of_range(void)
     EXPECT(mutate(g_study, "[gas]", "cd = ", "cd = 1.5", &ln), ln, "'cd'", "got '1.5'");
 }
 
+static void test_liner_heat(void)
+{
+    int ln = 0;
+    rs_config_t cfg;
+    rs_err_t err;
+    RW_CHECK(rs_config_parse("cfg", g_study, &cfg, &err) == RS_OK);
+    RW_CHECK(cfg.lh_jacket_bottom_m > 0.0 && cfg.lh_jacket_bottom_m <= cfg.liner_length_m);
+    EXPECT(mutate(g_study, "[liner_heat]", "h_oil_wpm2k", NULL, &ln), 0, "[liner_heat]", "'h_oil_wpm2k'",
+           "missing");
+    EXPECT(mutate(g_study, "[liner_heat]", "conductivity_wpmk", "conductivity_wpmk = 0", &ln), ln,
+           "[liner_heat]", "'conductivity_wpmk'", "got '0'");
+    EXPECT(mutate(g_study, "[liner_heat]", "jacket_bottom_m", "jacket_bottom_m = 0.7", &ln), ln,
+           "[liner_heat]", "'jacket_bottom_m'", "length_m");
+    EXPECT(mutate(g_study, "[liner_heat]", "t_oil_rated_k", "t_oil_rated_k = 290", &ln), 0, "[liner_heat]",
+           "'t_ambient_k'", "t_oil_rated_k");
+    EXPECT(mutate(g_study, "[liner_heat]", "wall_thickness_m", "wall_thickness_m = 0.15", &ln), ln,
+           "'wall_thickness_m'", "bore_m/2");
+}
+
 static void test_bad_enum(void)
 {
     int ln = 0;
@@ -382,6 +401,7 @@ int main(void)
     RW_RUN(test_missing_key);
     RW_RUN(test_bad_number);
     RW_RUN(test_out_of_range);
+    RW_RUN(test_liner_heat);
     RW_RUN(test_bad_enum);
     RW_RUN(test_duplicate_key);
     RW_RUN(test_sections);

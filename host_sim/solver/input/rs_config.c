@@ -103,6 +103,26 @@ static const key_t_ g_keys[] = {
     GK("liner", "bore_order3_phase_deg", bore_phase_deg[1], -360.0, 360.0, 0, 0),
     GK("liner", "bore_order4_amp_m", bore_amp_m[2], 0.0, 1e-3, 0, 0),
     GK("liner", "bore_order4_phase_deg", bore_phase_deg[2], -360.0, 360.0, 0, 0),
+    /* [liner_heat] (rs_liner_temp.h; values and sources in the engine file).  Ranges: walls of real
+     * liners (a few mm .. a tenth of a metre); conductivities of liner materials (cast irons
+     * 30..60 W/(m K), steels 15..55, aluminium alloys to ~200); convection coefficients of liquids,
+     * 10..1e5 W/(m^2 K) from free convection to boiling (Incropera and DeWitt, Fundamentals of Heat
+     * and Mass Transfer, Table 1.1); Woschni's constants within a factor ~3 of his values (Heywood
+     * 1988, 12.4.3); temperatures of liquid coolant and oil. */
+    GK("liner_heat", "wall_thickness_m", lh_wall_thickness_m, 1e-3, 0.2, 0, 0),
+    GK("liner_heat", "conductivity_wpmk", lh_conductivity_wpmk, 5.0, 250.0, 0, 0),
+    GK("liner_heat", "h_coolant_wpm2k", lh_h_coolant_wpm2k, 10.0, 1e5, 0, 0),
+    GK("liner_heat", "jacket_bottom_m", lh_jacket_bottom_m, 0.0, 10.0, 0, 0),
+    GK("liner_heat", "h_oil_wpm2k", lh_h_oil_wpm2k, 10.0, 1e5, 0, 0),
+    GK("liner_heat", "woschni_c1_exchange", lh_woschni_c1_exchange, 2.0, 20.0, 0, 0),
+    GK("liner_heat", "woschni_c1_closed", lh_woschni_c1_closed, 0.5, 7.0, 0, 0),
+    GK("liner_heat", "woschni_c2_mpsk", lh_woschni_c2_mpsk, 0.0, 1e-2, 0, 0),
+    GK("liner_heat", "woschni_scale", lh_woschni_scale, 0.01, 10.0, 0, 0),
+    GK("liner_heat", "t_charge_k", lh_t_charge_k, 230.0, 500.0, 0, 0),
+    GK("liner_heat", "t_coolant_rated_k", lh_t_coolant_rated_k, 230.0, 450.0, 0, 1),
+    GK("liner_heat", "t_oil_rated_k", lh_t_oil_rated_k, 230.0, 450.0, 0, 1),
+    GK("liner_heat", "t_ambient_k", lh_t_ambient_k, 230.0, 330.0, 0, 0),
+    GK("liner_heat", "ring_excess_k", lh_ring_excess_k, -50.0, 200.0, 0, 0),
     /* [contact] */
     G("contact", eta_beta_sigma, 0.0, 1.0, 1, 0),
     G("contact", sigma_over_beta, 0.0, 1.0, 1, 0),
@@ -324,6 +344,23 @@ static rs_status_t check_invariants(ctx_t *c)
                     "%s:%d: [liner] key 'length_m': expected > stroke_m = %.6g, got %.6g", c->name,
                     key_line(c, "length_m"), g->stroke_m, g->liner_length_m);
     }
+    if (!(g->lh_jacket_bottom_m <= g->liner_length_m)) {
+        return fail(c->err, RS_E_VALUE,
+                    "%s:%d: [liner_heat] key 'jacket_bottom_m': expected <= [liner] length_m = %.6g, got %.6g",
+                    c->name, key_line(c, "jacket_bottom_m"), g->liner_length_m, g->lh_jacket_bottom_m);
+    }
+    if (!(g->lh_wall_thickness_m < 0.5 * g->bore_m)) {
+        return fail(c->err, RS_E_VALUE,
+                    "%s:%d: [liner_heat] key 'wall_thickness_m': expected < bore_m/2 = %.6g, got %.6g", c->name,
+                    key_line(c, "wall_thickness_m"), 0.5 * g->bore_m, g->lh_wall_thickness_m);
+    }
+    if (!(g->lh_t_ambient_k <= g->lh_t_coolant_rated_k) || !(g->lh_t_ambient_k <= g->lh_t_oil_rated_k)) {
+        return fail(c->err, RS_E_VALUE,
+                    "%s:%d: [liner_heat] key 't_ambient_k': expected <= t_coolant_rated_k and t_oil_rated_k "
+                    "(%.6g, %.6g), got %.6g",
+                    c->name, key_line(c, "t_ambient_k"), g->lh_t_coolant_rated_k, g->lh_t_oil_rated_k,
+                    g->lh_t_ambient_k);
+    }
     if (!(g->evo_deg > g->soc_deg) || !(g->soc_deg > g->ivc_deg)) {
         return fail(c->err, RS_E_VALUE,
                     "%s:%d: [combustion] key 'soc_deg': expected ivc_deg < soc_deg < evo_deg, "
@@ -532,7 +569,7 @@ rs_status_t rs_config_parse(const char *name, const char *text, rs_config_t *cfg
                 if (!known) {
                     st = fail(err, RS_E_KEY,
                               "%s:%d: unknown section '[%s]' (expected engine, combustion, oil, "
-                              "liner, contact, ring.N, chamber.N, gas, wear, solver)",
+                              "liner, liner_heat, contact, ring.N, chamber.N, gas, wear, solver)",
                               name, ln, sec);
                     break;
                 }

@@ -11,6 +11,8 @@
  *   [combustion]  synthetic cylinder-pressure generator (rs_trace.h)
  *   [oil]         Roelands and Dowson-Higginson constants (model/tribo/rw_lube.h)
  *   [liner]       material, roughness, length, temperature profile, bore out-of-roundness
+ *   [liner_heat]  liner wall heat transfer: wall, coolant and oil sides, Woschni constants,
+ *                 the study case's operating temperatures (rs_liner_temp.h, docs/THERMAL.md)
  *   [contact]     Greenwood-Tripp / Patir-Cheng / boundary-friction constants
  *   [ring.N]      N = 1..rings, top ring first
  *   [chamber.N]   N = 1..rings-1, inter-ring volume below ring N
@@ -128,6 +130,21 @@ typedef struct {
         liner_t_bottom_k, liner_yield_pa, liner_hardness_pa;
     /** bore radius deviation sum a_K cos(K (theta - phi_K)), K = 2, 3, 4 ([liner] bore_orderK_amp_m, bore_orderK_phase_deg; rs_profile.h) */
     double bore_amp_m[RS_CFG_BORE_ORDERS], bore_phase_deg[RS_CFG_BORE_ORDERS];
+    /* [liner_heat] (rs_liner_temp.h) */
+    double lh_wall_thickness_m;     /**< liner wall thickness (radial) */
+    double lh_conductivity_wpmk;    /**< wall thermal conductivity [W/(m K)] */
+    double lh_h_coolant_wpm2k;      /**< coolant-side heat transfer coefficient, jacket 0..lh_jacket_bottom_m */
+    double lh_jacket_bottom_m;      /**< depth of the jacket's lower end below the liner top */
+    double lh_h_oil_wpm2k;          /**< crankcase (oil splash / mist) side coefficient below the jacket */
+    double lh_woschni_c1_exchange;  /**< Woschni C1 during gas exchange */
+    double lh_woschni_c1_closed;    /**< Woschni C1 during compression, combustion and expansion */
+    double lh_woschni_c2_mpsk;      /**< Woschni C2 of the combustion term [m/(s K)] */
+    double lh_woschni_scale;        /**< multiplier on Woschni's h seen by the liner (the one fitted constant) */
+    double lh_t_charge_k;           /**< charge temperature at IVC (trapped mass) */
+    double lh_t_coolant_rated_k;    /**< coolant temperature of the study case (rated load) */
+    double lh_t_oil_rated_k;        /**< oil temperature of the study case (rated load) */
+    double lh_t_ambient_k;          /**< coldest start the reduced tables cover */
+    double lh_ring_excess_k;        /**< ring temperature above its cycle-mean liner temperature */
     /* [contact] */
     double eta_beta_sigma, sigma_over_beta, pc_gamma, boundary_friction, tau0_pa;
     int asperity_model; /**< rs_asp_model_t */

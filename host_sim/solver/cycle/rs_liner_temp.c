@@ -1,0 +1,541 @@
+/* Reference liner temperature model; see rs_liner_temp.h and docs/THERMAL.md. */
+#include "rs_liner_temp.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "rs_trace.h"
+#include "rs_util.h"
+#include "rw_kin.h"
+
+#define LT_PI 3.14159265358979323846
+#define LT_NTH 1440 /* 720 / RS_LT_STEP_DEG */
+
+void rs_lt_opt_default(rs_lt_opt_t *opt)
+{
+    opt->axial = 1;
+}
+
+double rs_lt_woschni_wpm2k(double bore_m, double p_pa, double t_k, double w_mps)
+{
+    /* Heywood 1988, Eq. 12.19: h = 3.26 B^-0.2 p^0.8 T^-0.55 w^0.8 (B m, p kPa, T K, w m/s) */
+    if (!(bore_m > 0.0) || !(p_pa > 0.0) || !(t_k > 0.0) || !(w_mps > 0.0)) {
+        return 0.0;
+    }
+    return 3.26 * pow(bore_m, -0.2) * pow(1e-3 * p_pa, 0.8) * pow(t_k, -0.55) * pow(w_mps, 0.8);
+}
+
+static rs_status_t check_state(double load, double speed_rpm, rs_err_t *err)
+{
+    if (!(load > 0.0 && load <= 1.2)) {
+        return rs_fail(err, RS_E_VALUE, "liner temperature: load: expected a number in (0, 1.2], got %.6g", load);
+    }
+    if (!(speed_rpm > 0.0 && speed_rpm <= 20000.0)) {
+        return rs_fail(err, RS_E_VALUE, "liner temperature: speed: expected a number in (0, 20000] rpm, got %.6g",
+                       speed_rpm);
+    }
+    return RS_OK;
+}
+
+/* cylinder volume at crank angle th [deg] and the piston travel x [m] */
+static double cyl_volume_m3(const rs_config_t *cfg, double th, double *x_m)
+{
+    const double ap = 0.25 * LT_PI * cfg->bore_m * cfg->bore_m;
+    const double vc = ap * cfg->stroke_m / (cfg->compression_ratio - 1.0);
+    rw_kin_f64_t kin;
+    (void)rw_kin_eval_f64(cfg->stroke_m, cfg->rod_m, cfg->speed_rpm, th, &kin);
+    if (x_m != NULL) {
+        *x_m = kin.x_m;
+    }
+    return vc + ap * kin.x_m;
+}
+
+rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_lt_gas_t *gas, rs_err_t *err)
+{
+    static const double step = RS_LT_STEP_DEG;
+    rs_trace_t tr;
+    rs_synth_info_t info;
+    rs_status_t st;
+    double x[LT_NTH], h[LT_NTH], ht[LT_NTH];
+    double p_ivc, v_ivc, mr, p_evo, v_evo, t_evo, sp, vd, h_sum = 0.0;
+    const double kx = (cfg->k - 1.0) / cfg->k;
+    int i, j;
+    if (cfg == NULL || gas == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    if ((st = check_state(load, speed_rpm, err)) != RS_OK) {
+        return st;
+    }
+    if ((st = rs_trace_synth(cfg, load, speed_rpm, step, &tr, &info, err)) != RS_OK) {
+        return st;
+    }
+    memset(gas, 0, sizeof *gas);
+    gas->n_z = RS_LT_NZ;
+    gas->dz_m = cfg->liner_length_m / (RS_LT_NZ - 1);
+    gas->imep_pa = info.imep_pa;
+    gas->p_max_pa = info.p_max_pa;
+    gas->load = load;
+    gas->speed_rpm = speed_rpm;
+    vd = 0.25 * LT_PI * cfg->bore_m * cfg->bore_m * cfg->stroke_m;
+    sp = 2.0 * cfg->stroke_m * speed_rpm / 60.0; /* mean piston speed */
+    /* trapped mass from the state at IVC: m R = p V / T (ideal gas) at the charge temperature */
+    p_ivc = rs_trace_p_pa(&tr, cfg->ivc_deg);
+    v_ivc = cyl_volume_m3(cfg, cfg->ivc_deg, NULL);
+    mr = p_ivc * v_ivc / cfg->lh_t_charge_k;
+    p_evo = rs_trace_p_pa(&tr, cfg->evo_deg);
+    v_evo = cyl_volume_m3(cfg, cfg->evo_deg, NULL);
+    t_evo = p_evo * v_evo / mr;
+    for (i = 0; i < LT_NTH; ++i) {
+        const double th = step * i;
+        const double p = rs_trace_p_pa(&tr, th);
+        const double v = cyl_volume_m3(cfg, th, &x[i]);
+        double t, w;
+        if (th >= cfg->ivc_deg && th < cfg->evo_deg) {
+            /* closed cycle: ideal gas with the trapped mass; Woschni's combustion term after SOC
+             * with the motored pressure p_m = p_ivc (V_ivc / V)^n (Heywood 1988, 12.4.3) */
+            t = p * v / mr;
+            w = cfg->lh_woschni_c1_closed * sp;
+            if (th >= cfg->soc_deg) {
+                const double p_m = p_ivc * pow(v_ivc / v, cfg->poly_n);
+                w += cfg->lh_woschni_c2_mpsk * vd * cfg->lh_t_charge_k / (p_ivc * v_ivc) * fmax(p - p_m, 0.0);
+            }
+        } else if (th >= cfg->evo_deg && th < cfg->ivo_deg) {
+            /* blowdown and exhaust: the gas left in the cylinder expands isentropically (Heywood 1988, 6.5) */
+            t = t_evo * pow(p / p_evo, kx);
+            w = cfg->lh_woschni_c1_exchange * sp;
+        } else {
+            /* IVO .. IVC: scavenged, fresh charge */
+            t = cfg->lh_t_charge_k;
+            w = cfg->lh_woschni_c1_exchange * sp;
+        }
+        h[i] = cfg->lh_woschni_scale * rs_lt_woschni_wpm2k(cfg->bore_m, p, t, w);
+        ht[i] = h[i] * t;
+        h_sum += h[i];
+        if (h[i] > gas->h_peak_wpm2k) {
+            gas->h_peak_wpm2k = h[i];
+        }
+        if (t > gas->t_gas_peak_k) {
+            gas->t_gas_peak_k = t;
+        }
+    }
+    rs_trace_free(&tr);
+    gas->h_cycle_wpm2k = h_sum / LT_NTH;
+    for (j = 0; j < RS_LT_NZ; ++j) {
+        const double z = gas->dz_m * j;
+        double sh = 0.0, sht = 0.0;
+        for (i = 0; i < LT_NTH; ++i) {
+            if (x[i] > z) { /* the crown is below the point: exposed to the gas */
+                sh += h[i];
+                sht += ht[i];
+            }
+        }
+        gas->h_mean_wpm2k[j] = sh / LT_NTH;
+        gas->t_gas_eff_k[j] = sh > 0.0 ? sht / sh : 0.0;
+    }
+    return RS_OK;
+}
+
+rs_status_t rs_lt_wall(const rs_config_t *cfg, const rs_lt_gas_t *gas, double t_coolant_k, double t_oil_k,
+                       const rs_lt_opt_t *opt, rs_lt_res_t *res, rs_err_t *err)
+{
+    double gg[RS_LT_NZ], rhs[RS_LT_NZ], diag[RS_LT_NZ], tm[RS_LT_NZ], cp[RS_LT_NZ];
+    const double r_half = 0.5 * cfg->lh_wall_thickness_m / cfg->lh_conductivity_wpmk; /* half-wall resistance */
+    const double kk = cfg->lh_conductivity_wpmk * cfg->lh_wall_thickness_m / (gas->dz_m * gas->dz_m);
+    rs_lt_opt_t o;
+    int i, r;
+    if (cfg == NULL || gas == NULL || res == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    if (gas->n_z != RS_LT_NZ || !(gas->dz_m > 0.0)) {
+        return rs_fail(err, RS_E_ARG, "liner temperature: gas side not computed");
+    }
+    if (!(t_coolant_k > 200.0 && t_coolant_k < 450.0) || !(t_oil_k > 200.0 && t_oil_k < 450.0)) {
+        return rs_fail(err, RS_E_VALUE,
+                       "liner temperature: coolant and oil temperatures: expected in (200, 450) K, got %.6g, %.6g",
+                       t_coolant_k, t_oil_k);
+    }
+    if (opt != NULL) {
+        o = *opt;
+    } else {
+        rs_lt_opt_default(&o);
+    }
+    memset(res, 0, sizeof *res);
+    res->n_z = RS_LT_NZ;
+    res->dz_m = gas->dz_m;
+    for (i = 0; i < RS_LT_NZ; ++i) {
+        const double z = gas->dz_m * i;
+        const int jacket = z <= cfg->lh_jacket_bottom_m;
+        const double gc = 1.0 / (r_half + 1.0 / (jacket ? cfg->lh_h_coolant_wpm2k : cfg->lh_h_oil_wpm2k));
+        const double tref = jacket ? t_coolant_k : t_oil_k;
+        const double hm = gas->h_mean_wpm2k[i];
+        gg[i] = hm > 0.0 ? 1.0 / (1.0 / hm + r_half) : 0.0; /* gas -> mid-wall */
+        rhs[i] = gg[i] * gas->t_gas_eff_k[i] + gc * tref;
+        diag[i] = gg[i] + gc;
+    }
+    if (!o.axial) {
+        for (i = 0; i < RS_LT_NZ; ++i) {
+            tm[i] = rhs[i] / diag[i];
+        }
+    } else {
+        /* k t T'' + G_g (T_ge - T) + G_c (T_ref - T) = 0, vertex-centred finite volumes, adiabatic ends
+         * (mirror node): -kk T[i-1] + (2 kk + G) T[i] - kk T[i+1] = rhs; Thomas algorithm */
+        double lo[RS_LT_NZ], up[RS_LT_NZ];
+        for (i = 0; i < RS_LT_NZ; ++i) {
+            lo[i] = i == 0 ? 0.0 : (i == RS_LT_NZ - 1 ? -2.0 * kk : -kk);
+            up[i] = i == RS_LT_NZ - 1 ? 0.0 : (i == 0 ? -2.0 * kk : -kk);
+            diag[i] += 2.0 * kk;
+        }
+        cp[0] = up[0] / diag[0];
+        tm[0] = rhs[0] / diag[0];
+        for (i = 1; i < RS_LT_NZ; ++i) {
+            const double den = diag[i] - lo[i] * cp[i - 1];
+            cp[i] = up[i] / den;
+            tm[i] = (rhs[i] - lo[i] * tm[i - 1]) / den;
+        }
+        for (i = RS_LT_NZ - 2; i >= 0; --i) {
+            tm[i] -= cp[i] * tm[i + 1];
+        }
+    }
+    for (i = 0; i < RS_LT_NZ; ++i) {
+        res->q_wpm2[i] = gg[i] * (gas->t_gas_eff_k[i] - tm[i]);
+        res->t_wall_k[i] = tm[i] + res->q_wpm2[i] * r_half;
+        if (!isfinite(res->t_wall_k[i])) {
+            return rs_fail(err, RS_E_SOLVER, "liner temperature: non-finite wall temperature at z = %.6g m",
+                           gas->dz_m * i);
+        }
+    }
+    /* rings: cycle-time mean of T_w under the face centre over the travel, plus the stated excess */
+    for (r = 0; r < cfg->rings; ++r) {
+        double s = 0.0;
+        for (i = 0; i < LT_NTH; ++i) {
+            double xp;
+            (void)cyl_volume_m3(cfg, RS_LT_STEP_DEG * i, &xp);
+            s += rs_lt_at(res, cfg->ring[r].position_m + 0.5 * cfg->ring[r].axial_height_m + xp);
+        }
+        res->t_ring_k[r] = s / LT_NTH + cfg->lh_ring_excess_k;
+    }
+    return RS_OK;
+}
+
+rs_status_t rs_liner_temp(const rs_config_t *cfg, const rs_lt_state_t *st, const rs_lt_opt_t *opt,
+                          rs_lt_res_t *res, rs_err_t *err)
+{
+    rs_lt_gas_t gas;
+    rs_status_t s;
+    if (cfg == NULL || st == NULL || res == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    if ((s = rs_lt_gas(cfg, st->load, st->speed_rpm, &gas, err)) != RS_OK) {
+        return s;
+    }
+    return rs_lt_wall(cfg, &gas, st->t_coolant_k, st->t_oil_k, opt, res, err);
+}
+
+double rs_lt_at(const rs_lt_res_t *res, double z_m)
+{
+    double f = z_m / res->dz_m;
+    int i;
+    if (!(f > 0.0)) {
+        return res->t_wall_k[0];
+    }
+    if (f >= res->n_z - 1) {
+        return res->t_wall_k[res->n_z - 1];
+    }
+    i = (int)f;
+    f -= i;
+    return res->t_wall_k[i] + f * (res->t_wall_k[i + 1] - res->t_wall_k[i]);
+}
+
+double rs_lt_calib_depth_m(const rs_config_t *cfg)
+{
+    return cfg->ring[0].position_m; /* the top ring's top face at TDC (depth = position + travel, rs_cycle) */
+}
+
+rs_status_t rs_lt_fit_scale(const rs_config_t *cfg, double *scale, rs_err_t *err)
+{
+    rs_config_t c;
+    rs_lt_gas_t g1, g;
+    rs_lt_res_t res;
+    rs_status_t st;
+    double lo = 0.01, hi = 10.0;
+    int it, i;
+    if (cfg == NULL || scale == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    c = *cfg;
+    c.lh_woschni_scale = 1.0;
+    if ((st = rs_lt_gas(&c, 1.0, c.speed_rpm, &g1, err)) != RS_OK) {
+        return st;
+    }
+    /* h is proportional to the scale and T_ge does not depend on it: scale h_mean only */
+    for (it = 0; it < 100 && hi - lo > 1e-6 * hi; ++it) {
+        const double m = 0.5 * (lo + hi);
+        g = g1;
+        for (i = 0; i < RS_LT_NZ; ++i) {
+            g.h_mean_wpm2k[i] *= m;
+        }
+        if ((st = rs_lt_wall(&c, &g, c.lh_t_coolant_rated_k, c.lh_t_oil_rated_k, NULL, &res, err)) != RS_OK) {
+            return st;
+        }
+        if (rs_lt_at(&res, rs_lt_calib_depth_m(&c)) > c.liner_t_top_k) {
+            hi = m;
+        } else {
+            lo = m;
+        }
+    }
+    if (hi >= 10.0 * (1.0 - 1e-6) || lo <= 0.01 * (1.0 + 1e-6)) {
+        return rs_fail(err, RS_E_SOLVER,
+                       "liner temperature: [liner] t_top_k = %.6g K not reached with woschni_scale in [0.01, 10]",
+                       c.liner_t_top_k);
+    }
+    *scale = 0.5 * (lo + hi);
+    return RS_OK;
+}
+
+/* ---- reduced form ------------------------------------------------------------------------- */
+
+static int increasing(int n, const double *v)
+{
+    int i;
+    for (i = 1; i < n; ++i) {
+        if (!(v[i] > v[i - 1])) {
+            return 0;
+        }
+    }
+    return 1;
+}
+
+rs_status_t rs_liner_temp_table(const rs_config_t *cfg, int n_speed, const double *speed_rpm, int n_load,
+                                const double *load, int n_z, const double *z_m, rs_lt_table_t *tab,
+                                rs_err_t *err)
+{
+    int i, j, k;
+    const double dt = 10.0; /* the step of the sensitivities: exact, the model is linear in T_c, T_o */
+    if (cfg == NULL || speed_rpm == NULL || load == NULL || z_m == NULL || tab == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    if (n_speed < 1 || n_speed > RS_LT_TAB_MAX_SPEED || n_load < 2 || n_load > RS_LT_TAB_MAX_LOAD || n_z < 2 ||
+        n_z > RS_LT_TAB_MAX_Z || !increasing(n_speed, speed_rpm) || !increasing(n_load, load) ||
+        !increasing(n_z, z_m) || !(z_m[0] >= 0.0) || !(z_m[n_z - 1] <= cfg->liner_length_m)) {
+        return rs_fail(err, RS_E_VALUE,
+                       "liner temperature table: expected 1..%d speeds, 2..%d loads, 2..%d depths in [0, length], "
+                       "each increasing",
+                       RS_LT_TAB_MAX_SPEED, RS_LT_TAB_MAX_LOAD, RS_LT_TAB_MAX_Z);
+    }
+    memset(tab, 0, sizeof *tab);
+    tab->n_speed = n_speed;
+    tab->n_load = n_load;
+    tab->n_z = n_z;
+    memcpy(tab->speed_rpm, speed_rpm, sizeof(double) * (size_t)n_speed);
+    memcpy(tab->load, load, sizeof(double) * (size_t)n_load);
+    memcpy(tab->z_m, z_m, sizeof(double) * (size_t)n_z);
+    tab->t_coolant0_k = cfg->lh_t_coolant_rated_k;
+    tab->t_oil0_k = cfg->lh_t_oil_rated_k;
+    for (i = 0; i < n_speed; ++i) {
+        for (j = 0; j < n_load; ++j) {
+            rs_lt_gas_t gas;
+            rs_lt_res_t r0, rc, ro;
+            rs_status_t st;
+            if ((st = rs_lt_gas(cfg, load[j], speed_rpm[i], &gas, err)) != RS_OK ||
+                (st = rs_lt_wall(cfg, &gas, tab->t_coolant0_k, tab->t_oil0_k, NULL, &r0, err)) != RS_OK ||
+                (st = rs_lt_wall(cfg, &gas, tab->t_coolant0_k - dt, tab->t_oil0_k, NULL, &rc, err)) != RS_OK ||
+                (st = rs_lt_wall(cfg, &gas, tab->t_coolant0_k, tab->t_oil0_k - dt, NULL, &ro, err)) != RS_OK) {
+                return st;
+            }
+            tab->imep_pa[i][j] = gas.imep_pa;
+            tab->p_max_pa[i][j] = gas.p_max_pa;
+            if (j > 0 && !(tab->imep_pa[i][j] > tab->imep_pa[i][j - 1])) {
+                return rs_fail(err, RS_E_VALUE,
+                               "liner temperature table: IMEP not increasing with load at %.6g rpm (loads %.6g, %.6g)",
+                               speed_rpm[i], load[j - 1], load[j]);
+            }
+            for (k = 0; k < n_z; ++k) {
+                const double t0 = rs_lt_at(&r0, z_m[k]);
+                tab->dt0_k[i][j][k] = t0 - tab->t_coolant0_k;
+                tab->s_cool[i][j][k] = (t0 - rs_lt_at(&rc, z_m[k])) / dt;
+                tab->s_oil[i][j][k] = (t0 - rs_lt_at(&ro, z_m[k])) / dt;
+            }
+        }
+    }
+    return RS_OK;
+}
+
+rs_status_t rs_liner_temp_table_default(const rs_config_t *cfg, rs_lt_table_t *tab, rs_err_t *err)
+{
+    /* speeds: idle (0.48 rated) .. rated; loads: low idle .. 110 % */
+    static const double speed_frac[] = {500.0 / 1050.0, 750.0 / 1050.0, 1.0};
+    static const double loads[] = {0.05, 0.15, 0.3, 0.5, 0.75, 1.0, 1.1};
+    /* depths: where the profile bends.  The gas-side flux falls steeply below the top ring's TDC
+     * position p1 (nodes graded as u^1.6 from p1 to the jacket bottom), the profile has kinks at the
+     * jacket bottom (coolant -> oil, smoothed by axial conduction over a fin length ~3 cm above it)
+     * and at the stroke (the lowest point the crown uncovers); below, it relaxes to the oil over a
+     * few fin lengths (~5 cm) */
+    double z[RS_LT_TAB_MAX_Z], sp[3];
+    const double p1 = cfg->ring[0].position_m, jb = cfg->lh_jacket_bottom_m, st = cfg->stroke_m;
+    const double len = cfg->liner_length_m;
+    const double lo = fmin(jb, st), hi = fmax(jb, st);
+    int n = 0, i, j;
+    if (cfg == NULL || tab == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    z[n++] = 0.0;
+    for (i = 0; i <= 10; ++i) {
+        z[n++] = p1 + (lo - p1) * pow(i / 10.0, 1.6);
+    }
+    z[n++] = lo - 0.03; /* the fin's bend above the jacket bottom */
+    z[n++] = lo - 0.012;
+    z[n++] = 0.5 * (lo + hi);
+    z[n++] = hi;
+    z[n++] = hi + 0.02;
+    z[n++] = hi + 0.05;
+    z[n++] = hi + 0.09;
+    z[n++] = hi + 0.15;
+    z[n++] = len;
+    /* sort, clip to the liner, drop nodes closer than 2 mm to the previous one */
+    for (i = 1; i < n; ++i) {
+        for (j = i; j > 0 && z[j] < z[j - 1]; --j) {
+            const double t = z[j];
+            z[j] = z[j - 1];
+            z[j - 1] = t;
+        }
+    }
+    for (i = 0, j = 0; i < n; ++i) {
+        const double v = fmin(fmax(z[i], 0.0), len);
+        if (j == 0 || v > z[j - 1] + 2e-3) {
+            z[j++] = v;
+        }
+    }
+    n = j;
+    for (i = 0; i < 3; ++i) {
+        sp[i] = speed_frac[i] * cfg->speed_rpm;
+    }
+    return rs_liner_temp_table(cfg, 3, sp, (int)(sizeof loads / sizeof loads[0]), loads, n, z, tab, err);
+}
+
+/* bracket v in the increasing list a[0..n-1]: index i and weight f of a[i+1], clamped */
+static void bracket(int n, const double *a, double v, int *i, double *f)
+{
+    int k;
+    if (n < 2 || !(v > a[0])) {
+        *i = 0;
+        *f = 0.0;
+        return;
+    }
+    if (v >= a[n - 1]) {
+        *i = n - 2;
+        *f = 1.0;
+        return;
+    }
+    for (k = 0; k < n - 2 && v >= a[k + 1]; ++k) {
+    }
+    *i = k;
+    *f = (v - a[k]) / (a[k + 1] - a[k]);
+}
+
+/* one (speed, load) node at depth weight; mode 1: the crude form (sensitivities 1/0 by region) */
+static double node_t(const rs_lt_table_t *t, int i, int j, int kz, double fz, double tc, double to, int crude,
+                     double jacket_bottom_m)
+{
+    double v[2];
+    int m;
+    for (m = 0; m < 2; ++m) {
+        const int k = kz + m < t->n_z ? kz + m : t->n_z - 1;
+        double sc = t->s_cool[i][j][k], so = t->s_oil[i][j][k];
+        if (crude) {
+            const int jacket = t->z_m[k] <= jacket_bottom_m;
+            sc = jacket ? 1.0 : 0.0;
+            so = jacket ? 0.0 : 1.0;
+        }
+        v[m] = t->t_coolant0_k + t->dt0_k[i][j][k] + sc * (tc - t->t_coolant0_k) + so * (to - t->t_oil0_k);
+    }
+    return v[0] + fz * (v[1] - v[0]);
+}
+
+static double table_eval(const rs_lt_table_t *t, double speed_rpm, double imep_pa, double tc, double to, double z,
+                         int crude, double jacket_bottom_m)
+{
+    int is, kz, m;
+    double fs, fz, v[2];
+    bracket(t->n_speed, t->speed_rpm, speed_rpm, &is, &fs);
+    bracket(t->n_z, t->z_m, z, &kz, &fz);
+    if (t->n_speed < 2) {
+        fs = 0.0;
+    }
+    for (m = 0; m < 2; ++m) {
+        const int i = is + m < t->n_speed ? is + m : t->n_speed - 1;
+        int jl;
+        double fl;
+        bracket(t->n_load, t->imep_pa[i], imep_pa, &jl, &fl);
+        v[m] = node_t(t, i, jl, kz, fz, tc, to, crude, jacket_bottom_m) +
+               fl * (node_t(t, i, jl + 1, kz, fz, tc, to, crude, jacket_bottom_m) -
+                     node_t(t, i, jl, kz, fz, tc, to, crude, jacket_bottom_m));
+    }
+    return v[0] + fs * (v[1] - v[0]);
+}
+
+double rs_lt_table_eval(const rs_lt_table_t *tab, double speed_rpm, double imep_pa, double t_coolant_k,
+                        double t_oil_k, double z_m)
+{
+    return table_eval(tab, speed_rpm, imep_pa, t_coolant_k, t_oil_k, z_m, 0, 0.0);
+}
+
+rs_status_t rs_lt_table_check(const rs_config_t *cfg, const rs_lt_table_t *tab, int n_speed, int n_load,
+                              double z_min_m, double z_max_m, rs_lt_table_err_t *e, rs_err_t *err)
+{
+    int a, b, ic, io, k;
+    double tl[4];
+    if (cfg == NULL || tab == NULL || e == NULL || err == NULL || n_speed < 1 || n_load < 1) {
+        return RS_E_ARG;
+    }
+    memset(e, 0, sizeof *e);
+    for (a = 0; a < 4; ++a) {
+        tl[a] = cfg->lh_t_ambient_k + (cfg->lh_t_coolant_rated_k - cfg->lh_t_ambient_k) * a / 3.0;
+    }
+    for (a = 0; a < n_speed; ++a) {
+        const double sp = n_speed == 1 ? tab->speed_rpm[tab->n_speed - 1]
+                                       : tab->speed_rpm[0] + (tab->speed_rpm[tab->n_speed - 1] - tab->speed_rpm[0]) *
+                                                                 a / (n_speed - 1);
+        for (b = 0; b < n_load; ++b) {
+            const double ld = n_load == 1 ? tab->load[0]
+                                          : tab->load[0] + (tab->load[tab->n_load - 1] - tab->load[0]) * b / (n_load - 1);
+            rs_lt_gas_t gas;
+            rs_status_t st;
+            if ((st = rs_lt_gas(cfg, ld, sp, &gas, err)) != RS_OK) {
+                return st;
+            }
+            ++e->states;
+            for (ic = 0; ic < 4; ++ic) {
+                for (io = 0; io < 4; ++io) {
+                    const double tc = tl[ic];
+                    const double to = cfg->lh_t_ambient_k + (cfg->lh_t_oil_rated_k - cfg->lh_t_ambient_k) * io / 3.0;
+                    rs_lt_res_t r;
+                    if ((st = rs_lt_wall(cfg, &gas, tc, to, NULL, &r, err)) != RS_OK) {
+                        return st;
+                    }
+                    for (k = 0; k < RS_LT_NZ && r.dz_m * k <= z_max_m + 1e-12; ++k) {
+                        const double z = r.dz_m * k;
+                        if (z < z_min_m - 1e-12) {
+                            continue;
+                        }
+                        const double d = fabs(table_eval(tab, sp, gas.imep_pa, tc, to, z, 0, 0.0) - r.t_wall_k[k]);
+                        const double dc = fabs(table_eval(tab, sp, gas.imep_pa, tc, to, z, 1, cfg->lh_jacket_bottom_m) -
+                                               r.t_wall_k[k]);
+                        if (d > e->max_abs_k) {
+                            e->max_abs_k = d;
+                            e->at_speed_rpm = sp;
+                            e->at_load = ld;
+                            e->at_z_m = z;
+                            e->at_t_coolant_k = tc;
+                            e->at_t_oil_k = to;
+                        }
+                        if (dc > e->max_abs_const_k) {
+                            e->max_abs_const_k = dc;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    return RS_OK;
+}
