@@ -93,7 +93,7 @@ rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_
         double t, w;
         if (th >= cfg->ivc_deg && th < cfg->evo_deg) {
             /* closed cycle: ideal gas with the trapped mass; Woschni's combustion term after SOC
-             * with the motored pressure p_m = p_ivc (V_ivc / V)^n (Heywood 1988, 12.4.3) */
+             * with the motored pressure p_m = p_ivc (V_ivc / V)^n (Heywood 1988, 12.4) */
             t = p * v / mr;
             w = cfg->lh_woschni_c1_closed * sp;
             if (th >= cfg->soc_deg) {
@@ -101,7 +101,7 @@ rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_
                 w += cfg->lh_woschni_c2_mpsk * vd * cfg->lh_t_charge_k / (p_ivc * v_ivc) * fmax(p - p_m, 0.0);
             }
         } else if (th >= cfg->evo_deg && th < cfg->ivo_deg) {
-            /* blowdown and exhaust: the gas left in the cylinder expands isentropically (Heywood 1988, 6.5) */
+            /* blowdown and exhaust: the gas left in the cylinder expands isentropically (Heywood 1988, ch. 6) */
             t = t_evo * pow(p / p_evo, kx);
             w = cfg->lh_woschni_c1_exchange * sp;
         } else {

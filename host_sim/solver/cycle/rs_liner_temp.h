@@ -27,7 +27,7 @@
  *
  * Units SI (m, K, W/m^2 K, W/m^2, Pa).  Ownership: every struct is caller-owned plain data (no
  * pointers); the functions allocate only temporaries (the trace) and free them.  Reentrant.
- * Cost: one rs_trace_synth (a heat-release calibration, ~0.1 s) per gas-side evaluation; the
+ * Cost: one rs_trace_synth (a heat-release calibration, ~0.3 s at -O2) per gas-side evaluation; the
  * wall solve is O(RS_LT_NZ).
  */
 #ifndef RS_LINER_TEMP_H

@@ -108,7 +108,7 @@ static const key_t_ g_keys[] = {
      * 30..60 W/(m K), steels 15..55, aluminium alloys to ~200); convection coefficients of liquids,
      * 10..1e5 W/(m^2 K) from free convection to boiling (Incropera and DeWitt, Fundamentals of Heat
      * and Mass Transfer, Table 1.1); Woschni's constants within a factor ~3 of his values (Heywood
-     * 1988, 12.4.3); temperatures of liquid coolant and oil. */
+     * 1988, 12.4); temperatures of liquid coolant and oil. */
     GK("liner_heat", "wall_thickness_m", lh_wall_thickness_m, 1e-3, 0.2, 0, 0),
     GK("liner_heat", "conductivity_wpmk", lh_conductivity_wpmk, 5.0, 250.0, 0, 0),
     GK("liner_heat", "h_coolant_wpm2k", lh_h_coolant_wpm2k, 10.0, 1e5, 0, 0),
