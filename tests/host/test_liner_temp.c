@@ -146,6 +146,7 @@ static void test_monotone(void)
     rs_lt_res_t prev, r, rw;
     rs_err_t err;
     int j, i;
+    memset(&prev, 0, sizeof prev);
     for (j = 0; j < 6; ++j) {
         rs_lt_state_t st = {loads[j], g_cfg.speed_rpm, g_cfg.lh_t_coolant_rated_k, g_cfg.lh_t_oil_rated_k};
         RW_CHECK(rs_liner_temp(&g_cfg, &st, NULL, &r, &err) == RS_OK);

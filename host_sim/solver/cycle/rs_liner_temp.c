@@ -58,12 +58,12 @@ rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_
     rs_synth_info_t info;
     rs_status_t st;
     double x[LT_NTH], h[LT_NTH], ht[LT_NTH];
-    double p_ivc, v_ivc, mr, p_evo, v_evo, t_evo, sp, vd, h_sum = 0.0;
-    const double kx = (cfg->k - 1.0) / cfg->k;
+    double p_ivc, v_ivc, mr, p_evo, v_evo, t_evo, sp, vd, kx, h_sum = 0.0;
     int i, j;
     if (cfg == NULL || gas == NULL || err == NULL) {
         return RS_E_ARG;
     }
+    kx = (cfg->k - 1.0) / cfg->k;
     if ((st = check_state(load, speed_rpm, err)) != RS_OK) {
         return st;
     }
@@ -140,13 +140,13 @@ rs_status_t rs_lt_wall(const rs_config_t *cfg, const rs_lt_gas_t *gas, double t_
                        const rs_lt_opt_t *opt, rs_lt_res_t *res, rs_err_t *err)
 {
     double gg[RS_LT_NZ], rhs[RS_LT_NZ], diag[RS_LT_NZ], tm[RS_LT_NZ], cp[RS_LT_NZ];
-    const double r_half = 0.5 * cfg->lh_wall_thickness_m / cfg->lh_conductivity_wpmk; /* half-wall resistance */
-    const double kk = cfg->lh_conductivity_wpmk * cfg->lh_wall_thickness_m / (gas->dz_m * gas->dz_m);
+    double r_half, kk;
     rs_lt_opt_t o;
     int i, r;
     if (cfg == NULL || gas == NULL || res == NULL || err == NULL) {
         return RS_E_ARG;
     }
+    memset(res, 0, sizeof *res);
     if (gas->n_z != RS_LT_NZ || !(gas->dz_m > 0.0)) {
         return rs_fail(err, RS_E_ARG, "liner temperature: gas side not computed");
     }
@@ -160,7 +160,8 @@ rs_status_t rs_lt_wall(const rs_config_t *cfg, const rs_lt_gas_t *gas, double t_
     } else {
         rs_lt_opt_default(&o);
     }
-    memset(res, 0, sizeof *res);
+    r_half = 0.5 * cfg->lh_wall_thickness_m / cfg->lh_conductivity_wpmk; /* half-wall resistance */
+    kk = cfg->lh_conductivity_wpmk * cfg->lh_wall_thickness_m / (gas->dz_m * gas->dz_m);
     res->n_z = RS_LT_NZ;
     res->dz_m = gas->dz_m;
     for (i = 0; i < RS_LT_NZ; ++i) {
@@ -371,14 +372,15 @@ rs_status_t rs_liner_temp_table_default(const rs_config_t *cfg, rs_lt_table_t *t
      * jacket bottom (coolant -> oil, smoothed by axial conduction over a fin length ~3 cm above it)
      * and at the stroke (the lowest point the crown uncovers); below, it relaxes to the oil over a
      * few fin lengths (~5 cm) */
-    double z[RS_LT_TAB_MAX_Z], sp[3];
-    const double p1 = cfg->ring[0].position_m, jb = cfg->lh_jacket_bottom_m, st = cfg->stroke_m;
-    const double len = cfg->liner_length_m;
-    const double lo = fmin(jb, st), hi = fmax(jb, st);
+    double z[RS_LT_TAB_MAX_Z], sp[3], p1, len, lo, hi;
     int n = 0, i, j;
     if (cfg == NULL || tab == NULL || err == NULL) {
         return RS_E_ARG;
     }
+    p1 = cfg->ring[0].position_m;
+    len = cfg->liner_length_m;
+    lo = fmin(cfg->lh_jacket_bottom_m, cfg->stroke_m);
+    hi = fmax(cfg->lh_jacket_bottom_m, cfg->stroke_m);
     z[n++] = 0.0;
     for (i = 0; i <= 10; ++i) {
         z[n++] = p1 + (lo - p1) * pow(i / 10.0, 1.6);
