@@ -248,6 +248,33 @@ static void test_reduced_form(void)
     rw_test_note("crude form T_ref + rise max |error| [K]", e.max_abs_const_k);
 }
 
+/* The five states of docs/THERMAL.md ("Profiles"): T_w [C] at 0.03, 0.15 and 0.29 m as tabulated
+ * there (rounded to 1 K), so the document's figures stay reproducible. */
+static void test_five_states(void)
+{
+    static const struct {
+        double load, rpm, tc_c, to_c, t_c[3];
+    } s[] = {
+        {1.0, 1050.0, 85.0, 80.0, {180.0, 125.0, 93.0}},
+        {0.5, 1050.0, 85.0, 80.0, {142.0, 108.0, 88.0}},
+        {0.1, 500.0, 85.0, 80.0, {95.0, 88.0, 82.0}},
+        {0.25, 1050.0, 40.0, 40.0, {81.0, 58.0, 46.0}},
+        {0.25, 1050.0, 20.0, 20.0, {65.0, 40.0, 26.0}},
+    };
+    static const double z[3] = {0.03, 0.15, 0.29};
+    size_t i;
+    int k;
+    for (i = 0; i < sizeof s / sizeof s[0]; ++i) {
+        rs_lt_state_t st = {s[i].load, s[i].rpm, s[i].tc_c + 273.15, s[i].to_c + 273.15};
+        rs_lt_res_t r;
+        rs_err_t err;
+        RW_CHECK(rs_liner_temp(&g_cfg, &st, NULL, &r, &err) == RS_OK);
+        for (k = 0; k < 3; ++k) {
+            RW_CHECK_NEAR(rs_lt_at(&r, z[k]) - 273.15, s[i].t_c[k], 0.6, 0.0);
+        }
+    }
+}
+
 static void test_bad_input(void)
 {
     rs_lt_state_t st = {0.0, 1050.0, 358.15, 353.15};
@@ -279,6 +306,7 @@ int main(void)
     RUN_CFG(test_monotone);
     RUN_CFG(test_calibrated_rated);
     RUN_CFG(test_reduced_form);
+    RUN_CFG(test_five_states);
     RUN_CFG(test_bad_input);
     return rw_test_end();
 }
