@@ -139,7 +139,7 @@ typedef struct {
     double lh_woschni_c1_exchange;  /**< Woschni C1 during gas exchange */
     double lh_woschni_c1_closed;    /**< Woschni C1 during compression, combustion and expansion */
     double lh_woschni_c2_mpsk;      /**< Woschni C2 of the combustion term [m/(s K)] */
-    double lh_woschni_scale;        /**< multiplier on Woschni's h seen by the liner (the one fitted constant) */
+    double lh_woschni_scale;        /**< multiplier on Woschni's h for the liner (the one fitted constant, docs/THERMAL.md) */
     double lh_t_charge_k;           /**< charge temperature at IVC (trapped mass) */
     double lh_t_coolant_rated_k;    /**< coolant temperature of the study case (rated load) */
     double lh_t_oil_rated_k;        /**< oil temperature of the study case (rated load) */
