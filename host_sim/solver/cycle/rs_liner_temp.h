@@ -15,8 +15,8 @@
  *    e = 1 when exposed), so the mean gas-side flux is q = h_m (T_ge - T_w).
  *  - wall: 1D radial conduction through the liner wall (thickness t, conductivity k) to the
  *    coolant (h_c, T_c) over the jacket depth 0..jacket_bottom_m, below it to the crankcase
- *    oil (h_o, T_o); plane wall (t / bore radius = 0.18: the cylindrical correction is < 10 % of
- *    the wall resistance and is absorbed by the one fitted constant).  Optional axial
+ *    oil (h_o, T_o); plane wall (t / bore radius = 0.18: the cylindrical wall has an 11 % lower
+ *    wall-plus-coolant resistance, absorbed by the one fitted constant).  Optional axial
  *    conduction along the wall (a fin: k t T_m'' + G_g (T_ge - T_m) + G_c (T_ref - T_m) = 0 for
  *    the mid-wall temperature T_m, adiabatic ends), finite volumes, one tridiagonal solve.
  *    Without axial conduction the wall is T_w = T_ref + q (1/h + t/k) exactly.
