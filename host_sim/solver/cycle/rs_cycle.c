@@ -28,6 +28,8 @@ void rs_cycle_opt_default(rs_cycle_opt_t *opt)
     opt->t_liner_scale = 1.0;
     opt->t_liner_offset_k = 0.0;
     opt->runin = NULL;
+    opt->liner_t = NULL;
+    opt->liner_model = 0;
 }
 
 /* progress of one run: steps done per ring out of rings * cycles * steps (updated and
@@ -117,6 +119,14 @@ static void gas_at(const rs_gas_result_t *g, double th, double *pcyl, double *p)
     for (c = 0; c < g->n_ch; ++c) {
         p[c] = (1.0 - w) * g->p_pa[k * (size_t)g->n_ch + (size_t)c] + w * g->p_pa[(k + 1) * (size_t)g->n_ch + (size_t)c];
     }
+}
+
+double rs_cycle_liner_t_k(const rs_config_t *cfg, const rs_cycle_opt_t *opt, double z_m)
+{
+    if (opt->liner_t != NULL) {
+        return rs_lt_at(opt->liner_t, z_m);
+    }
+    return opt->t_liner_offset_k + opt->t_liner_scale * rs_config_liner_t_k(cfg, z_m);
 }
 
 void rs_cycle_mesh_fracs(const rs_ringdyn_t *r, const rs_ringdyn_model_t *m, double *x_frac, double *dy_frac)
@@ -264,8 +274,7 @@ rs_status_t rs_cycle_run(const rs_config_t *cfg, const rs_gas_result_t *gas, con
                 in.a_piston_mps2 = kin.a_mps2;
                 in.p_above_pa = (ring == 0) ? pcyl : pch[ring - 1];
                 in.p_below_pa = (ring == nr - 1) ? cfg->p_crankcase_pa : pch[ring];
-                in.t_liner_k = opt->t_liner_offset_k +
-                               opt->t_liner_scale * rs_config_liner_t_k(cfg, cfg->ring[ring].position_m + kin.x_m);
+                in.t_liner_k = rs_cycle_liner_t_k(cfg, opt, cfg->ring[ring].position_m + kin.x_m);
                 in.dt_s = dt;
                 if (opt->runin != NULL) {
                     /* the liner roughness under the face centre at this travel */

@@ -9,7 +9,6 @@
 #include "rs_util.h"
 #include "rw_kin.h"
 
-#define LT_PI 3.14159265358979323846
 #define LT_NTH 1440 /* 720 / RS_LT_STEP_DEG */
 
 void rs_lt_opt_default(rs_lt_opt_t *opt)
@@ -41,7 +40,7 @@ static rs_status_t check_state(double load, double speed_rpm, rs_err_t *err)
 /* cylinder volume at crank angle th [deg] and the piston travel x [m] */
 static double cyl_volume_m3(const rs_config_t *cfg, double th, double *x_m)
 {
-    const double ap = 0.25 * LT_PI * cfg->bore_m * cfg->bore_m;
+    const double ap = 0.25 * RS_PI * cfg->bore_m * cfg->bore_m;
     const double vc = ap * cfg->stroke_m / (cfg->compression_ratio - 1.0);
     rw_kin_f64_t kin;
     (void)rw_kin_eval_f64(cfg->stroke_m, cfg->rod_m, cfg->speed_rpm, th, &kin);
@@ -53,42 +52,62 @@ static double cyl_volume_m3(const rs_config_t *cfg, double th, double *x_m)
 
 rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_lt_gas_t *gas, rs_err_t *err)
 {
-    static const double step = RS_LT_STEP_DEG;
     rs_trace_t tr;
     rs_synth_info_t info;
     rs_status_t st;
-    double x[LT_NTH], h[LT_NTH], ht[LT_NTH];
-    double p_ivc, v_ivc, mr, p_evo, v_evo, t_evo, sp, vd, kx, h_sum = 0.0;
-    int i, j;
     if (cfg == NULL || gas == NULL || err == NULL) {
         return RS_E_ARG;
     }
-    kx = (cfg->k - 1.0) / cfg->k;
     if ((st = check_state(load, speed_rpm, err)) != RS_OK) {
         return st;
     }
-    if ((st = rs_trace_synth(cfg, load, speed_rpm, step, &tr, &info, err)) != RS_OK) {
+    if ((st = rs_trace_synth(cfg, load, speed_rpm, RS_LT_STEP_DEG, &tr, &info, err)) != RS_OK) {
         return st;
     }
-    memset(gas, 0, sizeof *gas);
-    gas->n_z = RS_LT_NZ;
-    gas->dz_m = cfg->liner_length_m / (RS_LT_NZ - 1);
+    st = rs_lt_gas_trace(cfg, &tr, speed_rpm, gas, err);
+    rs_trace_free(&tr);
     gas->imep_pa = info.imep_pa;
     gas->p_max_pa = info.p_max_pa;
     gas->load = load;
+    return st;
+}
+
+rs_status_t rs_lt_gas_trace(const rs_config_t *cfg, const rs_trace_t *tr, double speed_rpm, rs_lt_gas_t *gas,
+                            rs_err_t *err)
+{
+    static const double step = RS_LT_STEP_DEG;
+    double x[LT_NTH], h[LT_NTH], ht[LT_NTH];
+    double p_ivc, v_ivc, mr, p_evo, v_evo, t_evo, sp, vd, kx, h_sum = 0.0;
+    size_t k;
+    int i, j;
+    if (cfg == NULL || tr == NULL || gas == NULL || err == NULL || tr->n < 2) {
+        return RS_E_ARG;
+    }
+    if (!(speed_rpm > 0.0 && speed_rpm <= 20000.0)) {
+        return rs_fail(err, RS_E_VALUE, "liner temperature: speed %.6g rpm outside (0, 20000]", speed_rpm);
+    }
+    kx = (cfg->k - 1.0) / cfg->k;
+    memset(gas, 0, sizeof *gas);
+    gas->n_z = RS_LT_NZ;
+    gas->dz_m = cfg->liner_length_m / (RS_LT_NZ - 1);
+    gas->imep_pa = rs_trace_imep_pa(cfg, tr);
+    for (k = 0; k < tr->n; ++k) {
+        gas->p_max_pa = fmax(gas->p_max_pa, tr->p_pa[k]);
+    }
+    gas->load = NAN;
     gas->speed_rpm = speed_rpm;
-    vd = 0.25 * LT_PI * cfg->bore_m * cfg->bore_m * cfg->stroke_m;
+    vd = 0.25 * RS_PI * cfg->bore_m * cfg->bore_m * cfg->stroke_m;
     sp = 2.0 * cfg->stroke_m * speed_rpm / 60.0; /* mean piston speed */
     /* trapped mass from the state at IVC: m R = p V / T (ideal gas) at the charge temperature */
-    p_ivc = rs_trace_p_pa(&tr, cfg->ivc_deg);
+    p_ivc = rs_trace_p_pa(tr, cfg->ivc_deg);
     v_ivc = cyl_volume_m3(cfg, cfg->ivc_deg, NULL);
     mr = p_ivc * v_ivc / cfg->lh_t_charge_k;
-    p_evo = rs_trace_p_pa(&tr, cfg->evo_deg);
+    p_evo = rs_trace_p_pa(tr, cfg->evo_deg);
     v_evo = cyl_volume_m3(cfg, cfg->evo_deg, NULL);
     t_evo = p_evo * v_evo / mr;
     for (i = 0; i < LT_NTH; ++i) {
         const double th = step * i;
-        const double p = rs_trace_p_pa(&tr, th);
+        const double p = rs_trace_p_pa(tr, th);
         const double v = cyl_volume_m3(cfg, th, &x[i]);
         double t, w;
         if (th >= cfg->ivc_deg && th < cfg->evo_deg) {
@@ -119,7 +138,6 @@ rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_
             gas->t_gas_peak_k = t;
         }
     }
-    rs_trace_free(&tr);
     gas->h_cycle_wpm2k = h_sum / LT_NTH;
     for (j = 0; j < RS_LT_NZ; ++j) {
         const double z = gas->dz_m * j;

@@ -34,6 +34,7 @@
 #define RS_LINER_TEMP_H
 
 #include "rs_config.h"
+#include "rs_trace.h"
 
 /** Depth nodes of the model grid, 0 .. [liner] length_m, uniform. */
 #define RS_LT_NZ 241
@@ -90,6 +91,13 @@ double rs_lt_woschni_wpm2k(double bore_m, double p_pa, double t_k, double w_mps)
  * the bounds of rs_lt_state_t or a failed trace (rs_trace_synth's message).
  */
 rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_lt_gas_t *gas, rs_err_t *err);
+
+/**
+ * Gas side from a given cycle: tr one whole cycle of cylinder pressure (rs_trace_check_cycle; a
+ * logged cycle), speed_rpm its speed.  As rs_lt_gas, with the IMEP and the peak of tr (load NAN).
+ */
+rs_status_t rs_lt_gas_trace(const rs_config_t *cfg, const rs_trace_t *tr, double speed_rpm, rs_lt_gas_t *gas,
+                            rs_err_t *err);
 
 /** Wall solve for a computed gas side and the coolant / oil temperatures (no allocation). */
 rs_status_t rs_lt_wall(const rs_config_t *cfg, const rs_lt_gas_t *gas, double t_coolant_k, double t_oil_k,

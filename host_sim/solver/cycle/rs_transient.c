@@ -205,20 +205,92 @@ static rs_status_t gas_through(const rs_config_t *cfg, const rs_log_t *log, size
     return RS_OK;
 }
 
-/* the inputs of ring `ring` at log sample k (chamber pressures pch, dt) */
-static void ring_in(const rs_config_t *cfg, const rs_cycle_opt_t *opt, int ring, double crank_deg, double rpm,
-                    double pcyl, const double *pch, double dt, rs_ringdyn_in_t *in)
+/* the inputs of ring `ring` at log sample k (chamber pressures pch, dt; lt: the cycle's liner
+ * temperature profile, NULL: opt's) */
+static void ring_in(const rs_config_t *cfg, const rs_cycle_opt_t *opt, const rs_lt_res_t *lt, int ring,
+                    double crank_deg, double rpm, double pcyl, const double *pch, double dt, rs_ringdyn_in_t *in)
 {
     const int nr = cfg->rings;
     rw_kin_f64_t kin;
+    double z;
     (void)rw_kin_eval_f64(cfg->stroke_m, cfg->rod_m, rpm, crank_deg, &kin);
+    z = cfg->ring[ring].position_m + kin.x_m;
     in->v_piston_mps = kin.v_mps;
     in->a_piston_mps2 = kin.a_mps2;
     in->p_above_pa = (ring == 0) ? pcyl : pch[ring - 1];
     in->p_below_pa = (ring == nr - 1) ? cfg->p_crankcase_pa : pch[ring];
-    in->t_liner_k = opt->t_liner_offset_k +
-                    opt->t_liner_scale * rs_config_liner_t_k(cfg, cfg->ring[ring].position_m + kin.x_m);
+    in->t_liner_k = lt != NULL ? rs_lt_at(lt, z) : rs_cycle_liner_t_k(cfg, opt, z);
     in->dt_s = dt;
+}
+
+/* mean of the finite values of v[a..b) (NAN when none) */
+static double mean_finite(const double *v, size_t a, size_t b)
+{
+    double s = 0.0;
+    size_t k, n = 0;
+    for (k = a; k < b; ++k) {
+        if (isfinite(v[k])) {
+            s += v[k];
+            ++n;
+        }
+    }
+    return n > 0 ? s / (double)n : NAN;
+}
+
+/* opt->liner_model: each cycle's liner temperature from the model at its logged pressure (the
+ * reference's view: NaN interpolated), mean speed and mean coolant / oil temperatures; a cycle that
+ * is not whole (the log's last, or one without a finite temperature) keeps the previous cycle's */
+static rs_status_t liner_profiles(const rs_config_t *cfg, const rs_log_t *log, size_t c0, const ref_view_t *v,
+                                  rs_trans_res_t *res, rs_err_t *err)
+{
+    rs_lt_opt_t lo;
+    size_t c;
+    if (log->t_oil_k == NULL || log->t_coolant_k == NULL) {
+        return rs_fail(err, RS_E_VALUE, "transient: the liner temperature model needs the log's t_oil_k and t_coolant_k");
+    }
+    rs_lt_opt_default(&lo);
+    res->liner_t = calloc(log->n_cycles, sizeof(rs_lt_res_t));
+    if (res->liner_t == NULL) {
+        return rs_fail(err, RS_E_MEM, "transient: out of memory");
+    }
+    for (c = c0; c < log->n_cycles; ++c) {
+        const size_t a = log->cycle_start[c], b = log->cycle_start[c + 1];
+        const double tc = mean_finite(log->t_coolant_k, a, b), to = mean_finite(log->t_oil_k, a, b);
+        rs_trace_t tr;
+        rs_lt_gas_t gas;
+        rs_err_t e2;
+        size_t k, n = 0;
+        int whole = res->cyc[c].complete || res->cyc[c].bridged > 0;
+        memset(&tr, 0, sizeof tr);
+        tr.crank_deg = malloc((b - a) * sizeof(double));
+        tr.p_pa = malloc((b - a) * sizeof(double));
+        if (tr.crank_deg == NULL || tr.p_pa == NULL) {
+            rs_trace_free(&tr);
+            return rs_fail(err, RS_E_MEM, "transient: out of memory");
+        }
+        for (k = a; k < b; ++k) {
+            if (v->use[k]) {
+                tr.crank_deg[n] = log->crank_deg[k];
+                tr.p_pa[n] = v->p[k];
+                ++n;
+            }
+        }
+        tr.n = n;
+        whole = whole && isfinite(tc) && isfinite(to) && rs_trace_check_cycle(&tr, "cycle", &e2) == RS_OK;
+        if (whole && rs_lt_gas_trace(cfg, &tr, mean_finite(log->speed_rpm, a, b), &gas, err) == RS_OK &&
+            rs_lt_wall(cfg, &gas, tc, to, &lo, &res->liner_t[c], err) == RS_OK) {
+            res->cyc[c].liner_model = 1;
+        } else if (c > c0) {
+            res->liner_t[c] = res->liner_t[c - 1];
+        } else {
+            rs_trace_free(&tr);
+            return rs_fail(err, RS_E_VALUE, "transient: no liner temperature for the start cycle (its coolant and oil "
+                                            "temperatures must be finite)");
+        }
+        rs_trace_free(&tr);
+        res->cyc[c].t_liner_tdc1_k = rs_lt_at(&res->liner_t[c], rs_lt_calib_depth_m(cfg));
+    }
+    return RS_OK;
 }
 
 static void rec_of(const rs_ringdyn_out_t *o, int failed, rs_trans_rec_t *r)
@@ -296,7 +368,8 @@ static int ring_through(const rs_config_t *cfg, const rs_log_t *log, size_t c0, 
             rs_ringdyn_in_t in;
             rs_ringdyn_out_t o;
             gas_periodic_at(gas, log->crank_deg[k], pch);
-            ring_in(cfg, opt, ring, log->crank_deg[k], log->speed_rpm[k], log->p_pa[k], pch,
+            ring_in(cfg, opt, res->liner_t != NULL ? &res->liner_t[c0] : NULL, ring, log->crank_deg[k],
+                    log->speed_rpm[k], log->p_pa[k], pch,
                     dth / (6.0 * 0.5 * (log->speed_rpm[k] + log->speed_rpm[kp])), &in);
             (void)rs_ringdyn_step(r, &in, &o);
             rs_ringdyn_commit(r);
@@ -337,7 +410,8 @@ static int ring_through(const rs_config_t *cfg, const rs_log_t *log, size_t c0, 
             dth = v->th[k] - v->th[last];
             dt = log->time_s[k] - log->time_s[last];
         }
-        ring_in(cfg, opt, ring, log->crank_deg[k], log->speed_rpm[k], v->p[k], &res->p_ch_pa[k * (size_t)nch], dt, &in);
+        ring_in(cfg, opt, res->liner_t != NULL ? &res->liner_t[c] : NULL, ring, log->crank_deg[k], log->speed_rpm[k],
+                v->p[k], &res->p_ch_pa[k * (size_t)nch], dt, &in);
         failed = rs_ringdyn_step(r, &in, &o) != 0;
         rs_ringdyn_commit(r);
         rec_of(&o, failed, &res->rec[ring][k]);
@@ -436,7 +510,8 @@ rs_status_t rs_trans_run(const rs_config_t *cfg, const rs_log_t *log, size_t sta
         }
     }
     if ((st = view_build(log, k0, res, &v, err)) != RS_OK ||
-        (st = gas_through(cfg, log, k0, gas, &v, res, err)) != RS_OK) {
+        (st = gas_through(cfg, log, k0, gas, &v, res, err)) != RS_OK ||
+        (opt->liner_model && (st = liner_profiles(cfg, log, start_cycle, &v, res, err)) != RS_OK)) {
         view_free(&v);
         rs_trans_res_free(res);
         return st;
@@ -491,5 +566,6 @@ void rs_trans_res_free(rs_trans_res_t *res)
     free(res->p_ch_pa);
     free(res->cyc);
     free(res->liner_wear_m);
+    free(res->liner_t);
     memset(res, 0, sizeof *res);
 }

@@ -487,7 +487,6 @@ rs_status_t rs_trace_synth_q(const rs_config_t *cfg, double q_full_j, double loa
                              double step_deg, rs_trace_t *out, rs_synth_info_t *info, rs_err_t *err)
 {
     synth_t s;
-    double vd;
     double pmax;
     double pmax_deg = 0.0;
     size_t n;
@@ -516,7 +515,6 @@ rs_status_t rs_trace_synth_q(const rs_config_t *cfg, double q_full_j, double loa
         return RS_E_VALUE;
     }
     synth_init(cfg, &s);
-    vd = s.ap_m2 * cfg->stroke_m;
     inf.q_full_j = q_full_j;
     /* this trace */
     speed_f = rpm / cfg->speed_rpm;
@@ -553,16 +551,7 @@ rs_status_t rs_trace_synth_q(const rs_config_t *cfg, double q_full_j, double loa
             }
         }
     }
-    /* indicated mean effective pressure: closed integral of p dV (trapezoid on the samples) */
-    {
-        double w = 0.0;
-        for (i = 0; i < n; ++i) {
-            size_t j = (i + 1) % n;
-            double t1 = out->crank_deg[j] + (j == 0 ? 720.0 : 0.0);
-            w += 0.5 * (out->p_pa[i] + out->p_pa[j]) * (vol_m3(&s, t1) - vol_m3(&s, out->crank_deg[i]));
-        }
-        inf.imep_pa = w / vd;
-    }
+    inf.imep_pa = rs_trace_imep_pa(cfg, out);
     inf.q_j = s.q_j;
     inf.p_max_pa = pmax;
     inf.p_max_deg = pmax_deg;
@@ -572,6 +561,22 @@ rs_status_t rs_trace_synth_q(const rs_config_t *cfg, double q_full_j, double loa
         *info = inf;
     }
     return RS_OK;
+}
+
+double rs_trace_imep_pa(const rs_config_t *cfg, const rs_trace_t *tr)
+{
+    /* indicated mean effective pressure: closed integral of p dV (trapezoid on the samples) */
+    synth_t s;
+    double w = 0.0;
+    size_t i;
+    memset(&s, 0, sizeof s);
+    synth_init(cfg, &s);
+    for (i = 0; i < tr->n; ++i) {
+        const size_t j = (i + 1) % tr->n;
+        const double t1 = tr->crank_deg[j] + (j == 0 ? 720.0 : 0.0);
+        w += 0.5 * (tr->p_pa[i] + tr->p_pa[j]) * (vol_m3(&s, t1) - vol_m3(&s, tr->crank_deg[i]));
+    }
+    return w / (s.ap_m2 * cfg->stroke_m);
 }
 
 rs_status_t rs_trace_write(FILE *f, const rs_trace_t *tr)

@@ -126,6 +126,10 @@ rs_status_t rs_trace_calibrate(const rs_config_t *cfg, double *q_full_j, rs_err_
 rs_status_t rs_trace_synth_q(const rs_config_t *cfg, double q_full_j, double load, double boost_load, double rpm,
                              double step_deg, rs_trace_t *out, rs_synth_info_t *info, rs_err_t *err);
 
+/** Indicated mean effective pressure of one whole cycle tr (gross + pumping): the closed integral
+ *  of p dV over the samples (trapezoid, the wrap included) / the displacement [Pa]. */
+double rs_trace_imep_pa(const rs_config_t *cfg, const rs_trace_t *tr);
+
 /** Write tr as CSV with header crank_deg,p_cyl_pa[,speed_rpm]; returns RS_E_IO on error. */
 rs_status_t rs_trace_write(FILE *f, const rs_trace_t *tr);
 
