@@ -139,7 +139,8 @@ ARM_TEST_ELF := $(BUILD)/arm/unit_target.elf
 EST_RUN_ELF  := $(BUILD)/arm/est_run.elf
 EST_RUN_HOST := $(BUILD)/tests/est_run_host
 HIL_TOOL     := $(BUILD)/hil/rw_hil
-TOOLS        := $(BUILD)/host/fit_gt $(BUILD)/host/bench_model $(BUILD)/host/bench_nvm $(BUILD)/host/micro_pc
+TOOLS        := $(BUILD)/host/fit_gt $(BUILD)/host/bench_model $(BUILD)/host/bench_nvm $(BUILD)/host/micro_pc \
+                $(BUILD)/host/noisy_trace
 
 .PHONY: all help test arm target-test target-test-build lint demo bench plots clean host-tests deps hil fuzz fuzz-cov \
         est-run print-host-tests print-inc-fw print-inc-host
@@ -224,6 +225,11 @@ $(BUILD)/host/defl_probe: $(call obj,rel,host_sim/tools/defl_probe.c) $(HOST_LIB
 
 # the Patir-Cheng factors measured on resolved roughness against the solver's (docs/LUBRICATION.md)
 $(BUILD)/host/micro_pc: $(call obj,rel,host_sim/tools/micro_pc.c) $(HOST_LIBS_rel)
+	@mkdir -p $(@D)
+	$(call host_link,rel)
+
+# a one-cycle trace with seeded sensor noise (docs/ESTIMATOR.md "Noisy pressure")
+$(BUILD)/host/noisy_trace: $(call obj,rel,host_sim/tools/noisy_trace.c) $(HOST_LIBS_rel)
 	@mkdir -p $(@D)
 	$(call host_link,rel)
 

@@ -10,6 +10,7 @@
 #include "rs_cli.h"
 #include "rs_cli_progress.h"
 #include "rs_json.h"
+#include "rs_noise.h"
 #include "rs_cycle_cli.h"
 #include "rs_pipeline.h"
 #include "rs_util.h"
@@ -36,6 +37,12 @@ static const char *const g_help =
     "  --cycles N      estimator cycles from its initial state, the last compared (default 12)\n"
     "  --rigid         reference without elastic deformation\n"
     "  --out DIR       also write DIR/compare_ring<i>.csv and DIR/compare_liner.csv\n"
+    "  --ref-from DIR  the reference from DIR/compare_ring<i>.csv and compare_liner.csv of an earlier\n"
+    "                  --out run on the same trace and face model (the estimator alone, seconds)\n"
+    "  --noise-rel-sd F, --noise-abs-sd-peak F, --noise-offset-pa P, --noise-drift-pa P, --noise-seed N\n"
+    "                  the estimator's samples only, fresh every cycle (the reference on the trace as\n"
+    "                  given): white noise of sd F x the reading, of sd F x the trace's peak, an\n"
+    "                  offset P and a drift of P over the run (host_sim/solver/input/rs_noise)\n"
     "  --quiet         no progress on stderr (docs/CLI.md)\n"
     "\n" RS_CLI_HELP_EXIT;
 
@@ -73,9 +80,10 @@ typedef struct {
 
 /* The command line. */
 typedef struct {
-    const char *engine, *trace, *out;
+    const char *engine, *trace, *out, *ref_from;
     double load, rpm;
-    int quiet, rigid, cycles;
+    double noise_rel, noise_abs_peak, noise_off_pa, noise_drift_pa; /* the estimator's input noise */
+    int quiet, rigid, cycles, noise_seed;
 } cmp_args_t;
 
 /* The estimator's side of the comparison (large: static in rs_compare_main). */
@@ -99,17 +107,24 @@ static int parse(int argc, char **argv, cmp_args_t *a)
     rs_cli_opt_t opts[] = {RS_OPT_STR("--engine", &a->engine),
                            RS_OPT_STR("--trace", &a->trace),
                            RS_OPT_STR("--out", &a->out),
+                           RS_OPT_STR("--ref-from", &a->ref_from),
                            RS_OPT_DBL("--load", &a->load, 1e-3, 1.2),
                            RS_OPT_DBL("--rpm", &a->rpm, 100.0, 2000.0),
                            RS_OPT_INT("--cycles", &a->cycles, 2, 1000),
                            RS_OPT_FLAG("--rigid", &a->rigid),
                            RS_OPT_FLAG("--quiet", &a->quiet),
+                           RS_OPT_DBL("--noise-rel-sd", &a->noise_rel, 0.0, 0.5),
+                           RS_OPT_DBL("--noise-abs-sd-peak", &a->noise_abs_peak, 0.0, 0.5),
+                           RS_OPT_DBL("--noise-offset-pa", &a->noise_off_pa, -1e6, 1e6),
+                           RS_OPT_DBL("--noise-drift-pa", &a->noise_drift_pa, -1e6, 1e6),
+                           RS_OPT_INT("--noise-seed", &a->noise_seed, 0, 2147483647),
                            RS_OPT_END};
     rs_cli_t cli = {PROG, g_help, NULL, 0, 0};
     int r;
     memset(a, 0, sizeof *a);
     a->load = 1.0;
     a->cycles = 12;
+    a->noise_seed = 1;
     if ((r = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
         return r;
     }
@@ -132,6 +147,13 @@ static rs_status_t run_estimator(const cmp_args_t *a, const rs_pipeline_t *pl, c
     const long n = (long)a->cycles * 720L;
     long k;
     int r, i;
+    rs_noise_t nz;
+    double pmax = 0.0;
+    for (k = 0; k < 720L; ++k) {
+        pmax = fmax(pmax, rs_trace_p_pa(&pl->trace, (double)k));
+    }
+    rs_noise_init(&nz, a->noise_rel, a->noise_abs_peak * pmax, a->noise_off_pa,
+                  a->noise_drift_pa / (double)a->cycles, (uint64_t)a->noise_seed);
     rw_est_cal_from(calp, &ecal);
     if (rw_est_init(&est, &ecal) != RW_OK || rw_est_model_init(&e->model, calp) != RW_OK ||
         rw_est_attach(&est, &e->model) != RW_OK) {
@@ -139,7 +161,8 @@ static rs_status_t run_estimator(const cmp_args_t *a, const rs_pipeline_t *pl, c
     }
     for (k = 0; k <= n; ++k) {
         const long deg = k % 720L;
-        const double p = rs_trace_p_pa(&pl->trace, (double)deg);
+        const double p0 = rs_trace_p_pa(&pl->trace, (double)deg);
+        const double p = rs_noise_off(&nz) ? p0 : rs_noise_p_pa(&nz, p0, (double)k / 720.0);
         if (k == n - 719L) {
             rw_est_wear_flush(&e->model); /* the table holds everything before the compared cycle */
             memcpy(e->wear_start, e->model.wear.liner_lsb, sizeof e->wear_start);
@@ -164,6 +187,60 @@ static rs_status_t run_estimator(const cmp_args_t *a, const rs_pipeline_t *pl, c
         e->wear_est[i] = (double)(e->model.wear.liner_lsb[i] - e->wear_start[i]) * 1e-18;
     }
     return RS_OK;
+}
+
+/* --ref-from DIR: the reference's per-step values and liner wear from an earlier --out (the metrics read
+ * h_min_m, w_asp_n and the friction sum only; the friction lands in f_hydro_n) */
+static rs_status_t load_ref(const char *dir, rs_cycle_res_t *res, double *wear_ref, rs_err_t *err)
+{
+    char path[4200], line[512];
+    FILE *f;
+    int r, i;
+    memset(res, 0, sizeof *res);
+    res->rings = (int)RW_CAL_RINGS;
+    res->n = 720;
+    res->crank_deg = calloc(720, sizeof(double));
+    if (res->crank_deg == NULL) {
+        return rs_fail(err, RS_E_MEM, "compare: out of memory");
+    }
+    for (r = 0; r < (int)RW_CAL_RINGS; ++r) {
+        size_t s = 0;
+        if ((res->out[r] = calloc(720, sizeof(rs_ringdyn_out_t))) == NULL) {
+            return rs_fail(err, RS_E_MEM, "compare: out of memory");
+        }
+        snprintf(path, sizeof path, "%s/compare_ring%d.csv", dir, r + 1);
+        if ((f = fopen(path, "r")) == NULL) {
+            return rs_fail(err, RS_E_IO, "compare: cannot read '%s'", path);
+        }
+        while (fgets(line, sizeof line, f) != NULL && s < 720) {
+            double c, he, hr, we, wr, fe, fr;
+            if (sscanf(line, "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &c, &he, &hr, &we, &wr, &fe, &fr) == 7) {
+                res->crank_deg[s] = c;
+                res->out[r][s].h_min_m = hr;
+                res->out[r][s].w_asp_n = wr;
+                res->out[r][s].f_hydro_n = fr;
+                ++s;
+            }
+        }
+        fclose(f);
+        if (s != 720) {
+            return rs_fail(err, RS_E_VALUE, "compare: '%s': expected 720 steps", path);
+        }
+    }
+    snprintf(path, sizeof path, "%s/compare_liner.csv", dir);
+    if ((f = fopen(path, "r")) == NULL) {
+        return rs_fail(err, RS_E_IO, "compare: cannot read '%s'", path);
+    }
+    i = 0;
+    while (fgets(line, sizeof line, f) != NULL && i < (int)RW_WEAR_BINS) {
+        double z, we, wr;
+        if (sscanf(line, "%lf,%lf,%lf", &z, &we, &wr) == 3) {
+            wear_ref[i++] = wr;
+        }
+    }
+    fclose(f);
+    return i == (int)RW_WEAR_BINS ? RS_OK : rs_fail(err, RS_E_VALUE, "compare: '%s': expected %d bins", path,
+                                                     (int)RW_WEAR_BINS);
 }
 
 /* ring radial wear of the reference cycle, Eq. 19 per unit area with the mean asperity pressure */
@@ -401,8 +478,9 @@ int rs_compare_main(int argc, char **argv)
     opt.n_snap = 0;
     opt.progress = prog.cb;
     rs_cli_progress_stage(&prog, "reference cycles", 0.02, 0.96);
-    st = rs_cycle_shapes_init(&shapes, &pl.cfg, 0, &err);
-    if (st == RS_OK) {
+    if (a.ref_from != NULL) {
+        st = load_ref(a.ref_from, &res, e.wear_ref, &err);
+    } else if ((st = rs_cycle_shapes_init(&shapes, &pl.cfg, 0, &err)) == RS_OK) {
         st = rs_cycle_run(&pl.cfg, &pl.gas, &opt, &shapes.cg, &res, &err);
         rs_cycle_shapes_free(&shapes);
     }
@@ -414,7 +492,8 @@ int rs_compare_main(int argc, char **argv)
     rs_cli_progress_stage(&prog, "estimator", 0.98, 0.02);
     if (res.n != 720) {
         st = rs_fail(&err, RS_E_ARG, "compare: the reference cycle must have 720 steps");
-    } else if ((st = rs_compare_ref_liner(&pl.cfg, &e.calb.cal, &res, e.wear_ref, &err)) == RS_OK) {
+    } else if (a.ref_from != NULL ||
+               (st = rs_compare_ref_liner(&pl.cfg, &e.calb.cal, &res, e.wear_ref, &err)) == RS_OK) {
         st = run_estimator(&a, &pl, &e, &err);
     }
     rs_cli_progress_done(&prog);
