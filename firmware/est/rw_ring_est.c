@@ -43,6 +43,7 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
     const float idt = 1.0f / in->dt_s;
     float t_film, mu, mu0, f_net, mu_u, sq_c0, sq_hist;
     float x, xn = 0.0f, dx = 0.0f, res = 0.0f, jac = 0.0f, lo = h_lo, hi = RW_RING_H0_MAX_M;
+    float x_prev = s->h0_1, jac_prev = s->slope; /* the previous evaluation (the curvature estimate) */
     int have_lo = 0, have_hi = 0, conv = 0;
     rw_fm_out_t fo;
     rw_fm_asp_t as;
@@ -70,23 +71,23 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
     }
     /* mu dh0/dt = sq_c0 h0 - sq_hist (variable-step BDF2 from the third level, backward Euler at the
      * second, none at the first step as the reference); predictor: the quadratic through the last
-     * three steps (equal steps), else linear, none after an unconverged step */
+     * three steps (equal steps), else linear, always one (starting an unconverged step's successor
+     * from it locks the balance into one-evaluation Newton steps from the last solution, which on the
+     * convex residual all land on the thin side: docs/ESTIMATOR.md "Noisy pressure") */
     x = s->h0_1;
     if (s->levels >= 2u && in->dt_s == s->dt_1) {
         sq_c0 = mu * 1.5f * idt;
         sq_hist = mu * (2.0f * s->h0_1 - 0.5f * s->h0_2) * idt;
-        if (!s->last_noconv) {
-            /* the quadratic only over three equal steps (after a change of step, the line) */
-            x = (s->levels >= 3u && s->dt_2 == s->dt_1) ? 3.0f * (s->h0_1 - s->h0_2) + s->h0_3
-                                                       : 2.0f * s->h0_1 - s->h0_2;
-        }
+        /* the quadratic only over three equal steps after a small correction (after a change of step
+         * or a large correction, the line: the quadratic's weights 3, -3, 1 carry 4.4x the noise of a
+         * history disturbed by noisy pressure, the line's 2, -1 2.2x; docs/ESTIMATOR.md "Noisy pressure") */
+        x = (s->levels >= 3u && s->dt_2 == s->dt_1 && !s->last_noconv) ? 3.0f * (s->h0_1 - s->h0_2) + s->h0_3
+                                                                       : 2.0f * s->h0_1 - s->h0_2;
     } else if (s->levels >= 2u && s->dt_1 > 0.0f) {
         const float om = in->dt_s / s->dt_1, i1 = 1.0f / (1.0f + om);
         sq_c0 = mu * (1.0f + 2.0f * om) * i1 * idt;
         sq_hist = mu * ((1.0f + om) * s->h0_1 - om * om * i1 * s->h0_2) * idt;
-        if (!s->last_noconv) {
-            x = s->h0_1 + (s->h0_1 - s->h0_2) * om;
-        }
+        x = s->h0_1 + (s->h0_1 - s->h0_2) * om;
     } else if (s->levels == 1u) {
         sq_c0 = mu * idt;
         sq_hist = mu * s->h0_1 * idt;
@@ -155,6 +156,8 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
             break;
         }
         if (it + 1u < max_evals) {
+            x_prev = x;
+            jac_prev = jac;
             x = xn;
             if (x < h_lo) {
                 x = h_lo;
@@ -165,7 +168,15 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         }
     } while (++it < max_evals);
     if (!conv) {
-        flags |= RW_RING_F_NOCONV;
+        /* the correction is large; its remaining error is e = |g''| dx^2 / (2 |g'|) (Newton, quadratic
+         * convergence), g'' from the slope change since the previous evaluation: flagged when e exceeds
+         * RW_RING_ERR_ACC sigma or cannot be estimated (no previous slope, no distance); division-free,
+         * |g' - g'_prev| dx^2 > 2 RW_RING_ERR_ACC sigma |g'| |x - x_prev| */
+        const float dh = rw_fabs_f32(x - x_prev);
+        if (!(jac_prev < 0.0f) ||
+            !(rw_fabs_f32(jac - jac_prev) * dx * dx <= (2.0f * RW_RING_ERR_ACC) * r->sigma_m * rw_fabs_f32(jac) * dh)) {
+            flags |= RW_RING_F_NOCONV;
+        }
     }
     if (!(xn < RW_RING_H0_MAX_M)) {
         xn = RW_RING_H0_MAX_M;
@@ -221,7 +232,7 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         if (s->levels < 3u) {
             s->levels = (uint8_t)(s->levels + 1u);
         }
-        s->last_noconv = (uint8_t)((flags & RW_RING_F_NOCONV) != 0u);
+        s->last_noconv = (uint8_t)(conv == 0); /* the correction was large (the next predictor is the line) */
         s->f_prev_down_n = out->f_hydro_n + out->f_asp_n;
         s->mu_prev_pas = mu0;
         s->p_film_pa = w_h > 0.0f ? w_h * r->inv_bl_pm2 : 0.0f;

@@ -13,15 +13,18 @@
  *
  * Force balance: Newton on h0 with the maps' exact slope (rw_fm_film and
  * rw_fm_asp give d/dh0, the implicit squeeze included), started from the
- * quadratic extrapolation of the last three steps; the step ends with the
+ * quadratic extrapolation of the last three steps (the linear one after a
+ * step whose correction exceeded RW_RING_DX_ACC sigma); the step ends with the
  * Newton update of its last evaluation (outputs linearised there, the
  * asperity load evaluated at the final h0), so one evaluation per step is a
  * linearly implicit (Rosenbrock-Euler type) step of the stiff squeeze
  * equation.  Another evaluation is made while the Newton step exceeds
  * RW_RING_DX_ACC sigma, up to max_evals <= RW_RING_MAX_EVALS; a bracket of
  * the root (the residual decreases in h0) keeps every iterate inside it.
- * A step whose last Newton step is still above RW_RING_DX_ACC sigma is
- * flagged RW_RING_F_NOCONV; h0 is always clamped to
+ * A step whose last Newton step is still above RW_RING_DX_ACC sigma and
+ * whose remaining error, estimated from that step and the slope change since
+ * the previous evaluation (|g''| dx^2 / 2|g'|), exceeds RW_RING_ERR_ACC sigma
+ * (or cannot be estimated) is flagged RW_RING_F_NOCONV; h0 is always clamped to
  * [RW_RING_H0_MIN_SIGMA sigma, RW_RING_H0_MAX_M].
  *
  * State: caller-owned rw_ring_est_t, one per ring; not reentrant per
@@ -36,13 +39,14 @@
 
 #define RW_RING_MAX_EVALS 4          /**< film-map evaluations per step (fixed bound) */
 #define RW_RING_DX_ACC 0.02f         /**< Newton step / sigma below which the step ends (residual ~ step^2) */
+#define RW_RING_ERR_ACC 0.005f       /**< estimated remaining error / sigma above which a step is unconverged */
 #define RW_RING_H0_MAX_M 100e-6f     /**< radial collapse stop, as the reference */
 #define RW_RING_H0_MIN_SIGMA (-3.0f) /**< lowest h0 / sigma (physical clamp) */
 #define RW_RING_K_OIL_WPMK 0.13f     /**< oil thermal conductivity, as rs_ringdyn */
 #define RW_RING_P_ATM_PA 101325.0f   /**< gauge reference of the lubricant laws */
 
 /** Flags of one step. */
-#define RW_RING_F_NOCONV 1u    /**< last Newton step above RW_RING_DX_ACC sigma (evaluations used up) */
+#define RW_RING_F_NOCONV 1u    /**< evaluations used up, the estimated remaining error above RW_RING_ERR_ACC sigma */
 #define RW_RING_F_COLLAPSE 2u  /**< radial collapse (h0 at the stop) */
 #define RW_RING_F_CLAMP 4u     /**< h0 or the film outside the tables (clamped) */
 
@@ -76,7 +80,7 @@ typedef struct {
     float p_film_pa;        /**< previous mean film pressure above the cavity [Pa] (effective viscosity) */
     uint8_t levels;         /**< 0..3 stored time levels */
     int8_t flank;
-    uint8_t last_noconv;    /**< the previous step ended unconverged (the predictor restarts from it) */
+    uint8_t last_noconv;    /**< the previous step's last correction exceeded RW_RING_DX_ACC sigma (next predictor: the line) */
     uint8_t pad_;
 } rw_ring_est_t;
 
