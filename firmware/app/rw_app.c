@@ -1003,9 +1003,13 @@ uint32_t rw_app_diag_value(const rw_app_t *app, uint32_t index)
     case RW_DIAG_EST_GAPS: return d->gaps;
     case RW_DIAG_EST_CYCLES: return d->cycles;
     case RW_DIAG_EST_CYCLES_INCOMPLETE: return d->cycles_incomplete;
+    case RW_DIAG_EST_RING_NOCONV: return app->est.model != NULL ? app->est.model->diag.ring_noconv : 0u;
+    case RW_DIAG_EST_RING_CLAMP: return app->est.model != NULL ? app->est.model->diag.ring_clamp : 0u;
     default: return 0u;
     }
 }
+
+RW_STATIC_ASSERT(RW_DIAG_N_ALL - RW_DIAG_EST_SAMPLES_OK == 9, rw_app_est_diag_names);
 
 const char *rw_app_diag_name(uint32_t index)
 {
@@ -1015,8 +1019,9 @@ const char *rw_app_diag_name(uint32_t index)
         "et1_stale",   "sample_na",   "sample_nospeed", "speed_na",    "err_frames",    "bus_warning",
         "bus_off",     "rx_overflow", "tx_busy",     "tx_dropped",     "tx_error",      "tx_frames",
         "requests",    "poll_budget", "sample_time", "sample_bench"};
-    static const char *const est_names[7] = {"est_samples_ok", "est_rej_nan", "est_rej_range", "est_rej_order",
-                                             "est_gaps", "est_cycles", "est_cycles_incomplete"};
+    static const char *const est_names[9] = {"est_samples_ok", "est_rej_nan", "est_rej_range", "est_rej_order",
+                                             "est_gaps", "est_cycles", "est_cycles_incomplete",
+                                             "est_ring_noconv", "est_ring_clamp"};
     if (index < (uint32_t)RW_DIAG_N_APP) {
         return names[index];
     }

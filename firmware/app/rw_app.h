@@ -77,7 +77,10 @@ typedef enum {
     RW_DIAG_EST_GAPS = 36,
     RW_DIAG_EST_CYCLES = 37,
     RW_DIAG_EST_CYCLES_INCOMPLETE = 38,
-    RW_DIAG_N_ALL = 39
+    /* the estimator model's (rw_est_model_diag_t, 0 without a model attached) */
+    RW_DIAG_EST_RING_NOCONV = 39, /**< ring steps whose force balance did not close (RW_RING_F_NOCONV) */
+    RW_DIAG_EST_RING_CLAMP = 40,  /**< ring steps with h0 or the film outside the tables (RW_RING_F_CLAMP) */
+    RW_DIAG_N_ALL = 41
 } rw_diag_idx_t;
 
 /** DM1 faults (bit index in rw_app_t.faults_active), SPN / FMI in PROTOCOL.md. */
@@ -112,7 +115,7 @@ typedef struct {
     uint32_t et1_timeout_us;    /**< ET1 is stale after this */
     uint32_t fault_window_us;   /**< event faults (E2E, overflow, rejects) stay active this long */
     uint32_t status_period_us;  /**< STATUS period */
-    uint32_t diag_period_us;    /**< one DIAG counter per period (whole table = RW_DIAG_N_APP + 7 periods) */
+    uint32_t diag_period_us;    /**< one DIAG counter per period (whole table = RW_DIAG_N_ALL - 4 periods) */
     uint32_t dm1_period_us;     /**< DM1 period (one DTC per frame, rotating) */
     uint32_t wear_period_us;    /**< one WEAR entry per period (when outputs are valid) */
     uint32_t time_slack_us;     /**< time check: crank phase may lead / lag the clock by this, 1 ms .. 1 s */
