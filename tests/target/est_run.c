@@ -37,6 +37,30 @@ int main(void);
 
 #define EST_RUN_CYCLES 12
 
+/* measurement builds only (docs/ESTIMATOR.md "Noisy pressure"): white noise of sd
+ * EST_RUN_NOISE_PCT_X100 / 100 % of each reading (0: the recorded trace as it is), the
+ * Irwin-Hall sum of four uniforms of xorshift32 (Marsaglia 2003), unit variance */
+#ifndef EST_RUN_NOISE_PCT_X100
+#define EST_RUN_NOISE_PCT_X100 0
+#endif
+#if EST_RUN_NOISE_PCT_X100 > 0
+static uint32_t g_noise_s = 2463534242u;
+static float noise_p_pa(float p_pa)
+{
+    float sum = 0.0f;
+    unsigned i;
+    for (i = 0u; i < 4u; ++i) {
+        g_noise_s ^= g_noise_s << 13;
+        g_noise_s ^= g_noise_s >> 17;
+        g_noise_s ^= g_noise_s << 5;
+        sum += (float)(g_noise_s >> 8) * (1.0f / 16777216.0f);
+    }
+    return p_pa * (1.0f + (float)EST_RUN_NOISE_PCT_X100 * 1e-4f * 1.7320508f * (sum - 2.0f));
+}
+#else
+static float noise_p_pa(float p_pa) { return p_pa; }
+#endif
+
 static rw_est_cal_t g_in;
 static rw_est_t g_est;
 static rw_est_model_t g_model;
@@ -142,10 +166,11 @@ int main(void)
     }
     for (k = 0u; k <= n; ++k) {
         const uint32_t deg = k % 720u;
+        const float p_pa = noise_p_pa(rw_cal_study_trace_pa[deg]);
 #ifndef EST_RUN_HOST
         const uint32_t t0 = ticks();
 #endif
-        (void)rw_est_push_sample(&g_est, (float)deg, rw_cal_study_trace_pa[deg], rw_cal_study_TRACE_RPM);
+        (void)rw_est_push_sample(&g_est, (float)deg, p_pa, rw_cal_study_TRACE_RPM);
 #ifndef EST_RUN_HOST
         {
             const uint32_t dtk = elapsed(t0, ticks());
