@@ -79,8 +79,8 @@ typedef struct {
     uint32_t ring_evals;     /**< film-map evaluations of all rings (saturating; / steps / 5 = mean per ring step) */
     uint8_t ring_evals_max;  /**< most evaluations one ring step needed (<= RW_RING_MAX_EVALS + 1) */
     uint8_t pad8_[3];
-    uint16_t ring_noconv;    /**< ring steps whose force balance did not close (clamped estimate) */
-    uint16_t ring_clamp;     /**< ring steps with h0 or the film outside the tables */
+    uint16_t ring_noconv;    /**< ring steps whose force balance did not close (clamped estimate); DIAG 39 */
+    uint16_t ring_clamp;     /**< ring steps with h0 or the film outside the tables; DIAG 40 */
     uint16_t ring_collapse;  /**< ring steps radially collapsed */
     uint16_t gas_clamp;      /**< chamber pressures clamped */
     uint16_t bridged;        /**< steps over a gap */

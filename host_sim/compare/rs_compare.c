@@ -452,6 +452,7 @@ int rs_compare_main(int argc, char **argv)
     rs_err_t err;
     rs_status_t st;
     int rc = parse(argc, argv, &a);
+    memset(&res, 0, sizeof res); /* freeable on every path (rs_cycle_run and load_ref leave it so) */
     if (rc != RS_CLI_GO) {
         return rc;
     }
@@ -486,6 +487,7 @@ int rs_compare_main(int argc, char **argv)
     }
     if (st != RS_OK) {
         rs_cli_progress_done(&prog);
+        rs_cycle_res_free(&res);
         rs_pipeline_free(&pl);
         return rs_cli_error("ringsim", st, &err);
     }
