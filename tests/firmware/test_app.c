@@ -509,24 +509,6 @@ static void test_app_random_pcyl_flood(void)
     }
 }
 
-/* the estimator model's force-balance counters on the DIAG frame (indices 39, 40) */
-static void test_app_diag_model_counters(void)
-{
-    static rw_app_t app;
-    static rw_est_model_t m;
-    app.diag[0] = 0u;
-    app.est.model = NULL;
-    RW_CHECK(rw_app_diag_value(&app, RW_DIAG_EST_RING_NOCONV) == 0u);
-    m.diag.ring_noconv = 1234u;
-    m.diag.ring_clamp = 0xFFFFu; /* saturated */
-    app.est.model = &m;
-    RW_CHECK(rw_app_diag_value(&app, RW_DIAG_EST_RING_NOCONV) == 1234u);
-    RW_CHECK(rw_app_diag_value(&app, RW_DIAG_EST_RING_CLAMP) == 0xFFFFu);
-    RW_CHECK(rw_app_diag_name(RW_DIAG_EST_RING_NOCONV) != NULL && rw_app_diag_name(RW_DIAG_EST_RING_CLAMP) != NULL);
-    RW_CHECK(rw_app_diag_name(RW_DIAG_EST_RING_NOCONV)[9] == 'n' && rw_app_diag_name(RW_DIAG_EST_RING_CLAMP)[9] == 'c');
-    RW_CHECK(rw_app_diag_name(RW_DIAG_N_ALL) == NULL);
-}
-
 void rw_tests_app(void)
 {
     RW_RUN(test_app_init_checks);
@@ -537,5 +519,4 @@ void rw_tests_app(void)
     RW_RUN(test_app_outputs_hook);
     RW_RUN(test_app_time_check);
     RW_RUN(test_app_random_pcyl_flood);
-    RW_RUN(test_app_diag_model_counters);
 }

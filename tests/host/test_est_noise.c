@@ -10,13 +10,16 @@
  *  - every ring's cycle figures of the last cycle within the estimator's targets of the clean run:
  *    h_min within 5 % of max(|h_min|, sigma), w_asp integral 15 %, mean |friction| 10 %;
  *    without the offset the rms film difference as well (5 %);
- *  - the model's ring_noconv counter is the sum of the per-step flags (what DIAG 39 sends).
+ *  - the model's ring_noconv counter is the sum of the per-step flags, and rw_app reads it and
+ *    ring_clamp into DIAG 39 and 40 (here, not in the unit image: a second model does not fit the
+ *    target's RAM).
  */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "rs_noise.h"
+#include "rw_app.h"
 #include "rw_cal_study.h"
 #include "rw_est.h"
 #include "rw_test.h"
@@ -163,6 +166,23 @@ static void test_noise_noconv_counted(void)
     RW_CHECK(g_noisy.diag_noconv > 0u && g_noisy.diag_noconv < 0xFFFFu);
 }
 
+/* the estimator model's force-balance counters on the DIAG frame (indices 39, 40) */
+static void test_noise_counters_on_diag(void)
+{
+    static rw_app_t app;
+    nz_setup();
+    app.est.model = NULL;
+    RW_CHECK(rw_app_diag_value(&app, RW_DIAG_EST_RING_NOCONV) == 0u);
+    g_m.diag.ring_clamp = 0xFFFFu; /* saturated */
+    app.est.model = &g_m;
+    RW_CHECK(rw_app_diag_value(&app, RW_DIAG_EST_RING_NOCONV) == g_noisy_nooff.diag_noconv);
+    RW_CHECK(rw_app_diag_value(&app, RW_DIAG_EST_RING_CLAMP) == 0xFFFFu);
+    RW_CHECK(rw_app_diag_name(RW_DIAG_EST_RING_NOCONV) != NULL && rw_app_diag_name(RW_DIAG_EST_RING_CLAMP) != NULL);
+    RW_CHECK(strcmp(rw_app_diag_name(RW_DIAG_EST_RING_NOCONV), "est_ring_noconv") == 0 &&
+             strcmp(rw_app_diag_name(RW_DIAG_EST_RING_CLAMP), "est_ring_clamp") == 0);
+    RW_CHECK(rw_app_diag_name(RW_DIAG_N_ALL) == NULL);
+}
+
 int main(void)
 {
     rw_test_begin(out, "estimator on noisy cylinder pressure (host)");
@@ -170,5 +190,6 @@ int main(void)
     RW_RUN(test_noise_figures_with_offset_drift);
     RW_RUN(test_noise_figures_without_offset);
     RW_RUN(test_noise_noconv_counted);
+    RW_RUN(test_noise_counters_on_diag);
     return rw_test_end();
 }
