@@ -37,7 +37,7 @@ void rw_app_cfg_default(rw_app_cfg_t *cfg)
     cfg->et1_timeout_us = 3000000u;  /* 3 ET1 periods */
     cfg->fault_window_us = 1000000u;
     cfg->status_period_us = 100000u;
-    cfg->diag_period_us = 50000u;    /* 35 counters in 1.75 s (bus load budget, PROTOCOL.md) */
+    cfg->diag_period_us = 50000u;    /* 37 counters in 1.85 s (bus load budget, PROTOCOL.md) */
     cfg->dm1_period_us = 1000000u;
     cfg->wear_period_us = 100000u;
 }
