@@ -59,7 +59,14 @@ int rs_engine_pcyl_cycle(const rs_trace_t *tr, int fd, int window, rs_engine_pcy
 int rs_engine_slow_next(rs_engine_slow_t *s, double rpm, double t_engine_us, rw_can_frame_t *f, uint64_t *t_us)
 {
     if (s->et1_due) {
-        rw_msg_et1_t t = {273.15f + 85.0f, 273.15f + 95.0f, 1u, 1u, {0u, 0u}};
+        rw_msg_et1_t t;
+        memset(&t, 0, sizeof t);
+        /* without a log: the study engine file's rated temperatures, [liner_heat] t_coolant_rated_k
+         * 85 C and t_oil_rated_k 80 C (by field: the struct's order is coolant, oil) */
+        t.t_coolant_k = 273.15f + 85.0f;
+        t.t_oil_k = 273.15f + 80.0f;
+        t.coolant_ok = 1u;
+        t.oil_ok = 1u;
         if (s->temps_set) {
             t.t_oil_k = (float)s->t_oil_k;
             t.t_coolant_k = (float)s->t_coolant_k;

@@ -8,7 +8,7 @@
  * the full schedule (every crank degree) or the window schedule (every
  * degree in [350, 390) deg, every 5 deg elsewhere); a frame carries a run
  * of equally spaced samples.  EEC1 (engine speed) every 20 ms and ET1 (oil
- * 85 C, coolant 95 C) every 1 s of engine time, ET1 right after the EEC1 of
+ * 80 C, coolant 85 C: the study engine's rated [liner_heat] values) every 1 s of engine time, ET1 right after the EEC1 of
  * its period.  Frames are encoded by firmware/can/rw_proto, the ECU's own
  * codec.
  *

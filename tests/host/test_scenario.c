@@ -105,8 +105,8 @@ static void test_steady(void)
     RW_CHECK(l.n == 7200 && l.n_cycles == 10 && l.cycle_start[3] == 2160 && l.t_oil_k != NULL);
     RW_CHECK(continuous(&l));
     for (i = 0; i < l.n; ++i) {
-        ok &= l.speed_rpm[i] == g_cfg.speed_rpm && l.t_oil_k[i] == RS_SCN_T_OIL_K &&
-              l.t_coolant_k[i] == RS_SCN_T_COOLANT_K && l.crank_deg[i] == (double)(i % 720u);
+        ok &= l.speed_rpm[i] == g_cfg.speed_rpm && l.t_oil_k[i] == g_cfg.lh_t_oil_rated_k &&
+              l.t_coolant_k[i] == g_cfg.lh_t_coolant_rated_k && l.crank_deg[i] == (double)(i % 720u);
     }
     RW_CHECK(ok);
     RW_CHECK_NEAR(cycle_peak(&l, 7, NULL), g_cfg.p_peak_pa, 0.0, 2e-3);
@@ -127,8 +127,11 @@ static void test_warmup(void)
     }
     RW_CHECK_NEAR(l.t_oil_k[0], RS_SCN_T_COLD_K, 1e-9, 0.0);
     RW_CHECK_NEAR(l.t_coolant_k[0], RS_SCN_T_COLD_K, 1e-9, 0.0);
-    RW_CHECK_NEAR(l.t_oil_k[l.n - 1], RS_SCN_T_COLD_K + 45.0 * rise_end, 1e-6, 0.0);     /* 82.8 C */
-    RW_CHECK_NEAR(l.t_coolant_k[l.n - 1], RS_SCN_T_COLD_K + 40.0 * rise_end, 1e-6, 0.0); /* 78.0 C */
+    /* 40 C -> the rated 80 C oil, 85 C coolant of the engine file: 78.0 C and 82.8 C at 95 % */
+    RW_CHECK_NEAR(l.t_oil_k[l.n - 1], RS_SCN_T_COLD_K + (g_cfg.lh_t_oil_rated_k - RS_SCN_T_COLD_K) * rise_end, 1e-6, 0.0);
+    RW_CHECK_NEAR(l.t_coolant_k[l.n - 1], RS_SCN_T_COLD_K + (g_cfg.lh_t_coolant_rated_k - RS_SCN_T_COLD_K) * rise_end,
+                  1e-6, 0.0);
+    RW_CHECK_NEAR(l.t_oil_k[l.n - 1], 273.15 + 78.0, 0.1, 0.0);
     for (i = 1; i < l.n; ++i) {
         mono &= l.t_oil_k[i] > l.t_oil_k[i - 1] && l.t_coolant_k[i] > l.t_coolant_k[i - 1];
     }

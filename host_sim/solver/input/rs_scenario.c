@@ -322,11 +322,11 @@ rs_status_t rs_scenario_log(const rs_config_t *cfg, const rs_scn_opts_t *o, rs_l
             log->crank_deg[i] = crank;
             if (o->kind == RS_SCN_WARMUP) {
                 const double rise = 1.0 - exp(-t / in.warmup_tau_s);
-                log->t_oil_k[i] = RS_SCN_T_COLD_K + (RS_SCN_T_OIL_K - RS_SCN_T_COLD_K) * rise;
-                log->t_coolant_k[i] = RS_SCN_T_COLD_K + (RS_SCN_T_COOLANT_K - RS_SCN_T_COLD_K) * rise;
+                log->t_oil_k[i] = RS_SCN_T_COLD_K + (cfg->lh_t_oil_rated_k - RS_SCN_T_COLD_K) * rise;
+                log->t_coolant_k[i] = RS_SCN_T_COLD_K + (cfg->lh_t_coolant_rated_k - RS_SCN_T_COLD_K) * rise;
             } else {
-                log->t_oil_k[i] = RS_SCN_T_OIL_K;
-                log->t_coolant_k[i] = RS_SCN_T_COOLANT_K;
+                log->t_oil_k[i] = cfg->lh_t_oil_rated_k;
+                log->t_coolant_k[i] = cfg->lh_t_coolant_rated_k;
             }
         }
         t0 += tc;

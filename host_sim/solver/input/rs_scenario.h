@@ -53,8 +53,6 @@ typedef enum {
 #define RS_SCN_RAMP_RPM1 1050.0       /**< ramp end speed */
 #define RS_SCN_OVERSPEED_FRAC 1.10    /**< overspeed: of [engine] speed_rpm */
 #define RS_SCN_OVERLOAD_PEAK_PA 16e6  /**< overload: the peak pressure the load is bisected to */
-#define RS_SCN_T_OIL_K 358.15         /**< steady oil temperature, 85 C (rs_engine_bus's ET1) */
-#define RS_SCN_T_COOLANT_K 353.15     /**< steady coolant temperature, 80 C (assumed; docs/LOGS.md) */
 #define RS_SCN_T_COLD_K 313.15        /**< warmup: oil and coolant at the start, 40 C */
 #define RS_SCN_WARMUP_TAU_REAL_S 300.0 /**< warmup: time constant of a real warm-up (~95 % in 15 min) */
 #define RS_SCN_NOISE_FRAC 0.02        /**< noise: default sd as a fraction of the reading */
