@@ -169,8 +169,7 @@ int rs_cycle_log_run(const char *engine, const char *log_path, const rs_cycle_op
         rs_pipeline_free(&pl);
         return rs_cli_error("ringsim", st, &err);
     }
-    rc = RS_EXIT_OK;
-    if (rs_mkdir1(out) != 0 || (st = write_rings(out, &pl.log, &t, &err)) != RS_OK) {
+    if (rs_mkdir1(out) != 0 || write_rings(out, &pl.log, &t, &err) != RS_OK) {
         fprintf(stderr, "ringsim: cycle: cannot write to '%s'\n", out);
         rc = RS_EXIT_IO;
     } else {

@@ -106,6 +106,8 @@ typedef struct {
     float gas[720][RW_CAL_CHAMBERS];
     double wear_ref[RW_WEAR_BINS], wear_est[RW_WEAR_BINS];
     uint64_t wear_start[RW_WEAR_BINS], ring_start[RW_CAL_RINGS];
+    rw_est_t est;            /**< the input stage (its reject counters are reported) */
+    unsigned refused_cmp;    /**< samples the estimator refused in the compared cycle */
 } cmp_est_t;
 
 static int parse(int argc, char **argv, cmp_args_t *a)
@@ -149,9 +151,10 @@ static int parse(int argc, char **argv, cmp_args_t *a)
 static rs_status_t run_estimator(const cmp_args_t *a, const rs_pipeline_t *pl, cmp_est_t *e, rs_err_t *err)
 {
     const rw_cal_t *const calp = &e->calb.cal;
-    rw_est_cal_t ecal;
-    static rw_est_t est;
+    static rw_est_cal_t ecal;
+    rw_est_t *const est = &e->est;
     const long n = (long)a->cycles * 720L;
+    unsigned refused0 = 0u;
     long k;
     int r, i;
     rs_noise_t nz;
@@ -162,8 +165,8 @@ static rs_status_t run_estimator(const cmp_args_t *a, const rs_pipeline_t *pl, c
     rs_noise_init(&nz, a->noise_rel, a->noise_abs_peak * pmax, a->noise_off_pa,
                   a->noise_drift_pa / (double)a->cycles, (uint64_t)a->noise_seed);
     rw_est_cal_from(calp, &ecal);
-    if (rw_est_init(&est, &ecal) != RW_OK || rw_est_model_init(&e->model, calp) != RW_OK ||
-        rw_est_attach(&est, &e->model) != RW_OK) {
+    if (rw_est_init(est, &ecal) != RW_OK || rw_est_model_init(&e->model, calp) != RW_OK ||
+        rw_est_attach(est, &e->model) != RW_OK) {
         return rs_fail(err, RS_E_VALUE, "compare: estimator calibration rejected");
     }
     for (k = 0; k <= n; ++k) {
@@ -174,8 +177,9 @@ static rs_status_t run_estimator(const cmp_args_t *a, const rs_pipeline_t *pl, c
             rw_est_wear_flush(&e->model); /* the table holds everything before the compared cycle */
             memcpy(e->wear_start, e->model.wear.liner_lsb, sizeof e->wear_start);
             memcpy(e->ring_start, e->model.wear.ring_lsb, sizeof e->ring_start);
+            refused0 = (unsigned)est->diag.rej_nan + est->diag.rej_range + est->diag.rej_order;
         }
-        (void)rw_est_push_sample(&est, (float)deg, (float)p, (float)pl->rpm);
+        (void)rw_est_push_sample(est, (float)deg, (float)p, (float)pl->rpm);
         if (k >= n - 719L) {
             /* reference step s holds crank (s + 1) deg */
             const long s = k - (n - 719L);
@@ -189,6 +193,7 @@ static rs_status_t run_estimator(const cmp_args_t *a, const rs_pipeline_t *pl, c
             }
         }
     }
+    e->refused_cmp = (unsigned)est->diag.rej_nan + est->diag.rej_range + est->diag.rej_order - refused0;
     rw_est_wear_flush(&e->model); /* ... and now everything to its end */
     for (i = 0; i < (int)RW_WEAR_BINS; ++i) {
         e->wear_est[i] = (double)(e->model.wear.liner_lsb[i] - e->wear_start[i]) * 1e-18;
@@ -296,7 +301,8 @@ static void emit_ring(rs_json_t *j, const rs_pipeline_t *pl, const rs_cycle_res_
     }
     rs_json_obj(j, NULL);
     rs_json_int(j, "ring", r + 1);
-    if (ref_failed(res, r)) {
+    if (ref_failed(res, r) || e->refused_cmp > 0u) {
+        /* no comparison: the reference could not solve the cycle, or the estimator refused samples of it */
         rs_json_int(j, "ref_failed_steps", res->failed_steps[r]);
         rs_json_null(j, "h_min_rel_err");
         rs_json_null(j, "h_rms_rel_err");
@@ -352,8 +358,14 @@ static void emit_liner_gas(rs_json_t *j, const rs_pipeline_t *pl, const cmp_est_
     rs_json_nums(j, "p_max_err_rel", "%.4e", gerr, RW_CAL_CHAMBERS);
     rs_json_obj_end(j);
     rs_json_obj(j, "estimator_diag");
+    rs_json_int(j, "samples_ok", (long)e->est.diag.samples_ok);
+    rs_json_int(j, "rej_nan", (long)e->est.diag.rej_nan);
+    rs_json_int(j, "rej_range", (long)e->est.diag.rej_range);
+    rs_json_int(j, "rej_order", (long)e->est.diag.rej_order);
+    rs_json_int(j, "gaps", (long)e->est.diag.gaps);
+    rs_json_int(j, "refused_in_compared_cycle", (long)e->refused_cmp);
     rs_json_int(j, "steps", (long)d->steps);
-    rs_json_num(j, "ring_evals_mean", "%.3f", (double)d->ring_evals / (5.0 * (double)d->steps));
+    rs_json_num(j, "ring_evals_mean", "%.3f", d->steps > 0u ? (double)d->ring_evals / (5.0 * (double)d->steps) : NAN);
     rs_json_int(j, "ring_evals_max", (long)d->ring_evals_max);
     rs_json_int(j, "ring_noconv", (long)d->ring_noconv);
     rs_json_int(j, "ring_clamp", (long)d->ring_clamp);
@@ -529,6 +541,11 @@ int rs_compare_main(int argc, char **argv)
         rc = fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
         if (rc == RS_EXIT_OK && a.out != NULL) {
             rc = emit_csv(a.out, &res, &e);
+        }
+        if (rc == RS_EXIT_OK && e.refused_cmp > 0u) {
+            fprintf(stderr, PROG ": the estimator refused %u sample(s) of the compared cycle (estimator_diag: rej_*): "
+                            "its figures are not a comparison\n", e.refused_cmp);
+            rc = RS_EXIT_FAIL;
         }
         for (i = 0; i < res.rings && rc == RS_EXIT_OK; ++i) {
             if (ref_failed(&res, i)) {

@@ -270,7 +270,7 @@ static void emit_diag(rs_json_t *j, const lg_est_t *e)
     rs_json_int(j, "cycles", (long)d->cycles);
     rs_json_int(j, "cycles_incomplete", (long)d->cycles_incomplete);
     rs_json_int(j, "steps", (long)m->steps);
-    rs_json_num(j, "ring_evals_mean", "%.3f", m->steps > 0u ? (double)m->ring_evals / (5.0 * (double)m->steps) : 0.0);
+    rs_json_num(j, "ring_evals_mean", "%.3f", m->steps > 0u ? (double)m->ring_evals / (5.0 * (double)m->steps) : NAN);
     rs_json_int(j, "ring_evals_max", (long)m->ring_evals_max);
     rs_json_int(j, "ring_noconv", (long)m->ring_noconv);
     rs_json_int(j, "ring_clamp", (long)m->ring_clamp);

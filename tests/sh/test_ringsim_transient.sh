@@ -87,5 +87,17 @@ print("   nanrun: cycle 1 flagged, rej_nan", d["estimator_diag"]["rej_nan"])
 PY
 then ok "compare NaN-run log: the cycle flagged and not compared"; else bad "compare NaN-run log (rc $(cat "$T/nanrun.rc")): $(tail -1 "$T/nanrun.err")"; fi
 
+# a one-cycle trace the estimator refuses entirely (2500 rpm, above its speed range): no
+# comparison (exit 1), valid JSON with null figures and the reject counters
+"$RS" trace --engine "$ENGINE" --step 1 2>/dev/null | sed 's/,1050$/,2500/' > "$T/fast.csv"
+"$RS" compare --engine "$ENGINE" --trace "$T/fast.csv" --rigid --quiet > "$T/fast.json" 2>"$T/fast.err"; rc=$?
+if [ $rc -eq 1 ] && grep -q "refused 720 sample" "$T/fast.err" && python3 - "$T/fast.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))      # valid JSON (no bare nan)
+assert all(r["h_min_rel_err"] is None and r["w_asp_rel_err"] is None for r in d["rings"]), d["rings"]
+assert d["estimator_diag"]["rej_range"] > 0 and d["estimator_diag"]["samples_ok"] == 0
+PY
+then ok "every sample refused: exit 1, null figures, reject counters"; else bad "every sample refused (rc $rc): $(tail -1 "$T/fast.err")"; fi
+
 summary
 exit $?

@@ -71,12 +71,12 @@ void rs_json_arr_end(rs_json_t *j)
 static void put_num(FILE *f, const char *fmt, double v)
 {
     char b[40];
-    if (fmt != RS_JSON_EXACT) {
-        fprintf(f, fmt, v);
+    if (!isfinite(v)) {
+        fputs("null", f); /* JSON has no NaN or infinity: printf's "nan" / "-inf" would make it invalid */
         return;
     }
-    if (!isfinite(v)) {
-        fputs("null", f);
+    if (fmt != RS_JSON_EXACT) {
+        fprintf(f, fmt, v);
         return;
     }
     snprintf(b, sizeof b, "%.15g", v);

@@ -6,7 +6,7 @@
  * Numbers are written with the printf format the caller names (one double
  * conversion, e.g. "%.6g", "%.3e": the verbs' documented precisions), or
  * with RS_JSON_EXACT, the shortest of %.15g / %.17g that reads back as the
- * same double, and null for a non-finite value.  Strings are escaped
+ * same double; a non-finite value is null in either case (JSON has no NaN).  Strings are escaped
  * (quote, backslash, control characters).  Keys are plain ASCII literals.
  *
  * Ownership: the caller owns the rs_json_t and the FILE; nothing is

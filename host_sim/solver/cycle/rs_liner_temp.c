@@ -66,9 +66,11 @@ rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_
     }
     st = rs_lt_gas_trace(cfg, &tr, speed_rpm, gas, err);
     rs_trace_free(&tr);
-    gas->imep_pa = info.imep_pa;
-    gas->p_max_pa = info.p_max_pa;
-    gas->load = load;
+    if (st == RS_OK) {
+        gas->imep_pa = info.imep_pa;
+        gas->p_max_pa = info.p_max_pa;
+        gas->load = load;
+    }
     return st;
 }
 
@@ -80,14 +82,17 @@ rs_status_t rs_lt_gas_trace(const rs_config_t *cfg, const rs_trace_t *tr, double
     double p_ivc, v_ivc, mr, p_evo, v_evo, t_evo, sp, vd, kx, h_sum = 0.0;
     size_t k;
     int i, j;
-    if (cfg == NULL || tr == NULL || gas == NULL || err == NULL || tr->n < 2) {
+    if (gas == NULL) {
+        return RS_E_ARG;
+    }
+    memset(gas, 0, sizeof *gas); /* n_z 0 marks it not computed on every error path */
+    if (cfg == NULL || tr == NULL || err == NULL || tr->n < 2) {
         return RS_E_ARG;
     }
     if (!(speed_rpm > 0.0 && speed_rpm <= 20000.0)) {
         return rs_fail(err, RS_E_VALUE, "liner temperature: speed %.6g rpm outside (0, 20000]", speed_rpm);
     }
     kx = (cfg->k - 1.0) / cfg->k;
-    memset(gas, 0, sizeof *gas);
     gas->n_z = RS_LT_NZ;
     gas->dz_m = cfg->liner_length_m / (RS_LT_NZ - 1);
     gas->imep_pa = rs_trace_imep_pa(cfg, tr);

@@ -364,7 +364,7 @@ static int ring_through(const rs_config_t *cfg, const rs_log_t *log, size_t c0, 
         for (k = k0; k < k1; ++k) {
             const size_t kp = (k == k0) ? k1 - 1 : k - 1;
             const double dth = (k == k0) ? log->crank_deg[k] + 720.0 - log->crank_deg[kp] : log->crank_deg[k] - log->crank_deg[kp];
-            double pch[RS_MAX_CHAMBERS];
+            double pch[RS_MAX_CHAMBERS] = {0.0};
             rs_ringdyn_in_t in;
             rs_ringdyn_out_t o;
             gas_periodic_at(gas, log->crank_deg[k], pch);
