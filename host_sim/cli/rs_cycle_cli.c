@@ -306,14 +306,11 @@ int rs_cycle_main(int argc, char **argv)
     }
     if (a.trace != NULL) {
         /* a multi-cycle log (time stamps): the transient reference */
-        rs_log_t log;
-        int periodic;
-        if ((st = rs_log_load(a.trace, &log, &err)) != RS_OK) {
+        int multi;
+        if ((st = rs_log_probe(a.trace, &multi, &err)) != RS_OK) {
             return rs_cli_error("ringsim", st, &err);
         }
-        periodic = log.periodic;
-        rs_log_free(&log);
-        if (!periodic) {
+        if (multi) {
             if (a.have_rpm || a.have_step || a.snap != NULL) {
                 fprintf(stderr, PROG ": --rpm, --step-deg and --snap-deg do not apply to a log with time stamps\n");
                 return RS_EXIT_USAGE;

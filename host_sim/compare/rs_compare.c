@@ -321,7 +321,6 @@ static void emit_ring(rs_json_t *j, const rs_pipeline_t *pl, const rs_cycle_res_
 
 static void emit_liner_gas(rs_json_t *j, const rs_pipeline_t *pl, const cmp_est_t *e)
 {
-    const rw_est_model_diag_t *d = &e->model.diag;
     double wmax = 0.0, emax = 0.0, emax_w = 0.0, gerr[RW_CAL_CHAMBERS];
     int n_used = 0, i;
     for (i = 0; i < (int)RW_WEAR_BINS; ++i) {
@@ -357,21 +356,8 @@ static void emit_liner_gas(rs_json_t *j, const rs_pipeline_t *pl, const cmp_est_
     rs_json_obj(j, "gas");
     rs_json_nums(j, "p_max_err_rel", "%.4e", gerr, RW_CAL_CHAMBERS);
     rs_json_obj_end(j);
-    rs_json_obj(j, "estimator_diag");
-    rs_json_int(j, "samples_ok", (long)e->est.diag.samples_ok);
-    rs_json_int(j, "rej_nan", (long)e->est.diag.rej_nan);
-    rs_json_int(j, "rej_range", (long)e->est.diag.rej_range);
-    rs_json_int(j, "rej_order", (long)e->est.diag.rej_order);
-    rs_json_int(j, "gaps", (long)e->est.diag.gaps);
-    rs_json_int(j, "refused_in_compared_cycle", (long)e->refused_cmp);
-    rs_json_int(j, "steps", (long)d->steps);
-    rs_json_num(j, "ring_evals_mean", "%.3f", d->steps > 0u ? (double)d->ring_evals / (5.0 * (double)d->steps) : NAN);
-    rs_json_int(j, "ring_evals_max", (long)d->ring_evals_max);
-    rs_json_int(j, "ring_noconv", (long)d->ring_noconv);
-    rs_json_int(j, "ring_clamp", (long)d->ring_clamp);
-    rs_json_int(j, "ring_collapse", (long)d->ring_collapse);
-    rs_json_int(j, "gas_clamp", (long)d->gas_clamp);
-    rs_json_obj_end(j);
+    rs_json_int(j, "est_refused_in_compared_cycle", (long)e->refused_cmp);
+    rs_cmp_emit_est_diag(j, &e->est, &e->model);
 }
 
 static void emit_json(const cmp_args_t *a, const rs_pipeline_t *pl, const rs_cycle_opt_t *opt,
@@ -470,14 +456,11 @@ int rs_compare_main(int argc, char **argv)
     }
     if (a.trace != NULL) {
         /* a multi-cycle log (time stamps): the transient comparison */
-        rs_log_t log;
-        int periodic;
-        if ((st = rs_log_load(a.trace, &log, &err)) != RS_OK) {
+        int multi;
+        if ((st = rs_log_probe(a.trace, &multi, &err)) != RS_OK) {
             return rs_cli_error("ringsim", st, &err);
         }
-        periodic = log.periodic;
-        rs_log_free(&log);
-        if (!periodic) {
+        if (multi) {
             if (a.have_rpm) {
                 fprintf(stderr, PROG ": --rpm does not apply to a log with time stamps (its speeds are the log's)\n");
                 return RS_EXIT_USAGE;

@@ -257,29 +257,6 @@ static void emit_cycle(rs_json_t *j, const rs_log_t *log, const rs_trans_res_t *
     *compared += use;
 }
 
-static void emit_diag(rs_json_t *j, const lg_est_t *e)
-{
-    const rw_est_diag_t *d = &e->est.diag;
-    const rw_est_model_diag_t *m = &e->model.diag;
-    rs_json_obj(j, "estimator_diag");
-    rs_json_int(j, "samples_ok", (long)d->samples_ok);
-    rs_json_int(j, "rej_nan", (long)d->rej_nan);
-    rs_json_int(j, "rej_range", (long)d->rej_range);
-    rs_json_int(j, "rej_order", (long)d->rej_order);
-    rs_json_int(j, "gaps", (long)d->gaps);
-    rs_json_int(j, "cycles", (long)d->cycles);
-    rs_json_int(j, "cycles_incomplete", (long)d->cycles_incomplete);
-    rs_json_int(j, "steps", (long)m->steps);
-    rs_json_num(j, "ring_evals_mean", "%.3f", m->steps > 0u ? (double)m->ring_evals / (5.0 * (double)m->steps) : NAN);
-    rs_json_int(j, "ring_evals_max", (long)m->ring_evals_max);
-    rs_json_int(j, "ring_noconv", (long)m->ring_noconv);
-    rs_json_int(j, "ring_clamp", (long)m->ring_clamp);
-    rs_json_int(j, "ring_collapse", (long)m->ring_collapse);
-    rs_json_int(j, "gas_clamp", (long)m->gas_clamp);
-    rs_json_int(j, "bridged", (long)m->bridged);
-    rs_json_obj_end(j);
-}
-
 /* --out DIR: compare_log_ring<i>.csv, one row per log sample from the start cycle on */
 static int emit_csv(const char *dir, const rs_log_t *log, const rs_trans_res_t *t, const lg_est_t *e, size_t c0)
 {
@@ -419,7 +396,7 @@ int rs_compare_log(const char *engine, const char *log_path, int spinup, int rig
             rs_json_null(&j, "wear_max_rel_err");
         }
         rs_json_obj_end(&j);
-        emit_diag(&j, &e);
+        rs_cmp_emit_est_diag(&j, &e.est, &e.model);
         rs_json_close(&j);
         rc = fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
         if (rc == RS_EXIT_OK && out != NULL) {

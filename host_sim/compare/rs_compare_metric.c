@@ -70,3 +70,27 @@ void rs_cmp_emit(rs_json_t *j, const rs_cmp_acc_t *a, double sigma_m)
     rs_json_obj_end(j);
     rs_json_num(j, "friction_rel_err", "%.4e", e.friction_rel);
 }
+
+void rs_cmp_emit_est_diag(rs_json_t *j, const rw_est_t *est, const rw_est_model_t *m)
+{
+    const rw_est_diag_t *d = &est->diag;
+    const rw_est_model_diag_t *md = &m->diag;
+    rs_json_obj(j, "estimator_diag");
+    rs_json_int(j, "samples_ok", (long)d->samples_ok);
+    rs_json_int(j, "rej_nan", (long)d->rej_nan);
+    rs_json_int(j, "rej_range", (long)d->rej_range);
+    rs_json_int(j, "rej_order", (long)d->rej_order);
+    rs_json_int(j, "gaps", (long)d->gaps);
+    rs_json_int(j, "cycles", (long)d->cycles);
+    rs_json_int(j, "cycles_incomplete", (long)d->cycles_incomplete);
+    rs_json_int(j, "steps", (long)md->steps);
+    rs_json_num(j, "ring_evals_mean", "%.3f",
+                md->steps > 0u ? (double)md->ring_evals / ((double)RW_CAL_RINGS * (double)md->steps) : NAN);
+    rs_json_int(j, "ring_evals_max", (long)md->ring_evals_max);
+    rs_json_int(j, "ring_noconv", (long)md->ring_noconv);
+    rs_json_int(j, "ring_clamp", (long)md->ring_clamp);
+    rs_json_int(j, "ring_collapse", (long)md->ring_collapse);
+    rs_json_int(j, "gas_clamp", (long)md->gas_clamp);
+    rs_json_int(j, "bridged", (long)md->bridged);
+    rs_json_obj_end(j);
+}

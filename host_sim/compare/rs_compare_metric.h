@@ -15,6 +15,7 @@
 #define RS_COMPARE_METRIC_H
 
 #include "rs_json.h"
+#include "rw_est.h"
 
 typedef struct {
     double hmin_e, hmin_r;   /**< minimum film [m] */
@@ -42,5 +43,8 @@ double rs_cmp_relerr(double est, double ref);
 /** Emit the ring's keys (h_min_m, h_min_rel_err, h_rms_m, h_rms_rel_err, w_asp_int_ns,
  *  w_asp_rel_err, friction_mean_n, friction_rel_err) into the open object of j. */
 void rs_cmp_emit(rs_json_t *j, const rs_cmp_acc_t *a, double sigma_m);
+
+/** Emit "estimator_diag": every counter of the input stage and of the model. */
+void rs_cmp_emit_est_diag(rs_json_t *j, const rw_est_t *est, const rw_est_model_t *m);
 
 #endif /* RS_COMPARE_METRIC_H */

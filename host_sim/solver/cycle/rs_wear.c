@@ -144,6 +144,22 @@ static int step_sweeps(const rs_config_t *cfg, double th0, double th, double xlo
     return 1;
 }
 
+/* the scratch of one cycle or step: liner rows [ny][nz], angle fractions [ny][nt], a field [ny][nx];
+ * 0, or -1 with nothing allocated */
+static int scratch_alloc(const rs_wear_t *w, double **rowacc, double **frac, double **pstep)
+{
+    *rowacc = calloc((size_t)w->ny * (size_t)w->nz, sizeof(double));
+    *frac = calloc((size_t)w->ny * (size_t)w->nt, sizeof(double));
+    *pstep = calloc((size_t)w->nx * (size_t)w->ny, sizeof(double));
+    if (*rowacc == NULL || *frac == NULL || *pstep == NULL) {
+        free(*rowacc);
+        free(*frac);
+        free(*pstep);
+        return -1;
+    }
+    return 0;
+}
+
 /* One step of ring r with the step's asperity field pstep [ny][nx] over the sweep th0 -> th1:
  * ring face wear (times n_cycles), the liner rows rowacc[ny][nz] += p overlap / dz; returns the
  * step's sum of p x cell area x sliding [N m] and its sliding distance in *s_out. */
@@ -208,7 +224,7 @@ rs_status_t rs_wear_add_cycle(rs_wear_t *w, const rs_config_t *cfg, const rs_cyc
 {
     const size_t ncell = (size_t)w->nx * (size_t)w->ny;
     const double step = (res->n > 0) ? 720.0 / (double)res->n : 0.0;
-    double *rowacc = NULL, *frac = NULL, *pstep = NULL;
+    double *rowacc, *frac, *pstep;
     int r;
     size_t k;
     if (res->nx != w->nx || res->ny != w->ny || res->rings != w->rings || res->n < 2 || !(kappa >= 0.0) ||
@@ -220,13 +236,7 @@ rs_status_t rs_wear_add_cycle(rs_wear_t *w, const rs_config_t *cfg, const rs_cyc
             return rs_fail(err, RS_E_ARG, "wear: ring %d has no asperity pressure fields (keep_p_asp) or yield", r + 1);
         }
     }
-    rowacc = calloc((size_t)w->ny * (size_t)w->nz, sizeof(double));
-    frac = calloc((size_t)w->ny * (size_t)w->nt, sizeof(double));
-    pstep = calloc(ncell, sizeof(double));
-    if (rowacc == NULL || frac == NULL || pstep == NULL) {
-        free(rowacc);
-        free(frac);
-        free(pstep);
+    if (scratch_alloc(w, &rowacc, &frac, &pstep) != 0) {
         return rs_fail(err, RS_E_MEM, "wear: out of memory");
     }
     for (r = 0; r < w->rings; ++r) {
@@ -269,13 +279,7 @@ rs_status_t rs_wear_add_step(rs_wear_t *w, const rs_config_t *cfg, int ring, con
         !(kappa >= 0.0) || !(cfg->liner_yield_pa > 0.0) || !(cfg->ring[ring].yield_pa > 0.0)) {
         return rs_fail(err, RS_E_ARG, "wear: bad step (ring, 0 < th1 - th0 <= 180 deg, kappa, yield)");
     }
-    rowacc = calloc((size_t)w->ny * (size_t)w->nz, sizeof(double));
-    frac = calloc((size_t)w->ny * (size_t)w->nt, sizeof(double));
-    pstep = calloc(ncell, sizeof(double));
-    if (rowacc == NULL || frac == NULL || pstep == NULL) {
-        free(rowacc);
-        free(frac);
-        free(pstep);
+    if (scratch_alloc(w, &rowacc, &frac, &pstep) != 0) {
         return rs_fail(err, RS_E_MEM, "wear: out of memory");
     }
     for (c = 0; c < ncell; ++c) {

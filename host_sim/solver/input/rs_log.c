@@ -609,3 +609,14 @@ rs_status_t rs_log_write_csv(FILE *f, const rs_log_t *log)
     }
     return ferror(f) ? RS_E_IO : RS_OK;
 }
+
+rs_status_t rs_log_probe(const char *path, int *multi, rs_err_t *err)
+{
+    rs_log_t log;
+    const rs_status_t st = rs_log_load(path, &log, err);
+    if (st == RS_OK) {
+        *multi = !log.periodic;
+        rs_log_free(&log);
+    }
+    return st;
+}

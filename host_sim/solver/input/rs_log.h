@@ -88,6 +88,9 @@ rs_status_t rs_log_load(const char *path, rs_log_t *log, rs_err_t *err);
 rs_status_t rs_log_parse(const char *name, const char *text, rs_log_t *log, rs_err_t *err);
 /** rs_log_parse with at most max_samples samples (0 or above RS_LOG_MAX_SAMPLES: RS_LOG_MAX_SAMPLES). */
 rs_status_t rs_log_parse_max(const char *name, const char *text, size_t max_samples, rs_log_t *log, rs_err_t *err);
+/** Whether path holds a multi-cycle log (*multi = 1: time stamps, or candump) or a one-cycle trace
+ *  (*multi = 0: the periodic meaning); RS_OK, or the error of rs_log_load. */
+rs_status_t rs_log_probe(const char *path, int *multi, rs_err_t *err);
 /** Release the arrays; log becomes empty.  NULL-safe. */
 void rs_log_free(rs_log_t *log);
 
