@@ -65,6 +65,7 @@
 #define RW_DIST_N 41u         /**< rows of the face distribution of W_A (H0 = RW_ASP_H0_MIN + i RW_DIST_DH) */
 #define RW_DIST_DH 0.2f       /**< their spacing in H0 (the nearest row is used) */
 #define RW_DIST_Q_ONE 4096.0f /**< sub_int: 1 sub-strip = 4096 */
+#define RW_CAL_KIN_N 361u     /**< kinematics table nodes: every crank degree 0..360 of a revolution */
 
 /** The tables of one ring face (film maps, deformation correction, asperity tables): they depend
  * only on the face (profile, width, roughness, elastic constants), so rings with the same face share
@@ -160,13 +161,19 @@ typedef struct {
     float gas_xc, gas_psi_star, gas_lin_psi, gas_lin_a, gas_lin_b;
     float gas_c_down[RW_CAL_CHAMBERS + 1u]; /**< Cd A / sqrt(R T) of the node above gap g [m^2 s/m / sqrt(...)] */
     float gas_c_up[RW_CAL_CHAMBERS + 1u];   /**< the same with the node below (upward flow) */
+    /* piston kinematics at every crank degree j = 0..360 (model/engine/rw_kin_eval_f32 at
+     * 60 / (2 pi) rpm, omega = 1 rad/s: exactly the values the model computed at its
+     * initialisation before they moved to flash); the estimator interpolates linearly */
+    float kin_x_m[RW_CAL_KIN_N];    /**< piston position below TDC [m] */
+    float kin_xp_m[RW_CAL_KIN_N];   /**< dx/dtheta [m/rad] (velocity at 1 rad/s) */
+    float kin_xpp_m[RW_CAL_KIN_N];  /**< d2x/dtheta2 [m/rad^2] (acceleration at 1 rad/s) */
     rw_cal_ring_t ring[RW_CAL_RINGS];
 } rw_cal_t;
 
 /* one face ~22.7 KiB of maps (film 15.8, asperity 4.0, deformation correction 2.0); the study's
  * pack has three faces (barrel, rectangular x 3, rail): the calibration takes ~70 KiB of flash */
 RW_STATIC_ASSERT(sizeof(rw_cal_face_t) <= (size_t)23u * 1024u, rw_cal_face_fits);
-RW_STATIC_ASSERT(sizeof(rw_cal_t) <= (size_t)4u * 1024u, rw_cal_fits);
+RW_STATIC_ASSERT(sizeof(rw_cal_t) <= (size_t)9u * 1024u, rw_cal_fits); /* 4.2 KiB of it the kinematics */
 RW_STATIC_ASSERT(sizeof(rw_cal_ring_t) <= 128u, rw_cal_ring_t_size);
 
 #endif /* RW_CAL_H */

@@ -177,22 +177,6 @@ rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
         }
         m->w_prev_n[r] = 0.0f;
     }
-    {
-        /* piston position at every crank degree of a revolution (the wear deposits' face positions) */
-        unsigned j;
-        for (j = 0u; j <= RW_EST_WEAR_DEG; ++j) {
-            rw_kin_f32_t k;
-            /* at 60 / (2 pi) rpm: omega = 1 rad/s, v = dx/dtheta, a = d2x/dtheta2 */
-            if (rw_kin_eval_f32(cal->stroke_m, cal->rod_m, 9.54929659f, (float)j, &k) != RW_OK) {
-                k.x_m = 0.0f;
-                k.v_mps = 0.0f;
-                k.a_mps2 = 0.0f;
-            }
-            m->wx_m[j] = k.x_m;
-            m->kxp_m[j] = k.v_mps;
-            m->kxpp_m[j] = k.a_mps2;
-        }
-    }
     for (r = 0u; r < RW_CAL_RINGS; ++r) {
         m->deg_prev_r[r] = 0.0f;
         m->dt_acc_s[r] = 0.0f;
@@ -241,7 +225,7 @@ static int est_wear_begin(rw_est_model_t *m, unsigned e)
     const rw_cal_ring_t *cr = &c->ring[r];
     const float wd = m->wacc[r].w_ndeg[j];
     if (wd > 0.0f) {
-        const float z0 = cr->position_m + m->wx_m[j], z1 = cr->position_m + m->wx_m[j + 1u];
+        const float z0 = cr->position_m + c->kin_x_m[j], z1 = cr->position_m + c->kin_x_m[j + 1u];
         const float sw = rw_fabs_f32(z1 - z0) * wd; /* load x travel [N m] */
         m->wacc[r].w_ndeg[j] = 0.0f;
         rw_wear_tab_add_ring(&m->wear, r, rw_wear_tab_lsb(&m->wear, sw * cr->wear_ring_k));
@@ -277,15 +261,16 @@ void rw_est_model_kin(const rw_est_model_t *m, float crank_deg, float speed_rpm,
 {
     const float th = crank_deg >= 360.0f ? crank_deg - 360.0f : crank_deg;
     const float w = speed_rpm * 0.104719755f; /* 2 pi / 60 */
+    const rw_cal_t *c = m->cal;
     unsigned j = (th > 0.0f) ? (unsigned)th : 0u;
     float f;
     if (j > RW_EST_WEAR_DEG - 1u) {
         j = RW_EST_WEAR_DEG - 1u;
     }
     f = th - (float)j;
-    k->x_m = m->wx_m[j] + f * (m->wx_m[j + 1u] - m->wx_m[j]);
-    k->v_mps = w * (m->kxp_m[j] + f * (m->kxp_m[j + 1u] - m->kxp_m[j]));
-    k->a_mps2 = w * w * (m->kxpp_m[j] + f * (m->kxpp_m[j + 1u] - m->kxpp_m[j]));
+    k->x_m = c->kin_x_m[j] + f * (c->kin_x_m[j + 1u] - c->kin_x_m[j]);
+    k->v_mps = w * (c->kin_xp_m[j] + f * (c->kin_xp_m[j + 1u] - c->kin_xp_m[j]));
+    k->a_mps2 = w * w * (c->kin_xpp_m[j] + f * (c->kin_xpp_m[j + 1u] - c->kin_xpp_m[j]));
 }
 
 void rw_est_wear_flush(rw_est_model_t *m)

@@ -129,9 +129,6 @@ typedef struct {
     rw_est_ring_cycle_t cycle[RW_CAL_RINGS];  /**< last completed cycle */
     float acc_t_s;           /**< time covered by the cycle in progress */
     rw_est_wear_acc_t wacc[RW_CAL_RINGS];
-    float wx_m[RW_EST_WEAR_DEG + 1u]; /**< piston position below TDC at each crank degree 0..360 [m] */
-    float kxp_m[RW_EST_WEAR_DEG + 1u];  /**< its derivative dx/dtheta [m/rad] (velocity at 1 rad/s) */
-    float kxpp_m[RW_EST_WEAR_DEG + 1u]; /**< d2x/dtheta2 [m/rad^2] (acceleration at 1 rad/s) */
     float w_prev_n[RW_CAL_RINGS];     /**< asperity load of the previous sample [N] */
     float deg_prev_r[RW_CAL_RINGS];   /**< crank angle of each ring's previous step [deg] */
     float dt_acc_s[RW_CAL_RINGS];     /**< time since each ring's previous step [s] */

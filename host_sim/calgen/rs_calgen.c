@@ -11,6 +11,7 @@
 #include "rs_util.h"
 #include "rw_gas.h"
 #include "rw_gt.h"
+#include "rw_kin.h"
 
 #define CG_PI 3.14159265358979323846
 #define CG_RG_PA 1.0e6   /* forcing magnitude R1 of the generating solves (the problem is linear in it) */
@@ -575,6 +576,21 @@ rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rs_cal_t *
             cal->gas_c_up[j] = (float)(cda / sqrt(cfg->r_jpkgk * tn[j + 1u]));
         }
     }
+    {
+        /* piston kinematics at every crank degree, as the estimator used to tabulate them at start-up */
+        unsigned j;
+        for (j = 0u; j < RW_CAL_KIN_N; ++j) {
+            rw_kin_f32_t k;
+            /* at 60 / (2 pi) rpm: omega = 1 rad/s, v = dx/dtheta, a = d2x/dtheta2 */
+            if (rw_kin_eval_f32(cal->stroke_m, cal->rod_m, 9.54929659f, (float)j, &k) != RW_OK) {
+                return rs_fail(err, RS_E_VALUE, "calgen: piston kinematics undefined (stroke %g m, rod %g m)",
+                               (double)cal->stroke_m, (double)cal->rod_m);
+            }
+            cal->kin_x_m[j] = k.x_m;
+            cal->kin_xp_m[j] = k.v_mps;
+            cal->kin_xpp_m[j] = k.a_mps2;
+        }
+    }
     cal->gas_k = (float)cfg->k;
     cal->gas_r_jpkgk = (float)cfg->r_jpkgk;
     cal->t_cyl_k = (float)cfg->t_cyl_k;
@@ -806,6 +822,12 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
     wfa(f, c->gas_c_down, RW_CAL_CHAMBERS + 1u);
     fputs(",\n    .gas_c_up = ", f);
     wfa(f, c->gas_c_up, RW_CAL_CHAMBERS + 1u);
+    fputs(",\n    .kin_x_m = ", f);
+    wfa(f, c->kin_x_m, RW_CAL_KIN_N);
+    fputs(",\n    .kin_xp_m = ", f);
+    wfa(f, c->kin_xp_m, RW_CAL_KIN_N);
+    fputs(",\n    .kin_xpp_m = ", f);
+    wfa(f, c->kin_xpp_m, RW_CAL_KIN_N);
     fputs(",\n", f);
     fputs("    .ring = {\n", f);
     for (r = 0; r < RW_CAL_RINGS; ++r) {
