@@ -34,6 +34,8 @@ rw_status_t rw_est_init(rw_est_t *est, const rw_est_cal_t *cal)
     est->kin.a_mps2 = 0.0f;
     est->have_last = 0u;
     est->cycle_gap = 0u;
+    est->cyc_rej = 0u;
+    est->cyc_ord = 0u;
     if (!rw_est_cal_ok(cal)) {
         return RW_E_CONFIG;
     }
@@ -46,6 +48,23 @@ void rw_est_resync(rw_est_t *est)
     if (est != NULL) {
         est->have_last = 0u;
         est->cycle_gap = 1u; /* the cycle in progress is no longer complete */
+        if (est->model != NULL) {
+            rw_plaus_restart(&est->model->plaus);
+        }
+    }
+}
+
+void rw_est_set_charge(rw_est_t *est, float p_charge_pa)
+{
+    if (est != NULL && est->model != NULL) {
+        rw_plaus_set_charge(&est->model->plaus, p_charge_pa);
+    }
+}
+
+void rw_est_mark_cycle(rw_est_t *est, uint16_t bits)
+{
+    if (est != NULL && est->model != NULL) {
+        rw_plaus_mark(&est->model->plaus, bits);
     }
 }
 
@@ -63,11 +82,13 @@ rw_status_t rw_est_push_sample(rw_est_t *est, float crank_deg, float p_cyl_pa, f
     }
     if (!rw_isfinite_f32(crank_deg) || !rw_isfinite_f32(p_cyl_pa) || !rw_isfinite_f32(speed_rpm)) {
         rw_sat_inc_u16(&est->diag.rej_nan);
+        rw_sat_inc_u16(&est->cyc_rej);
         return RW_E_NAN;
     }
     if (crank_deg < 0.0f || crank_deg >= 720.0f || p_cyl_pa < c->p_min_pa || p_cyl_pa > c->p_max_pa ||
         speed_rpm < c->rpm_min || speed_rpm > c->rpm_max) {
         rw_sat_inc_u16(&est->diag.rej_range);
+        rw_sat_inc_u16(&est->cyc_rej);
         return RW_E_RANGE;
     }
     if (est->have_last) {
@@ -78,6 +99,7 @@ rw_status_t rw_est_push_sample(rw_est_t *est, float crank_deg, float p_cyl_pa, f
         /* behind (advance >= 360 means the sample is really behind) or repeated */
         if (!(adv > 0.0f) || adv >= 360.0f) {
             rw_sat_inc_u16(&est->diag.rej_order);
+            rw_sat_inc_u16(&est->cyc_ord);
             return RW_E_ORDER;
         }
     }
@@ -88,9 +110,26 @@ rw_status_t rw_est_push_sample(rw_est_t *est, float crank_deg, float p_cyl_pa, f
         return RW_E_RANGE;
     }
     if (est->model != NULL) {
+        rw_est_model_t *m = est->model;
         /* dt from the crank advance at the new speed; 0 for a first sample */
         const float dt_s = est->have_last ? adv / (6.0f * speed_rpm) : 0.0f;
-        rw_est_step(est->model, crank_deg, p_cyl_pa, speed_rpm, &k, dt_s, est->have_last && adv > c->max_step_deg);
+        const int gap = est->have_last && adv > c->max_step_deg;
+        if (gap) {
+            rw_plaus_mark(&m->plaus, RW_PLAUS_F_MISSING);
+        }
+        if (est->have_last && crank_deg < est->last_deg) {
+            /* the closing cycle's verdict before this step: the step merges its pending wear */
+            const uint16_t v = rw_plaus_cycle_end(&m->plaus, est->cyc_rej, est->cyc_ord);
+            m->wear_prev_ok = (uint8_t)(v == 0u);
+            m->merge_deg = 0u;
+            est->cyc_rej = 0u;
+            est->cyc_ord = 0u;
+            if (gap) {
+                rw_plaus_mark(&m->plaus, RW_PLAUS_F_MISSING); /* the new cycle lacks its start as well */
+            }
+        }
+        rw_est_step(m, crank_deg, p_cyl_pa, speed_rpm, &k, dt_s, gap);
+        rw_plaus_sample(&m->plaus, crank_deg, p_cyl_pa);
     }
     if (est->have_last) {
         if (adv > c->max_step_deg) {
@@ -186,6 +225,16 @@ rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
     m->pad3_[0] = 0u;
     m->pad3_[1] = 0u;
     m->pad3_[2] = 0u;
+    for (r = 0u; r < RW_CAL_RINGS; ++r) {
+        unsigned j;
+        for (j = 0u; j < RW_EST_WEAR_DEG; ++j) {
+            m->wpend[r][j] = 0u;
+        }
+    }
+    m->merge_deg = 0u;
+    m->wear_prev_ok = 0u;
+    m->pad4_ = 0u;
+    (void)rw_plaus_init(&m->plaus, rw_plaus_cal_study(), cal->stroke_m, cal->rod_m);
     m->wear_next = 0u;
     m->sweep.active = 0u;
     m->wear_have_prev = 0u;
@@ -206,6 +255,14 @@ rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
     return RW_OK;
 }
 
+rw_status_t rw_est_model_set_plaus(rw_est_model_t *m, const rw_plaus_cal_t *cal)
+{
+    if (m == NULL || cal == NULL || m->cal == NULL) {
+        return RW_E_ARG;
+    }
+    return rw_plaus_init(&m->plaus, cal, m->cal->stroke_m, m->cal->rod_m);
+}
+
 rw_status_t rw_est_attach(rw_est_t *est, rw_est_model_t *m)
 {
     if (est == NULL) {
@@ -213,6 +270,66 @@ rw_status_t rw_est_attach(rw_est_t *est, rw_est_model_t *m)
     }
     est->model = m;
     return RW_OK;
+}
+
+/* bfloat16 (the top half of a float32, rounded to nearest, ties up) for the pending wear: values >= 0 */
+static inline float est_bf16_f32(uint16_t v)
+{
+    rw_bits32_t b;
+    b.u = (uint32_t)v << 16;
+    return b.f;
+}
+
+static inline uint16_t est_f32_bf16(float x)
+{
+    rw_bits32_t b;
+    b.f = x;
+    return (uint16_t)((b.u + 0x8000u) >> 16);
+}
+
+RW_STATIC_ASSERT(RW_CAL_RINGS == 5u, est_wear_merge_five_rings); /* est_wear_merge writes them out */
+
+static inline void est_merge_one(uint16_t *pend, float *acc)
+{
+    const uint16_t v = *pend;
+    if (v != 0u) {
+        *acc += est_bf16_f32(v);
+        *pend = 0u;
+    }
+}
+
+/* merge (previous cycle good) or drop (flagged) the pending wear of degrees [m->merge_deg, to) of
+ * every ring; a merge that would exceed RW_EST_MERGE_MAX_DEG (after a gap) leaves the skipped
+ * degrees to the cycle in progress, whose verdict the gap has already made a flag */
+static void est_wear_merge(rw_est_model_t *m, unsigned to)
+{
+    unsigned j = m->merge_deg, r;
+    if (to <= j) {
+        return;
+    }
+    if (to > j + RW_EST_MERGE_MAX_DEG) {
+        rw_plaus_mark(&m->plaus, RW_PLAUS_F_MISSING);
+        m->merge_deg = (uint16_t)to;
+        return;
+    }
+    if (m->wear_prev_ok) {
+        /* the five rings written out: the loop over them is not unrolled by the compiler, and this
+         * runs on every sample of a first revolution */
+        for (; j < to; ++j) {
+            est_merge_one(&m->wpend[0][j], &m->wacc[0].w_ndeg[j]);
+            est_merge_one(&m->wpend[1][j], &m->wacc[1].w_ndeg[j]);
+            est_merge_one(&m->wpend[2][j], &m->wacc[2].w_ndeg[j]);
+            est_merge_one(&m->wpend[3][j], &m->wacc[3].w_ndeg[j]);
+            est_merge_one(&m->wpend[4][j], &m->wacc[4].w_ndeg[j]);
+        }
+    } else {
+        for (; j < to; ++j) {
+            for (r = 0u; r < RW_CAL_RINGS; ++r) {
+                m->wpend[r][j] = 0u;
+            }
+        }
+    }
+    m->merge_deg = (uint16_t)to;
 }
 
 /* start the deposit of accumulator e (ring e / RW_EST_WEAR_DEG, crank degree e % RW_EST_WEAR_DEG)
@@ -275,7 +392,19 @@ void rw_est_model_kin(const rw_est_model_t *m, float crank_deg, float speed_rpm,
 
 void rw_est_wear_flush(rw_est_model_t *m)
 {
-    unsigned e;
+    unsigned e, r, j;
+    /* the pending wear: degrees from merge_deg on still hold the last closed cycle's (its verdict),
+     * those below it the cycle in progress (credited unless something is known against it) */
+    const int open_ok = rw_plaus_pending(&m->plaus) == 0u;
+    for (r = 0u; r < RW_CAL_RINGS; ++r) {
+        for (j = 0u; j < RW_EST_WEAR_DEG; ++j) {
+            const uint16_t v = m->wpend[r][j];
+            if (v != 0u && (j >= m->merge_deg ? m->wear_prev_ok : open_ok)) {
+                m->wacc[r].w_ndeg[j] += est_bf16_f32(v);
+            }
+            m->wpend[r][j] = 0u;
+        }
+    }
     (void)rw_wear_sweep_run(&m->sweep, &m->wear, RW_WEAR_SWEEP_MAX_BINS);
     for (e = 0u; e < RW_CAL_RINGS * RW_EST_WEAR_DEG; ++e) {
         if (est_wear_begin(m, e)) {
@@ -302,6 +431,18 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
     rw_sat_inc_u32(&m->diag.steps);
     if (bridged) {
         rw_sat_inc_u16(&m->diag.bridged);
+    }
+    /* the previous cycle's pending wear, ahead of the degrees this step may add to: degrees below
+     * RW_EST_MERGE_AHEAD x crank in the first revolution (done before the plausibility's compression
+     * windows, whose samples then carry no merge), all of it in the second */
+    if (m->merge_deg < RW_EST_WEAR_DEG) {
+        unsigned to = RW_EST_WEAR_DEG;
+        if (crank_deg < (float)RW_EST_WEAR_DEG / RW_EST_MERGE_AHEAD) {
+            const float t = RW_EST_MERGE_AHEAD * crank_deg;
+            to = (unsigned)t;
+            to += ((float)to < t) ? 1u : 0u;
+        }
+        est_wear_merge(m, to);
     }
     for (g = rw_gas_est_step(&m->gas, c, p_cyl_pa, dt_s); g > 0u; --g) {
         rw_sat_inc_u16(&m->diag.gas_clamp);
@@ -376,31 +517,32 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
                 }
             }
             /* wear: the step's mean asperity load (trapezoidal in time) times its crank degrees, into the
-             * accumulators of the degrees it covers (deposited later, est_wear_deposit); nothing over a
+             * pending wear of the degrees it covers (merged into the accumulators at the verdict, deposited later); nothing over a
              * bridged gap (its travel is unknown when the piston may have reversed inside it) */
             {
                 const float wm = 0.5f * (m->w_prev_n[r] + o->w_asp_n);
                 if (adv > 0.0f && wm > 0.0f) {
                     rw_est_wear_acc_t *wa = &m->wacc[r];
-                    float rem = adv, ang = ang0;
-                    unsigned k;
+                    uint16_t *wp = m->wpend[r];
+                    /* the segments between whole degrees: the first to the next degree, then whole
+                     * degrees, the last the remainder (degrees j and j + 360 share an accumulator) */
+                    unsigned j = (unsigned)ang0, k;
+                    float rem = adv, seg = (float)(j + 1u) - ang0;
+                    j = j >= RW_EST_WEAR_DEG ? (j >= 720u ? 0u : j - RW_EST_WEAR_DEG) : j;
                     for (k = 0u; k < RW_EST_WEAR_SPAN && rem > 0.0f; ++k) {
-                        unsigned j = (unsigned)ang;
-                        float seg = (float)(j + 1u) - ang, add;
+                        float add, pend;
                         if (seg > rem) {
                             seg = rem;
                         }
-                        j = (j >= 720u) ? 0u : (j >= RW_EST_WEAR_DEG ? j - RW_EST_WEAR_DEG : j);
                         add = wm * seg;
-                        if (add > wa->w_ndeg[j]) {
+                        pend = est_bf16_f32(wp[j]);
+                        if (add > pend) {
                             wa->row[j] = o->dist_row; /* the dominant contribution's distribution */
                         }
-                        wa->w_ndeg[j] += add;
-                        ang += seg;
-                        if (ang >= 720.0f) {
-                            ang -= 720.0f;
-                        }
+                        wp[j] = est_f32_bf16(pend + add); /* held back until the cycle's verdict */
                         rem -= seg;
+                        seg = 1.0f;
+                        j = j + 1u < RW_EST_WEAR_DEG ? j + 1u : 0u;
                     }
                 }
             }
@@ -420,9 +562,11 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
     }
     m->wear_have_prev = 1u;
     /* the deferred wear deposit, bounded per sample: one unit of work per crank degree of advance
-     * (at most RW_EST_WEAR_UNITS_MAX), so the table's lag in cycles does not grow with sparse samples */
+     * (at most RW_EST_WEAR_UNITS_MAX), so the table's lag in cycles does not grow with sparse samples;
+     * in the second revolution only: the first carries the merge of the pending wear and the
+     * plausibility's windows (the table lags the model by ~28 cycles) */
     {
-        unsigned u, units = dense ? 1u : (unsigned)(adv_deg + 0.5f);
+        unsigned u, units = crank_deg < (float)RW_EST_WEAR_DEG ? 0u : (dense ? 1u : (unsigned)(adv_deg + 0.5f));
         if (units > RW_EST_WEAR_UNITS_MAX) {
             units = RW_EST_WEAR_UNITS_MAX;
         }
@@ -437,12 +581,11 @@ void rw_est_cycle_done(rw_est_model_t *m)
 {
     unsigned r;
     const float t = m->acc_t_s;
+    const float inv_t = t > 0.0f ? 1.0f / t : 1.0f;
     for (r = 0u; r < RW_CAL_RINGS; ++r) {
         m->cycle[r] = m->acc[r];
-        if (t > 0.0f) {
-            m->cycle[r].f_abs_mean_n = m->acc[r].f_abs_mean_n / t;
-            m->cycle[r].p_fric_mean_w = m->acc[r].p_fric_mean_w / t;
-        }
+        m->cycle[r].f_abs_mean_n = m->acc[r].f_abs_mean_n * inv_t;
+        m->cycle[r].p_fric_mean_w = m->acc[r].p_fric_mean_w * inv_t;
         est_cycle_zero(&m->acc[r]);
     }
     m->acc_t_s = 0.0f;

@@ -37,6 +37,7 @@
 #include "rw_cal.h"
 #include "rw_gas_est.h"
 #include "rw_kin.h"
+#include "rw_plaus.h"
 #include "rw_port.h"
 #include "rw_ring_est.h"
 #include "rw_wear_tab.h"
@@ -119,6 +120,14 @@ typedef struct {
 
 RW_STATIC_ASSERT(sizeof(rw_est_wear_acc_t) == (size_t)5u * RW_EST_WEAR_DEG, rw_est_wear_acc_t_size);
 
+/** Most crank degrees of pending wear one sample merges (a sample's advance is below
+ *  max_step_deg, 6, unless it follows a gap; after a gap the entries left behind are judged with
+ *  the cycle in progress, which the gap flags). */
+#define RW_EST_MERGE_MAX_DEG 12u
+/** The previous cycle's pending wear is merged RW_EST_MERGE_AHEAD degrees per degree of crank from
+ *  the start of the cycle (done by 240 deg, before the compression windows of rw_plaus). */
+#define RW_EST_MERGE_AHEAD 1.5f
+
 /** Estimator model state: caller-owned (static), initialise with rw_est_model_init(). */
 typedef struct {
     const rw_cal_t *cal;     /**< borrowed calibration (flash) */
@@ -129,6 +138,16 @@ typedef struct {
     rw_est_ring_cycle_t cycle[RW_CAL_RINGS];  /**< last completed cycle */
     float acc_t_s;           /**< time covered by the cycle in progress */
     rw_est_wear_acc_t wacc[RW_CAL_RINGS];
+    /* The wear of the cycle in progress is held back until its plausibility verdict
+     * (docs/ESTIMATOR.md "Plausibility"): each step adds into wpend (bfloat16: the top half of
+     * the float32, rounded to nearest, ties up: 0.2 % per rounding), and degree j of the previous
+     * cycle is merged into wacc (verdict good) or dropped (flagged) in the first revolution of the
+     * next cycle, at crank j / RW_EST_MERGE_AHEAD: before that cycle adds to it. */
+    uint16_t wpend[RW_CAL_RINGS][RW_EST_WEAR_DEG]; /**< pending N deg per ring and degree (bfloat16) */
+    rw_plaus_t plaus;                 /**< the cycle's plausibility (rw_plaus) */
+    uint16_t merge_deg;               /**< degrees [0, merge_deg) of the previous cycle's pending wear are merged */
+    uint8_t wear_prev_ok;             /**< the previous cycle's verdict: 1 = credit its pending wear */
+    uint8_t pad4_;
     float w_prev_n[RW_CAL_RINGS];     /**< asperity load of the previous sample [N] */
     float deg_prev_r[RW_CAL_RINGS];   /**< crank angle of each ring's previous step [deg] */
     float dt_acc_s[RW_CAL_RINGS];     /**< time since each ring's previous step [s] */
@@ -160,6 +179,8 @@ typedef struct {
     rw_kin_f32_t kin;   /**< piston kinematics at last_deg */
     uint8_t have_last;  /**< 0 until the first accepted sample */
     uint8_t cycle_gap;  /**< current cycle contains a gap */
+    uint16_t cyc_rej;   /**< samples rejected (NaN, range) in the cycle in progress (saturating) */
+    uint16_t cyc_ord;   /**< samples rejected (order) in the cycle in progress (saturating) */
 } rw_est_t;
 
 RW_STATIC_ASSERT(sizeof(rw_est_diag_t) == 16, rw_est_diag_t_size);
@@ -220,7 +241,19 @@ void rw_est_model_kin(const rw_est_model_t *m, float crank_deg, float speed_rpm,
 /** Close the cycle in progress (called at each 720 -> 0 wrap): publishes m->cycle. */
 void rw_est_cycle_done(rw_est_model_t *m);
 
-/** Forget the crank phase (e.g. after a CAN timeout): the next sample is accepted as a first one. */
+/** Forget the crank phase (e.g. after a CAN timeout): the next sample is accepted as a first one
+ *  (with a model: the cycle in progress is flagged START and earns no wear). */
 void rw_est_resync(rw_est_t *est);
+
+/** Charge-air pressure for the plausibility's gain check [Pa absolute], NaN: unknown. */
+void rw_est_set_charge(rw_est_t *est, float p_charge_pa);
+
+/** Flag the cycle in progress (RW_PLAUS_F_* bits), e.g. RW_PLAUS_F_CRANK when the caller's time
+ *  check saw the crank jump.  No effect without a model. */
+void rw_est_mark_cycle(rw_est_t *est, uint16_t bits);
+
+/** Use plausibility calibration cal (borrowed, const) instead of the study engine's; restarts the
+ *  plausibility as at power-on.  RW_E_ARG on NULL, RW_E_CONFIG when cal is rejected. */
+rw_status_t rw_est_model_set_plaus(rw_est_model_t *m, const rw_plaus_cal_t *cal);
 
 #endif /* RW_EST_H */

@@ -216,11 +216,14 @@ static void test_est_model_bad_samples_never_reach_wear(void)
     }
     RW_CHECK(g_m.diag.steps == 400u);
     {
-        unsigned b, any = 0u;
-        for (b = 0u; b < RW_WEAR_BINS; ++b) {
-            any |= (g_m.wear.liner_lsb[b] != 0u);
+        /* wear did accumulate: held back (the first cycle after power-on earns none, rw_plaus) */
+        unsigned r, j, any = 0u;
+        for (r = 0u; r < RW_CAL_RINGS; ++r) {
+            for (j = 0u; j < RW_EST_WEAR_DEG; ++j) {
+                any |= (g_m.wpend[r][j] != 0u);
+            }
         }
-        RW_CHECK(any); /* wear did accumulate */
+        RW_CHECK(any);
     }
     snap = model_hash(&g_m);
     RW_CHECK(rw_est_push_sample(&g_e, 401.0f, rw_nan_f32(), 1050.0f) == RW_E_NAN);

@@ -1,0 +1,312 @@
+/* Cylinder-pressure plausibility per cycle.  See rw_plaus.h and docs/ESTIMATOR.md "Plausibility". */
+#include "rw_plaus.h"
+
+#include "rw_kin.h"
+#include "rw_math.h"
+
+/* The study engine (host_sim/engines/study_5ring.ini: compression ratio 13, IVC 215 deg, EVC 60 deg,
+ * SOC 355 deg, charge air 1.0 .. 4.3 bar abs over load 0.1 .. 1.2 and 500 .. 1155 rpm).  Thresholds:
+ * docs/ESTIMATOR.md "Plausibility" (each measured against the healthy variants there). */
+static const rw_plaus_cal_t rw_plaus_cal_study_ = {
+    13.0f,           /* compression_ratio */
+    1.35f,           /* n_poly: Heywood 1988, 9.2 (1.3 .. 1.37 for the compression) */
+    240.0f, 310.0f,  /* pegging window A: 25 deg after IVC .. 50 deg before TDC */
+    310.0f, 345.0f,  /* window B: up to 10 deg before the start of combustion */
+    90.0f, 180.0f,   /* intake level: exhaust valve closed (60 deg), intake open, before BDC */
+    30.0e3f,         /* p_zero_pa: below any absolute cylinder pressure (vacuum of an intake stroke) */
+    1.0e6f,          /* p_dead_pa: a motored compression from 0.5 bar abs reaches 1.6 MPa (13^1.35 x 0.5 bar) */
+    0.5e6f,          /* range_frozen_pa */
+    150.0e3f,        /* offset_max_pa: 3x the 50 kPa drift a healthy sensor may have */
+    60.0e3f, 550.0e3f, /* lvl_min_pa, lvl_max_pa: 0.6 .. 5.5 bar abs */
+    0.3f,            /* gain_tol */
+    0.15f,           /* tdc_tol */
+    60u,             /* min_samples: the window schedule sends 176 a cycle, every degree 720 */
+    4u,              /* settle_cycles: from the 5th cycle after power-on every ring's peak asperity load is within 5 % of its value after 12 cycles */
+    5u,              /* min_win */
+};
+
+const rw_plaus_cal_t *rw_plaus_cal_study(void) { return &rw_plaus_cal_study_; }
+
+void rw_plaus_cal_default(rw_plaus_cal_t *cal)
+{
+    if (cal != NULL) {
+        *cal = rw_plaus_cal_study_;
+    }
+}
+
+static int plaus_cal_ok(const rw_plaus_cal_t *c)
+{
+    const float t0 = (float)RW_PLAUS_TAB_DEG0, t1 = (float)(RW_PLAUS_TAB_DEG0 + RW_PLAUS_TAB_N - 1u);
+    return rw_isfinite_f32(c->compression_ratio) && c->compression_ratio > 1.0f && c->compression_ratio < 40.0f &&
+           c->n_poly > 1.0f && c->n_poly < 1.6f && c->peg_deg0 >= t0 && c->peg_deg0 < c->peg_deg1 &&
+           c->peg_deg1 <= c->tdc_deg0 && c->tdc_deg0 < c->tdc_deg1 && c->tdc_deg1 <= t1 && c->lvl_deg0 >= 0.0f &&
+           c->lvl_deg0 < c->lvl_deg1 && c->lvl_deg1 <= c->peg_deg0 && c->p_zero_pa >= 0.0f &&
+           c->p_dead_pa > c->p_zero_pa && c->range_frozen_pa > 0.0f && c->offset_max_pa > 0.0f &&
+           c->lvl_min_pa > 0.0f && c->lvl_max_pa > c->lvl_min_pa && c->gain_tol > 0.0f && c->gain_tol < 1.0f &&
+           c->tdc_tol > 0.0f && c->tdc_tol < 1.0f && c->min_win >= 3u && rw_isfinite_f32(c->lvl_max_pa) &&
+           rw_isfinite_f32(c->p_dead_pa) && rw_isfinite_f32(c->range_frozen_pa) && rw_isfinite_f32(c->offset_max_pa);
+}
+
+/* the windows' sums (reset on the first windowed sample of a cycle, not on its closing sample) */
+static void plaus_win_reset(rw_plaus_t *p)
+{
+    const float nan = rw_nan_f32();
+    unsigned w;
+    for (w = 0u; w < 2u; ++w) {
+        rw_plaus_win_t *x = &p->win[w];
+        x->s_f = 0.0f;
+        x->s_ff = 0.0f;
+        x->s_p = 0.0f;
+        x->s_fp = 0.0f;
+        x->n = 0u;
+        x->done = 0u;
+        x->pad_ = 0u;
+        x->a = nan;
+        x->o = nan;
+    }
+    p->lvl_sum_pa = 0.0f;
+    p->lvl_n = 0u;
+    p->cal_flags = 0u;
+}
+
+/* the last verdict's bookkeeping, one piece per sample on the first samples of the next cycle
+ * (its closing sample carries the verdict): step i < RW_PLAUS_N_CHECKS counts check i (a hit, or a
+ * recovery: clear after set), then the cycle counters, then the windows' reset */
+static void plaus_bookkeep(rw_plaus_t *p)
+{
+    const unsigned i = p->bk_i++;
+    if (i < RW_PLAUS_N_CHECKS) {
+        if (((unsigned)p->bk_flags >> i) & 1u) {
+            rw_sat_inc_u16(&p->diag.hits[i]);
+        } else if (((unsigned)p->bk_rec >> i) & 1u) {
+            rw_sat_inc_u16(&p->diag.recovered[i]);
+        }
+    } else if (i == RW_PLAUS_N_CHECKS) {
+        rw_sat_inc_u16(&p->diag.cycles);
+        if (p->bk_flags != 0u) {
+            rw_sat_inc_u16(&p->diag.flagged);
+        }
+    } else {
+        plaus_win_reset(p);
+    }
+}
+
+static void plaus_cycle_reset(rw_plaus_t *p)
+{
+    p->p_min_pa = 3.0e38f;
+    p->p_max_pa = -3.0e38f;
+    p->n_samples = 0u;
+    p->pending = 0u;
+}
+
+rw_status_t rw_plaus_init(rw_plaus_t *p, const rw_plaus_cal_t *cal, float stroke_m, float rod_m)
+{
+    unsigned j;
+    if (p == NULL || cal == NULL) {
+        return RW_E_ARG;
+    }
+    p->cal = NULL;
+    p->bk_flags = 0u;
+    p->bk_rec = 0u;
+    p->bk_i = RW_PLAUS_BK_STEPS + 1u;
+    plaus_cycle_reset(p);
+    plaus_win_reset(p);
+    p->p_charge_pa = rw_nan_f32();
+    p->offset_pa = rw_nan_f32();
+    p->level_pa = rw_nan_f32();
+    p->tdc_ratio = rw_nan_f32();
+    p->flags = 0u;
+    p->pending = RW_PLAUS_F_START;
+    p->settle_left = 0u;
+    p->have_verdict = 0u;
+    p->diag.cycles = 0u;
+    p->diag.flagged = 0u;
+    for (j = 0u; j < RW_PLAUS_N_CHECKS; ++j) {
+        p->diag.hits[j] = 0u;
+        p->diag.recovered[j] = 0u;
+    }
+    for (j = 0u; j < RW_PLAUS_TAB_N; ++j) {
+        p->f_tab[j] = 0.0f;
+    }
+    if (!plaus_cal_ok(cal) || cal->tdc_deg1 >= RW_PLAUS_WIN_END_DEG) {
+        return RW_E_CONFIG;
+    }
+    for (j = 0u; j < RW_PLAUS_TAB_N; ++j) {
+        rw_kin_f32_t k;
+        /* V / V_c = 1 + (r - 1) x / s (x below TDC); f = (V / V_c)^-n */
+        if (rw_kin_eval_f32(stroke_m, rod_m, 1000.0f, (float)(RW_PLAUS_TAB_DEG0 + j), &k) != RW_OK) {
+            return RW_E_CONFIG;
+        }
+        p->f_tab[j] = rw_pow_f32(1.0f + (cal->compression_ratio - 1.0f) * k.x_m / stroke_m, -cal->n_poly);
+    }
+    p->settle_left = cal->settle_cycles;
+    p->cal = cal;
+    return RW_OK;
+}
+
+void rw_plaus_restart(rw_plaus_t *p)
+{
+    if (p != NULL) {
+        p->pending = (uint16_t)(p->pending | RW_PLAUS_F_START);
+    }
+}
+
+void rw_plaus_set_charge(rw_plaus_t *p, float p_charge_pa)
+{
+    if (p != NULL) {
+        p->p_charge_pa = (rw_isfinite_f32(p_charge_pa) && p_charge_pa > 0.0f) ? p_charge_pa : rw_nan_f32();
+    }
+}
+
+void rw_plaus_mark(rw_plaus_t *p, uint16_t bits)
+{
+    if (p != NULL) {
+        p->pending = (uint16_t)(p->pending | bits);
+    }
+}
+
+uint16_t rw_plaus_pending(const rw_plaus_t *p) { return p != NULL ? p->pending : 0u; }
+
+/* least squares p = a f + o over the window's samples (normal equations of two unknowns) */
+static void plaus_solve(const rw_plaus_cal_t *c, rw_plaus_win_t *w)
+{
+    const float n = (float)w->n;
+    const float det = n * w->s_ff - w->s_f * w->s_f;
+    w->done = 1u;
+    /* the spread of f over the window is a few 10 % of its level: det stays well above rounding */
+    if (w->n >= c->min_win && det > 1e-6f * n * w->s_ff) {
+        w->a = (n * w->s_fp - w->s_f * w->s_p) / det;
+        w->o = (w->s_p - w->a * w->s_f) / n;
+    }
+}
+
+static uint16_t plaus_calibration(rw_plaus_t *p, const rw_plaus_cal_t *c);
+
+void rw_plaus_sample_win(rw_plaus_t *p, float crank_deg, float p_pa)
+{
+    const rw_plaus_cal_t *c = p->cal;
+    if (c == NULL) {
+        return;
+    }
+    if (p->bk_i <= RW_PLAUS_BK_STEPS) {
+        plaus_bookkeep(p);
+    }
+    if (crank_deg < c->lvl_deg1) {
+        if (crank_deg >= c->lvl_deg0) {
+            p->lvl_sum_pa += p_pa;
+            p->lvl_n++;
+        }
+    } else if (crank_deg >= c->peg_deg0 && crank_deg < c->tdc_deg1) {
+        const unsigned wi = crank_deg < c->peg_deg1 ? 0u : 1u;
+        rw_plaus_win_t *w = &p->win[wi];
+        const float x = crank_deg - (float)RW_PLAUS_TAB_DEG0;
+        unsigned j = (unsigned)x; /* x >= 40: the windows lie inside the table (plaus_cal_ok) */
+        float f;
+        if (wi == 1u && !p->win[0].done) {
+            plaus_solve(c, &p->win[0]); /* A is complete: its fit on this sample, B's on a later one */
+        }
+        if (j > RW_PLAUS_TAB_N - 2u) {
+            j = RW_PLAUS_TAB_N - 2u;
+        }
+        f = p->f_tab[j] + (x - (float)j) * (p->f_tab[j + 1u] - p->f_tab[j]);
+        w->s_f += f;
+        w->s_ff += f * f;
+        w->s_p += p_pa;
+        w->s_fp += f * p_pa;
+        w->n++;
+    } else if (crank_deg >= c->tdc_deg1 && !p->win[1].done) {
+        /* the first sample past the windows: B's fit and the calibration checks, once a cycle */
+        if (!p->win[0].done) {
+            plaus_solve(c, &p->win[0]);
+        }
+        plaus_solve(c, &p->win[1]);
+        p->cal_flags = plaus_calibration(p, c);
+    }
+}
+
+/* the signal-level checks of a live signal: offset, gain, TDC (J1939-73 FMI 13, out of calibration) */
+static uint16_t plaus_calibration(rw_plaus_t *p, const rw_plaus_cal_t *c)
+{
+    const rw_plaus_win_t *a = &p->win[0], *b = &p->win[1];
+    uint16_t f = 0u;
+    if (!a->done || !b->done || !rw_isfinite_f32(a->a) || !rw_isfinite_f32(b->a) || p->lvl_n < c->min_win) {
+        return RW_PLAUS_F_MISSING; /* a window without enough samples */
+    }
+    /* pegging (Randolph 1990, SAE 900170; Brunt & Pond 1997, SAE 970036): the offset of the fitted
+     * polytrope, independent of the gain */
+    p->offset_pa = a->o;
+    if (rw_fabs_f32(a->o) > c->offset_max_pa) {
+        f |= RW_PLAUS_F_OFFSET;
+    }
+    /* gain: the pegged intake-stroke level is the charge-air pressure times the gain */
+    p->level_pa = p->lvl_sum_pa / (float)p->lvl_n - a->o;
+    if (rw_isfinite_f32(p->p_charge_pa)) {
+        if (rw_fabs_f32(p->level_pa / p->p_charge_pa - 1.0f) > c->gain_tol) {
+            f |= RW_PLAUS_F_GAIN;
+        }
+    } else if (p->level_pa < c->lvl_min_pa || p->level_pa > c->lvl_max_pa) {
+        f |= RW_PLAUS_F_GAIN;
+    }
+    /* TDC: on the right crank scale both windows lie on one polytrope, a_B = a_A; an angle offset
+     * distorts V most near TDC (and brings combustion into B when the labels run early) */
+    if (!(a->a > 0.0f)) {
+        f |= RW_PLAUS_F_TDC; /* no compression on this crank scale at all */
+        p->tdc_ratio = rw_nan_f32();
+    } else {
+        p->tdc_ratio = b->a / a->a;
+        if (rw_fabs_f32(p->tdc_ratio - 1.0f) > c->tdc_tol) {
+            f |= RW_PLAUS_F_TDC;
+        }
+    }
+    return f;
+}
+
+uint16_t rw_plaus_cycle_end(rw_plaus_t *p, uint32_t rejected, uint32_t order_rej)
+{
+    const rw_plaus_cal_t *c = p->cal;
+    uint16_t f = p->pending;
+    if (c == NULL) {
+        f = RW_PLAUS_F_START; /* no valid calibration: nothing is credited */
+    } else {
+        if (p->n_samples < c->min_samples || rejected != 0u) {
+            f |= RW_PLAUS_F_MISSING;
+        }
+        if (order_rej != 0u) {
+            f |= RW_PLAUS_F_CRANK;
+        }
+        if (p->n_samples == 0u || p->p_max_pa < c->p_zero_pa) {
+            f |= RW_PLAUS_F_DEAD; /* J1939-73 FMI 1: below the normal range, most severe */
+        } else if (p->p_max_pa - p->p_min_pa < c->range_frozen_pa) {
+            f |= RW_PLAUS_F_FROZEN; /* FMI 2: data erratic / incorrect (stuck) */
+        } else if (p->p_max_pa < c->p_dead_pa) {
+            f |= RW_PLAUS_F_DEAD;
+        } else if ((f & RW_PLAUS_F_START) == 0u) {
+            /* fitted on the first sample past the windows; none came (samples missing): fit now */
+            if (!p->win[1].done) {
+                if (!p->win[0].done) {
+                    plaus_solve(c, &p->win[0]);
+                }
+                plaus_solve(c, &p->win[1]);
+                p->cal_flags = plaus_calibration(p, c);
+            }
+            f |= p->cal_flags;
+        }
+        if (p->settle_left > 0u) {
+            p->settle_left--;
+            if ((f & RW_PLAUS_F_START) == 0u) {
+                f |= RW_PLAUS_F_SETTLE;
+            }
+        }
+    }
+    /* the bookkeeping of the last verdict, if the cycle had too few samples below the windows */
+    while (p->bk_i <= RW_PLAUS_BK_STEPS) {
+        plaus_bookkeep(p);
+    }
+    p->bk_i = 0u;
+    p->bk_flags = f;
+    p->bk_rec = p->have_verdict ? (uint16_t)(p->flags & (uint16_t)~f) : 0u;
+    p->flags = f;
+    p->have_verdict = 1u;
+    plaus_cycle_reset(p);
+    return f;
+}
