@@ -7,8 +7,14 @@
 
 /* DM1 codes per rw_fault_t (PROTOCOL.md "Faults") */
 static const uint32_t rw_fault_spn[RW_FAULT_N] = {520192u, 520193u, 190u, 175u, 639u,
-                                                  520194u, 520195u, 520196u, 520197u, 520198u, 520199u};
-static const uint8_t rw_fault_fmi[RW_FAULT_N] = {9u, 19u, 9u, 9u, 14u, 31u, 2u, 12u, 12u, 31u, 2u};
+                                                  520194u, 520195u, 520196u, 520197u, 520198u, 520199u,
+                                                  520200u, 520200u, 520200u, 520200u, 636u, 636u};
+static const uint8_t rw_fault_fmi[RW_FAULT_N] = {9u, 19u, 9u, 9u, 14u, 31u, 2u, 12u, 12u, 31u, 2u,
+                                                 1u, 2u, 13u, 9u, 13u, 2u};
+/* the plausibility verdict bits behind each of its faults (J1939-73 FMIs: docs/ESTIMATOR.md) */
+static const uint16_t rw_fault_plaus[RW_FAULT_N - RW_FAULT_PCYL_DEAD] = {
+    RW_PLAUS_F_DEAD, RW_PLAUS_F_FROZEN, RW_PLAUS_F_OFFSET | RW_PLAUS_F_GAIN, RW_PLAUS_F_MISSING,
+    RW_PLAUS_F_TDC, RW_PLAUS_F_CRANK};
 
 void rw_app_cfg_default(rw_app_cfg_t *cfg)
 {
@@ -296,7 +302,7 @@ static int fresh(uint64_t now, uint64_t t, uint8_t have, uint32_t timeout_us)
     return have && now >= t && now - t <= (uint64_t)timeout_us;
 }
 
-static void finish_cycle(rw_app_t *app, uint8_t incomplete)
+static void finish_cycle(rw_app_t *app, uint8_t incomplete, uint64_t now)
 {
     rw_msg_cycle_t m;
     rw_can_frame_t f;
@@ -306,10 +312,27 @@ static void finish_cycle(rw_app_t *app, uint8_t incomplete)
     m.p_max_crank_raw = rw_proto_crank_to_raw(app->cyc_p_max_deg);
     m.flags = incomplete ? RW_CYCLE_F_INCOMPLETE : 0u;
     m.counter = next_ctr(&app->ctr_cycle);
+    rw_app_collect_outputs(app);
+    if (app->est.model != NULL && app->est.model->plaus.flags != 0u) {
+        /* a flagged cycle (rw_plaus): it earned no wear; its ring results are not available and its
+         * sensor faults go to DM1 */
+        const uint16_t pf = app->est.model->plaus.flags;
+        uint32_t k, r;
+        m.flags |= RW_CYCLE_F_IMPLAUSIBLE;
+        for (k = (uint32_t)RW_FAULT_PCYL_DEAD; k < (uint32_t)RW_FAULT_N; ++k) {
+            if ((pf & rw_fault_plaus[k - (uint32_t)RW_FAULT_PCYL_DEAD]) != 0u) {
+                app->t_fault_us[k] = now;
+            }
+        }
+        for (r = 0u; r < RW_APP_MAX_RINGS; ++r) {
+            app->out.ring[r].h_min_m = rw_nan_f32();
+            app->out.ring[r].w_asp_max_n = rw_nan_f32();
+            app->out.ring[r].p_fric_mean_w = rw_nan_f32();
+        }
+    }
     if (rw_proto_enc_cycle(&m, app->cfg->sa, &f) == RW_OK) {
         txq_push(app, &f);
     }
-    rw_app_collect_outputs(app);
     if (app->out.valid) {
         queue_ring_outputs(app);
     }
@@ -470,6 +493,7 @@ static void push_samples(rw_app_t *app, const rw_msg_pcyl_t *m, uint64_t t_us, u
         if (tc != 1) {
             app_count(app, RW_DIAG_SAMPLE_TIME); /* a probation sample earns nothing either */
             app->t_fault_us[RW_FAULT_TIME] = now;
+            rw_est_mark_cycle(&app->est, RW_PLAUS_F_CRANK); /* the cycle in progress: a crank jump */
             rw_svc_event(app->svc, RW_EV_FAULT, RW_EV_FAULT_TIME, 0u, app->diag[RW_DIAG_SAMPLE_TIME]);
             if (tc == 0) {
                 continue;
@@ -486,7 +510,7 @@ static void push_samples(rw_app_t *app, const rw_msg_pcyl_t *m, uint64_t t_us, u
         time_commit(app, t_us);
         if (had_last && crank < prev) { /* the estimator's wrap rule: a cycle completed */
             float adv = crank - prev + 720.0f;
-            finish_cycle(app, (uint8_t)(gap_before || adv > app->cfg->est.max_step_deg));
+            finish_cycle(app, (uint8_t)(gap_before || adv > app->cfg->est.max_step_deg), now);
             app->cyc_p_max_pa = p;
             app->cyc_p_max_deg = crank;
         } else if (!had_last || p > app->cyc_p_max_pa) {
@@ -672,7 +696,7 @@ static void supervise(rw_app_t *app, uint64_t now)
 {
     const rw_app_cfg_t *c = app->cfg;
     rw_can_bus_t bus;
-    uint16_t act = 0u;
+    uint32_t act = 0u;
     uint32_t k;
     int pcyl_ok = fresh(now, app->t_pcyl_us, app->have_pcyl, c->pcyl_timeout_us);
     int speed_ok = fresh(now, app->t_speed_us, app->have_speed, c->speed_timeout_us);
@@ -721,37 +745,42 @@ static void supervise(rw_app_t *app, uint64_t now)
     app->et1_stale = st;
 
     if (app->pcyl_stale) {
-        act |= (uint16_t)(1u << RW_FAULT_PCYL_STALE);
+        act |= 1u << RW_FAULT_PCYL_STALE;
     }
     if (app->speed_stale) {
-        act |= (uint16_t)(1u << RW_FAULT_SPEED);
+        act |= 1u << RW_FAULT_SPEED;
     }
     if (app->et1_stale) {
-        act |= (uint16_t)(1u << RW_FAULT_OIL_T);
+        act |= 1u << RW_FAULT_OIL_T;
     }
     if (app->bus_state != (uint8_t)RW_CAN_STATE_ACTIVE || event_active(app, RW_FAULT_BUS, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_BUS);
+        act |= 1u << RW_FAULT_BUS;
     }
     if (event_active(app, RW_FAULT_PCYL_E2E, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_PCYL_E2E);
+        act |= 1u << RW_FAULT_PCYL_E2E;
     }
     if (event_active(app, RW_FAULT_RX_OVFL, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_RX_OVFL);
+        act |= 1u << RW_FAULT_RX_OVFL;
     }
     if (event_active(app, RW_FAULT_INPUT, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_INPUT);
+        act |= 1u << RW_FAULT_INPUT;
     }
     if (event_active(app, RW_FAULT_TIME, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_TIME);
+        act |= 1u << RW_FAULT_TIME;
     }
     if (rw_svc_fault(app->svc)) {
-        act |= (uint16_t)(1u << RW_FAULT_NVM);
+        act |= 1u << RW_FAULT_NVM;
     }
     if (rw_svc_entropy_fault(app->svc)) {
-        act |= (uint16_t)(1u << RW_FAULT_ENTROPY);
+        act |= 1u << RW_FAULT_ENTROPY;
     }
     if (rw_svc_events_unacked(app->svc) != 0u) {
-        act |= (uint16_t)(1u << RW_FAULT_EVENTS);
+        act |= 1u << RW_FAULT_EVENTS;
+    }
+    for (k = (uint32_t)RW_FAULT_PCYL_DEAD; k < (uint32_t)RW_FAULT_N; ++k) {
+        if (event_active(app, (rw_fault_t)k, now)) {
+            act |= 1u << k;
+        }
     }
     for (k = 0u; k < (uint32_t)RW_FAULT_N; ++k) {
         if ((act & (1u << k)) != 0u && (app->faults_active & (1u << k)) == 0u && app->fault_oc[k] < 126u) {
@@ -762,18 +791,18 @@ static void supervise(rw_app_t *app, uint64_t now)
     if (!pcyl_ok || !speed_ok) {
         app->state = RW_STATE_WAIT_INPUT;
     } else {
-        app->state = (act & (uint16_t)~(1u << RW_FAULT_EVENTS)) != 0u ? RW_STATE_DEGRADED : RW_STATE_RUNNING;
+        app->state = (act & ~(1u << RW_FAULT_EVENTS)) != 0u ? RW_STATE_DEGRADED : RW_STATE_RUNNING;
     }
 }
 
 /* ------------------------------------------------------------ scheduled transmissions */
 
-static uint8_t n_faults(uint16_t act)
+static uint8_t n_faults(uint32_t act)
 {
     uint8_t n = 0u;
     uint32_t k;
     for (k = 0u; k < (uint32_t)RW_FAULT_N; ++k) {
-        n = (uint8_t)(n + (((uint32_t)act >> k) & 1u));
+        n = (uint8_t)(n + ((act >> k) & 1u));
     }
     return n;
 }
@@ -852,6 +881,8 @@ static void queue_diag(rw_app_t *app)
     /* next index: the app counters, then the estimator's */
     if (app->diag_idx + 1u == (uint32_t)RW_DIAG_N_APP) {
         app->diag_idx = (uint8_t)RW_DIAG_EST_SAMPLES_OK;
+    } else if (app->diag_idx + 1u == (uint32_t)RW_DIAG_N_EST) {
+        app->diag_idx = (uint8_t)RW_DIAG_PLAUS_CYCLES;
     } else if (app->diag_idx + 1u >= (uint32_t)RW_DIAG_N_ALL) {
         app->diag_idx = 0u;
         app->diag_burst = 0u;
@@ -1003,8 +1034,20 @@ uint32_t rw_app_diag_value(const rw_app_t *app, uint32_t index)
     case RW_DIAG_EST_GAPS: return d->gaps;
     case RW_DIAG_EST_CYCLES: return d->cycles;
     case RW_DIAG_EST_CYCLES_INCOMPLETE: return d->cycles_incomplete;
-    default: return 0u;
+    default: break;
     }
+    if (app->est.model != NULL && index >= (uint32_t)RW_DIAG_PLAUS_CYCLES && index < (uint32_t)RW_DIAG_N_ALL) {
+        const rw_plaus_diag_t *pd = &app->est.model->plaus.diag;
+        if (index == (uint32_t)RW_DIAG_PLAUS_CYCLES) {
+            return pd->cycles;
+        }
+        if (index == (uint32_t)RW_DIAG_PLAUS_FLAGGED) {
+            return pd->flagged;
+        }
+        return index < (uint32_t)RW_DIAG_PLAUS_RECOVERED ? pd->hits[index - (uint32_t)RW_DIAG_PLAUS_HITS]
+                                                        : pd->recovered[index - (uint32_t)RW_DIAG_PLAUS_RECOVERED];
+    }
+    return 0u;
 }
 
 const char *rw_app_diag_name(uint32_t index)
@@ -1020,8 +1063,16 @@ const char *rw_app_diag_name(uint32_t index)
     if (index < (uint32_t)RW_DIAG_N_APP) {
         return names[index];
     }
-    if (index >= (uint32_t)RW_DIAG_EST_SAMPLES_OK && index < (uint32_t)RW_DIAG_N_ALL) {
+    static const char *const plaus_names[(size_t)RW_DIAG_N_ALL - (size_t)RW_DIAG_PLAUS_CYCLES] = {
+        "plaus_cycles",    "plaus_flagged",   "plaus_dead",      "plaus_frozen",    "plaus_offset",
+        "plaus_gain",      "plaus_tdc",       "plaus_missing",   "plaus_crank",     "plaus_start",
+        "plaus_settle",    "plaus_rec_dead",  "plaus_rec_frozen", "plaus_rec_offset", "plaus_rec_gain",
+        "plaus_rec_tdc",   "plaus_rec_missing", "plaus_rec_crank", "plaus_rec_start", "plaus_rec_settle"};
+    if (index >= (uint32_t)RW_DIAG_EST_SAMPLES_OK && index < (uint32_t)RW_DIAG_N_EST) {
         return est_names[index - (uint32_t)RW_DIAG_EST_SAMPLES_OK];
+    }
+    if (index >= (uint32_t)RW_DIAG_PLAUS_CYCLES && index < (uint32_t)RW_DIAG_N_ALL) {
+        return plaus_names[index - (uint32_t)RW_DIAG_PLAUS_CYCLES];
     }
     return NULL;
 }

@@ -77,8 +77,18 @@ typedef enum {
     RW_DIAG_EST_GAPS = 36,
     RW_DIAG_EST_CYCLES = 37,
     RW_DIAG_EST_CYCLES_INCOMPLETE = 38,
-    RW_DIAG_N_ALL = 39
+    RW_DIAG_N_EST = 39,
+    /* the cylinder-pressure plausibility's counters (rw_plaus_diag_t), from a fixed index */
+    RW_DIAG_PLAUS_CYCLES = 48,   /**< plausibility verdicts (completed cycles) */
+    RW_DIAG_PLAUS_FLAGGED = 49,  /**< cycles flagged (no wear credited, RING frames not available) */
+    RW_DIAG_PLAUS_HITS = 50,     /**< 50 + i: cycles with check i (RW_PLAUS_F_* bit i) */
+    RW_DIAG_PLAUS_RECOVERED = 59, /**< 59 + i: cycles with check i clear after one with it set */
+    RW_DIAG_N_ALL = 68
 } rw_diag_idx_t;
+
+RW_STATIC_ASSERT((unsigned)RW_DIAG_PLAUS_RECOVERED == (unsigned)RW_DIAG_PLAUS_HITS + RW_PLAUS_N_CHECKS &&
+                     (unsigned)RW_DIAG_N_ALL == (unsigned)RW_DIAG_PLAUS_RECOVERED + RW_PLAUS_N_CHECKS,
+                 rw_diag_plaus_block);
 
 /** DM1 faults (bit index in rw_app_t.faults_active), SPN / FMI in PROTOCOL.md. */
 typedef enum {
@@ -95,7 +105,15 @@ typedef enum {
                                   (a reset to zero, a service operation, a fault); informational: it
                                   does not make the state DEGRADED */
     RW_FAULT_TIME = 10,      /**< SPN 520199 FMI 2: samples dropped by the time check in the last window */
-    RW_FAULT_N = 11
+    /* cylinder-pressure plausibility (rw_plaus; docs/ESTIMATOR.md "Plausibility"): active while
+     * cycles are flagged and for fault_window_us after the last one */
+    RW_FAULT_PCYL_DEAD = 11,    /**< SPN 520200 FMI 1: no compression (dead sensor, reading 0) */
+    RW_FAULT_PCYL_FROZEN = 12,  /**< SPN 520200 FMI 2: stuck reading (range over the cycle ~0) */
+    RW_FAULT_PCYL_CAL = 13,     /**< SPN 520200 FMI 13: offset (pegging) or gain (intake level) out of calibration */
+    RW_FAULT_PCYL_MISSING = 14, /**< SPN 520200 FMI 9: samples missing in the cycle (gap, NaN run, too few) */
+    RW_FAULT_CRANK_TDC = 15,    /**< SPN 636 FMI 13: the crank angle's TDC reference out of calibration */
+    RW_FAULT_CRANK_JUMP = 16,   /**< SPN 636 FMI 2: the crank angle jumped (backwards, or the time check dropped it) */
+    RW_FAULT_N = 17
 } rw_fault_t;
 
 /** Configuration (const, normally in flash); rw_app_init checks every field. */
@@ -156,7 +174,7 @@ typedef struct {
     float cyc_p_max_pa;    /**< peak of the cycle in progress */
     float cyc_p_max_deg;
     uint16_t txq_head, txq_count;
-    uint16_t faults_active;    /**< bit per rw_fault_t */
+    uint32_t faults_active;    /**< bit per rw_fault_t */
     uint8_t fault_oc[RW_FAULT_N]; /**< occurrence counts (0..126) */
     uint8_t have_pcyl, have_speed, have_et1, pcyl_stale, speed_stale, et1_stale;
     uint8_t ctr_status, ctr_diag, ctr_cycle, ctr_ring, ctr_wear;

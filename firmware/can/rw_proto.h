@@ -213,6 +213,7 @@ rw_status_t rw_proto_enc_wear(const rw_msg_wear_t *m, uint8_t sa, rw_can_frame_t
 rw_status_t rw_proto_dec_wear(const rw_can_frame_t *f, rw_msg_wear_t *m);
 
 #define RW_CYCLE_F_INCOMPLETE 0x1u /**< the cycle contained a gap */
+#define RW_CYCLE_F_IMPLAUSIBLE 0x2u /**< the cycle failed the pressure plausibility: no wear, RING not available */
 /** Per-cycle summary, sent when a 720-deg cycle completes (input stage results). */
 typedef struct {
     uint16_t cycle;       /**< completed cycles (wraps at 65536) */

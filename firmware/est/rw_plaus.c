@@ -10,8 +10,8 @@
 static const rw_plaus_cal_t rw_plaus_cal_study_ = {
     13.0f,           /* compression_ratio */
     1.35f,           /* n_poly: Heywood 1988, 9.2 (1.3 .. 1.37 for the compression) */
-    240.0f, 310.0f,  /* pegging window A: 25 deg after IVC .. 50 deg before TDC */
-    310.0f, 345.0f,  /* window B: up to 10 deg before the start of combustion */
+    240.0f, 310.0f,  /* pegging window A: 25 deg after IVC .. 45 deg before the start of combustion */
+    430.0f, 485.0f,  /* window E: 15 deg after the end of combustion (SOC + 60 deg) .. 5 deg before EVO */
     90.0f, 180.0f,   /* intake level: exhaust valve closed (60 deg), intake open, before BDC */
     30.0e3f,         /* p_zero_pa: below any absolute cylinder pressure (vacuum of an intake stroke) */
     1.0e6f,          /* p_dead_pa: a motored compression from 0.5 bar abs reaches 1.6 MPa (13^1.35 x 0.5 bar) */
@@ -19,7 +19,7 @@ static const rw_plaus_cal_t rw_plaus_cal_study_ = {
     150.0e3f,        /* offset_max_pa: 3x the 50 kPa drift a healthy sensor may have */
     60.0e3f, 550.0e3f, /* lvl_min_pa, lvl_max_pa: 0.6 .. 5.5 bar abs */
     0.3f,            /* gain_tol */
-    0.15f,           /* tdc_tol */
+    250.0e3f,        /* tdc_max_pa */
     60u,             /* min_samples: the window schedule sends 176 a cycle, every degree 720 */
     4u,              /* settle_cycles: from the 5th cycle after power-on every ring's peak asperity load is within 5 % of its value after 12 cycles */
     5u,              /* min_win */
@@ -39,11 +39,12 @@ static int plaus_cal_ok(const rw_plaus_cal_t *c)
     const float t0 = (float)RW_PLAUS_TAB_DEG0, t1 = (float)(RW_PLAUS_TAB_DEG0 + RW_PLAUS_TAB_N - 1u);
     return rw_isfinite_f32(c->compression_ratio) && c->compression_ratio > 1.0f && c->compression_ratio < 40.0f &&
            c->n_poly > 1.0f && c->n_poly < 1.6f && c->peg_deg0 >= t0 && c->peg_deg0 < c->peg_deg1 &&
-           c->peg_deg1 <= c->tdc_deg0 && c->tdc_deg0 < c->tdc_deg1 && c->tdc_deg1 <= t1 && c->lvl_deg0 >= 0.0f &&
+           c->peg_deg1 <= t1 && c->exp_deg0 >= 720.0f - t1 && c->exp_deg0 < c->exp_deg1 &&
+           c->exp_deg1 <= 720.0f - t0 && c->lvl_deg0 >= 0.0f &&
            c->lvl_deg0 < c->lvl_deg1 && c->lvl_deg1 <= c->peg_deg0 && c->p_zero_pa >= 0.0f &&
            c->p_dead_pa > c->p_zero_pa && c->range_frozen_pa > 0.0f && c->offset_max_pa > 0.0f &&
            c->lvl_min_pa > 0.0f && c->lvl_max_pa > c->lvl_min_pa && c->gain_tol > 0.0f && c->gain_tol < 1.0f &&
-           c->tdc_tol > 0.0f && c->tdc_tol < 1.0f && c->min_win >= 3u && rw_isfinite_f32(c->lvl_max_pa) &&
+           c->tdc_max_pa > 0.0f && c->min_win >= 3u && rw_isfinite_f32(c->lvl_max_pa) &&
            rw_isfinite_f32(c->p_dead_pa) && rw_isfinite_f32(c->range_frozen_pa) && rw_isfinite_f32(c->offset_max_pa);
 }
 
@@ -114,7 +115,7 @@ rw_status_t rw_plaus_init(rw_plaus_t *p, const rw_plaus_cal_t *cal, float stroke
     p->p_charge_pa = rw_nan_f32();
     p->offset_pa = rw_nan_f32();
     p->level_pa = rw_nan_f32();
-    p->tdc_ratio = rw_nan_f32();
+    p->tdc_dpa = rw_nan_f32();
     p->flags = 0u;
     p->pending = RW_PLAUS_F_START;
     p->settle_left = 0u;
@@ -128,7 +129,7 @@ rw_status_t rw_plaus_init(rw_plaus_t *p, const rw_plaus_cal_t *cal, float stroke
     for (j = 0u; j < RW_PLAUS_TAB_N; ++j) {
         p->f_tab[j] = 0.0f;
     }
-    if (!plaus_cal_ok(cal) || cal->tdc_deg1 >= RW_PLAUS_WIN_END_DEG) {
+    if (!plaus_cal_ok(cal) || cal->exp_deg1 >= RW_PLAUS_WIN_END_DEG) {
         return RW_E_CONFIG;
     }
     for (j = 0u; j < RW_PLAUS_TAB_N; ++j) {
@@ -182,6 +183,23 @@ static void plaus_solve(const rw_plaus_cal_t *c, rw_plaus_win_t *w)
 
 static uint16_t plaus_calibration(rw_plaus_t *p, const rw_plaus_cal_t *c);
 
+/* one sample into a window's sums; table_deg in the table's range (compression side) */
+static void plaus_win_add(const rw_plaus_t *pc, rw_plaus_win_t *w, float table_deg, float p_pa)
+{
+    const float x = table_deg - (float)RW_PLAUS_TAB_DEG0;
+    unsigned j = (unsigned)x; /* x >= 0: the windows lie inside the table (plaus_cal_ok) */
+    float f;
+    if (j > RW_PLAUS_TAB_N - 2u) {
+        j = RW_PLAUS_TAB_N - 2u;
+    }
+    f = pc->f_tab[j] + (x - (float)j) * (pc->f_tab[j + 1u] - pc->f_tab[j]);
+    w->s_f += f;
+    w->s_ff += f * f;
+    w->s_p += p_pa;
+    w->s_fp += f * p_pa;
+    w->n++;
+}
+
 void rw_plaus_sample_win(rw_plaus_t *p, float crank_deg, float p_pa)
 {
     const rw_plaus_cal_t *c = p->cal;
@@ -191,31 +209,21 @@ void rw_plaus_sample_win(rw_plaus_t *p, float crank_deg, float p_pa)
     if (p->bk_i <= RW_PLAUS_BK_STEPS) {
         plaus_bookkeep(p);
     }
-    if (crank_deg < c->lvl_deg1) {
-        if (crank_deg >= c->lvl_deg0) {
+    if (crank_deg < c->peg_deg0) {
+        if (crank_deg >= c->lvl_deg0 && crank_deg < c->lvl_deg1) {
             p->lvl_sum_pa += p_pa;
             p->lvl_n++;
         }
-    } else if (crank_deg >= c->peg_deg0 && crank_deg < c->tdc_deg1) {
-        const unsigned wi = crank_deg < c->peg_deg1 ? 0u : 1u;
-        rw_plaus_win_t *w = &p->win[wi];
-        const float x = crank_deg - (float)RW_PLAUS_TAB_DEG0;
-        unsigned j = (unsigned)x; /* x >= 40: the windows lie inside the table (plaus_cal_ok) */
-        float f;
-        if (wi == 1u && !p->win[0].done) {
-            plaus_solve(c, &p->win[0]); /* A is complete: its fit on this sample, B's on a later one */
+    } else if (crank_deg < c->exp_deg0) {
+        if (crank_deg < c->peg_deg1) {
+            plaus_win_add(p, &p->win[0], crank_deg, p_pa);
+        } else if (!p->win[0].done) {
+            plaus_solve(c, &p->win[0]); /* the first sample past A: its fit */
         }
-        if (j > RW_PLAUS_TAB_N - 2u) {
-            j = RW_PLAUS_TAB_N - 2u;
-        }
-        f = p->f_tab[j] + (x - (float)j) * (p->f_tab[j + 1u] - p->f_tab[j]);
-        w->s_f += f;
-        w->s_ff += f * f;
-        w->s_p += p_pa;
-        w->s_fp += f * p_pa;
-        w->n++;
-    } else if (crank_deg >= c->tdc_deg1 && !p->win[1].done) {
-        /* the first sample past the windows: B's fit and the calibration checks, once a cycle */
+    } else if (crank_deg < c->exp_deg1) {
+        plaus_win_add(p, &p->win[1], 720.0f - crank_deg, p_pa); /* V(720 - theta) = V(theta) */
+    } else if (!p->win[1].done) {
+        /* the first sample past E: its fit and the calibration checks, once a cycle */
         if (!p->win[0].done) {
             plaus_solve(c, &p->win[0]);
         }
@@ -227,9 +235,9 @@ void rw_plaus_sample_win(rw_plaus_t *p, float crank_deg, float p_pa)
 /* the signal-level checks of a live signal: offset, gain, TDC (J1939-73 FMI 13, out of calibration) */
 static uint16_t plaus_calibration(rw_plaus_t *p, const rw_plaus_cal_t *c)
 {
-    const rw_plaus_win_t *a = &p->win[0], *b = &p->win[1];
+    const rw_plaus_win_t *a = &p->win[0], *b = &p->win[1]; /* compression, expansion */
     uint16_t f = 0u;
-    if (!a->done || !b->done || !rw_isfinite_f32(a->a) || !rw_isfinite_f32(b->a) || p->lvl_n < c->min_win) {
+    if (!a->done || !b->done || !rw_isfinite_f32(a->o) || !rw_isfinite_f32(b->o) || p->lvl_n < c->min_win) {
         return RW_PLAUS_F_MISSING; /* a window without enough samples */
     }
     /* pegging (Randolph 1990, SAE 900170; Brunt & Pond 1997, SAE 970036): the offset of the fitted
@@ -247,16 +255,12 @@ static uint16_t plaus_calibration(rw_plaus_t *p, const rw_plaus_cal_t *c)
     } else if (p->level_pa < c->lvl_min_pa || p->level_pa > c->lvl_max_pa) {
         f |= RW_PLAUS_F_GAIN;
     }
-    /* TDC: on the right crank scale both windows lie on one polytrope, a_B = a_A; an angle offset
-     * distorts V most near TDC (and brings combustion into B when the labels run early) */
-    if (!(a->a > 0.0f)) {
-        f |= RW_PLAUS_F_TDC; /* no compression on this crank scale at all */
-        p->tdc_ratio = rw_nan_f32();
-    } else {
-        p->tdc_ratio = b->a / a->a;
-        if (rw_fabs_f32(p->tdc_ratio - 1.0f) > c->tdc_tol) {
-            f |= RW_PLAUS_F_TDC;
-        }
+    /* TDC: a sensor offset is the same in the compression and in the expansion, an angle offset
+     * moves the two pegged offsets apart (V is under- or overestimated before TDC and the opposite
+     * after it): ~40 kPa per degree on the study engine at full load */
+    p->tdc_dpa = a->o - b->o;
+    if (rw_fabs_f32(p->tdc_dpa) > c->tdc_max_pa) {
+        f |= RW_PLAUS_F_TDC;
     }
     return f;
 }

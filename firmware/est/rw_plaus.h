@@ -2,8 +2,8 @@
  * @file rw_plaus.h
  * @brief Cylinder-pressure plausibility per engine cycle (docs/ESTIMATOR.md "Plausibility"):
  *        dead, frozen or stuck sensor, offset (thermodynamic pegging), gain (the pegged
- *        intake-stroke level against the charge-air pressure), TDC offset (the polytrope of
- *        the compression in two windows), missing or rejected samples, crank jumps, and the
+ *        intake-stroke level against the charge-air pressure), TDC offset (the pegging offsets
+ *        of the compression and of the expansion disagree), missing or rejected samples, crank jumps, and the
  *        first cycles after power-on or a resynchronisation.  A cycle with any flag earns no
  *        wear (rw_est.c holds its wear back until the verdict) and its RING frames are sent
  *        as not available (rw_app.c).
@@ -30,7 +30,7 @@
 #define RW_PLAUS_F_FROZEN 0x002u  /**< stuck: range (max - min) over the cycle below range_frozen_pa */
 #define RW_PLAUS_F_OFFSET 0x004u  /**< pegging offset |o| above offset_max_pa */
 #define RW_PLAUS_F_GAIN 0x008u    /**< pegged intake level off the charge-air pressure (or its range) */
-#define RW_PLAUS_F_TDC 0x010u     /**< the compression is no polytrope on the crank scale: TDC offset */
+#define RW_PLAUS_F_TDC 0x010u     /**< compression and expansion peg to different offsets: TDC offset */
 #define RW_PLAUS_F_MISSING 0x020u /**< a gap, too few samples, or samples rejected (NaN, range) */
 #define RW_PLAUS_F_CRANK 0x040u   /**< crank angle went backwards or the stream restarted mid-cycle */
 #define RW_PLAUS_F_START 0x080u   /**< the cycle did not start at its beginning (power-on, resync) */
@@ -40,16 +40,17 @@
 /** Bookkeeping steps of a verdict, one per sample of the next cycle (counters, windows' reset). */
 #define RW_PLAUS_BK_STEPS (RW_PLAUS_N_CHECKS + 1u)
 
-/** Degrees of the compression table: every degree of [RW_PLAUS_TAB_DEG0, + RW_PLAUS_TAB_N). */
+/** Degrees of the volume table: every degree of [RW_PLAUS_TAB_DEG0, + RW_PLAUS_TAB_N); the
+ *  expansion at 720 - theta (V is symmetric about TDC). */
 #define RW_PLAUS_TAB_DEG0 200u
-#define RW_PLAUS_TAB_N 151u /**< 200 .. 350 deg */
+#define RW_PLAUS_TAB_N 151u /**< 200 .. 350 deg (expansion 370 .. 520 deg) */
 
 /** Calibration (const, flash).  rw_plaus_cal_default() gives the study engine's. */
 typedef struct {
     float compression_ratio; /**< geometric compression ratio (V_BDC / V_TDC), > 1 */
     float n_poly;            /**< polytropic exponent of the fit, (1, 1.6) (1.35: Heywood 1988, 9.2) */
-    float peg_deg0, peg_deg1; /**< pegging window in the compression [deg], after IVC (A) */
-    float tdc_deg0, tdc_deg1; /**< second window, towards TDC and before the start of combustion (B) */
+    float peg_deg0, peg_deg1; /**< pegging window in the compression [deg], after IVC and before combustion (A) */
+    float exp_deg0, exp_deg1; /**< pegging window in the expansion [deg], after combustion and before EVO (E) */
     float lvl_deg0, lvl_deg1; /**< intake-stroke window for the level [deg] (intake valve open, exhaust closed) */
     float p_zero_pa;         /**< a reading whose peak is below this is no cylinder at all (open / short) */
     float p_dead_pa;         /**< peak below this: no compression (dead sensor) */
@@ -57,7 +58,7 @@ typedef struct {
     float offset_max_pa;     /**< |pegging offset| above this: offset fault */
     float lvl_min_pa, lvl_max_pa; /**< plausible pegged intake level without a charge-air pressure [Pa abs] */
     float gain_tol;          /**< |level / charge-air - 1| above this: gain fault (charge-air pressure known) */
-    float tdc_tol;           /**< |a_B / a_A - 1| above this: TDC offset */
+    float tdc_max_pa;        /**< |offset_A - offset_E| above this: TDC offset [Pa] */
     uint16_t min_samples;    /**< fewer accepted samples in a cycle: missing */
     uint8_t settle_cycles;   /**< cycles after power-on flagged SETTLE (the model's start-up transient) */
     uint8_t min_win;         /**< fewest samples a window's fit needs (else the cycle is MISSING) */
@@ -84,13 +85,13 @@ typedef struct {
 typedef struct {
     const rw_plaus_cal_t *cal;
     float f_tab[RW_PLAUS_TAB_N]; /**< (V / V_c)^-n at every degree of the table */
-    rw_plaus_win_t win[2];       /**< A (pegging), B (towards TDC) */
+    rw_plaus_win_t win[2];       /**< A (compression), E (expansion) */
     float p_min_pa, p_max_pa;    /**< over the cycle */
     float lvl_sum_pa;            /**< intake window: sum of p */
     float p_charge_pa;           /**< charge-air pressure [Pa abs] (NaN: unknown) */
     float offset_pa;             /**< last pegging offset [Pa] (NaN when not fitted) */
     float level_pa;              /**< last pegged intake level [Pa abs] (NaN when not measured) */
-    float tdc_ratio;             /**< last a_B / a_A (NaN when not fitted) */
+    float tdc_dpa;               /**< last offset_A - offset_E [Pa] (NaN when not fitted) */
     uint16_t n_samples;          /**< accepted this cycle */
     uint16_t lvl_n;              /**< in the intake window */
     uint16_t flags;              /**< verdict of the last completed cycle (RW_PLAUS_F_*) */
@@ -131,7 +132,7 @@ void rw_plaus_set_charge(rw_plaus_t *p, float p_charge_pa);
 void rw_plaus_sample_win(rw_plaus_t *p, float crank_deg, float p_pa);
 
 /** The crank angle below which rw_plaus_sample_win has work (the windows and the fits) [deg]. */
-#define RW_PLAUS_WIN_END_DEG 360.0f
+#define RW_PLAUS_WIN_END_DEG 500.0f
 
 /** One accepted sample of the cycle in progress.  O(1): count, range, and below
  *  RW_PLAUS_WIN_END_DEG the windows (inline: on the estimator's sample path). */
