@@ -299,8 +299,9 @@ static inline void est_merge_one(uint16_t *pend, float *acc)
 }
 
 /* merge (previous cycle good) or drop (flagged) the pending wear of degrees [m->merge_deg, to) of
- * every ring; a merge that would exceed RW_EST_MERGE_MAX_DEG (after a gap) leaves the skipped
- * degrees to the cycle in progress, whose verdict the gap has already made a flag */
+ * every ring; a merge that would exceed RW_EST_MERGE_MAX_DEG (after a gap or a first sample
+ * mid-cycle) leaves the skipped degrees to the cycle in progress, which it flags (START: the gap
+ * has marked it MISSING already) */
 static void est_wear_merge(rw_est_model_t *m, unsigned to)
 {
     unsigned j = m->merge_deg, r;
@@ -308,7 +309,8 @@ static void est_wear_merge(rw_est_model_t *m, unsigned to)
         return;
     }
     if (to > j + RW_EST_MERGE_MAX_DEG) {
-        rw_plaus_mark(&m->plaus, RW_PLAUS_F_MISSING);
+        /* (a gap has marked the cycle MISSING already; a first step mid-cycle, START) */
+        rw_plaus_mark(&m->plaus, RW_PLAUS_F_START);
         m->merge_deg = (uint16_t)to;
         return;
     }

@@ -6,6 +6,8 @@
 #include "rw_app.h"
 #include "rw_math.h"
 #include "rw_model_tests.h"
+#include "rw_cal_study.h"
+#include "rw_trace_study.h"
 
 #define RAW_PER_MS 315u /* 1050 rpm = 6.3 deg/ms = 315 x 0.02 deg */
 
@@ -35,6 +37,10 @@ typedef struct {
     rw_msg_dm1_t dm1;
     uint32_t diag[RW_DIAG_N_ALL];
     uint32_t dm1_spn_seen[8];
+    uint8_t p_mode;            /* pressure: 0 the test bump, 1 the study cycle, 2 a dead sensor (0 Pa) */
+    uint32_t dm1_pcyl_fmis;    /* FMIs seen in DM1 frames with SPN 520200 (bit per FMI) */
+    uint32_t n_ring_na;        /* RING frames with every value not available */
+    uint32_t n_cycle_implausible; /* CYCLE frames flagged implausible */
 } rig_t;
 
 static rig_t g_rig;
@@ -73,6 +79,18 @@ static void rig_init(rig_t *r, int fd)
     for (i = 0u; i < 8u; ++i) {
         r->dm1_spn_seen[i] = 0u;
     }
+    r->p_mode = 0u;
+    r->dm1_pcyl_fmis = 0u;
+    r->n_ring_na = 0u;
+    r->n_cycle_implausible = 0u;
+}
+
+static float rig_p_pa(const rig_t *r, uint32_t raw)
+{
+    if (r->p_mode == 1u) {
+        return rw_cal_study_trace_pa[(raw % 36000u) / 50u]; /* slots every 1 deg (step code 2) */
+    }
+    return r->p_mode == 2u ? 0.0f : test_p_pa(raw);
 }
 
 static void send_pcyl_frame(rig_t *r)
@@ -90,7 +108,7 @@ static void send_pcyl_frame(rig_t *r)
     for (i = 0u; i < RW_PROTO_PCYL_FD_SLOTS; ++i) {
         m.p_raw[i] = (r->bad_every != 0u && r->n_pcyl % r->bad_every == 0u)
                          ? 60000u /* 30 MPa: the estimator rejects it */
-                         : rw_proto_p_to_raw(test_p_pa(r->sent_raw + 50u * i));
+                         : rw_proto_p_to_raw(rig_p_pa(r, r->sent_raw + 50u * i));
     }
     r->ctr = (uint8_t)((r->ctr + 1u) % 15u);
     (void)rw_proto_enc_pcyl(&m, r->fd, RW_SA_ENGINE, &f);
@@ -113,17 +131,23 @@ static void drain_engine_rx(rig_t *r)
             r->n_status++;
         } else if (pgn == RW_PGN_CYCLE && rw_proto_dec_cycle(&f, &r->cycle) == RW_OK) {
             r->n_cycle++;
+            r->n_cycle_implausible += (r->cycle.flags & RW_CYCLE_F_IMPLAUSIBLE) != 0u;
         } else if (pgn == RW_PGN_DIAG && rw_proto_dec_diag(&f, &d) == RW_OK && d.index < RW_DIAG_N_ALL) {
             r->n_diag++;
             r->diag[d.index] = d.value;
         } else if (pgn == RW_PGN_DM1 && rw_proto_dec_dm1(&f, &r->dm1) == RW_OK) {
             r->n_dm1++;
+            if (r->dm1.spn == 520200u) {
+                r->dm1_pcyl_fmis |= 1u << (r->dm1.fmi & 31u);
+            }
             if (r->dm1.spn != 0u) {
                 r->dm1_spn_seen[(r->dm1.spn == 190u ? 2u : (r->dm1.spn == 639u ? 4u : (r->dm1.spn & 7u)))] =
                     r->dm1.spn;
             }
         } else if (pgn == RW_PGN_RING && rw_proto_dec_ring(&f, &rr) == RW_OK) {
             r->n_ring++;
+            r->n_ring_na += !rw_isfinite_f32(rr.h_min_m) && !rw_isfinite_f32(rr.w_asp_max_n) &&
+                            !rw_isfinite_f32(rr.p_fric_mean_w);
         } else if (pgn == RW_PGN_WEAR && rw_proto_dec_wear(&f, &w) == RW_OK) {
             r->n_wear++;
         } else {
@@ -509,6 +533,43 @@ static void test_app_random_pcyl_flood(void)
     }
 }
 
+/* A dead cylinder-pressure sensor through the whole ECU (docs/ESTIMATOR.md "Plausibility"): with the
+ * estimator attached, the study cycle runs clean (no plausibility fault once the model has settled,
+ * RING frames with values); the sensor reads 0 Pa: DM1 SPN 520200 FMI 1, CYCLE flagged implausible,
+ * RING frames not available, STATE degraded; the sensor back: the fault clears after the fault window
+ * and its recovery is counted (DIAG plaus_rec_dead). */
+static rw_est_model_t g_app_model;
+
+static void test_app_dead_sensor_dm1(void)
+{
+    rig_t *r = &g_rig;
+    uint32_t ring0, na0, dead_bit = 1u << RW_FAULT_PCYL_DEAD;
+    rig_init(r, 0);
+    r->p_mode = 1u;
+    RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
+    RW_CHECK(rw_est_attach(&r->app.est, &g_app_model) == RW_OK);
+    rig_run(r, 2000u); /* 17 cycles: START, SETTLE x3, then plausible */
+    RW_CHECK(g_app_model.plaus.flags == 0u && (r->app.faults_active & ~((1u << RW_FAULT_PCYL_DEAD) - 1u)) == 0u);
+    RW_CHECK(r->n_ring == 5u * 17u && r->n_ring_na == 5u * 4u); /* the first four cycles: not available */
+    RW_CHECK(r->n_cycle_implausible == 4u && r->dm1_pcyl_fmis == 0u);
+    ring0 = r->n_ring;
+    na0 = r->n_ring_na;
+    r->p_mode = 2u; /* dead */
+    rig_run(r, 2000u);
+    RW_CHECK((g_app_model.plaus.flags & RW_PLAUS_F_DEAD) != 0u && (r->app.faults_active & dead_bit) != 0u);
+    RW_CHECK((r->dm1_pcyl_fmis & (1u << 1)) != 0u); /* SPN 520200 FMI 1 on the bus */
+    RW_CHECK(r->app.state == RW_STATE_DEGRADED);
+    /* every RING frame since the first dead cycle not available (one cycle closes on a live start) */
+    RW_CHECK(r->n_ring - ring0 >= 5u * 16u && r->n_ring_na - na0 >= r->n_ring - ring0 - 5u);
+    r->p_mode = 1u; /* back */
+    rig_run(r, 3000u);
+    RW_CHECK(g_app_model.plaus.flags == 0u && (r->app.faults_active & dead_bit) == 0u);
+    RW_CHECK(r->dm1.spn == 0u && r->app.state == RW_STATE_RUNNING);
+    RW_CHECK(rw_app_diag_value(&r->app, (uint32_t)RW_DIAG_PLAUS_RECOVERED) >= 1u); /* plaus_rec_dead */
+    RW_CHECK(r->diag[RW_DIAG_PLAUS_HITS] >= 16u); /* plaus_dead as sent in DIAG */
+}
+
 void rw_tests_app(void)
 {
     RW_RUN(test_app_init_checks);
@@ -519,4 +580,5 @@ void rw_tests_app(void)
     RW_RUN(test_app_outputs_hook);
     RW_RUN(test_app_time_check);
     RW_RUN(test_app_random_pcyl_flood);
+    RW_RUN(test_app_dead_sensor_dm1);
 }
