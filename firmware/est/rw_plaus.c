@@ -19,7 +19,7 @@ static const rw_plaus_cal_t rw_plaus_cal_study_ = {
     150.0e3f,        /* offset_max_pa: 3x the 50 kPa drift a healthy sensor may have */
     60.0e3f, 550.0e3f, /* lvl_min_pa, lvl_max_pa: 0.6 .. 5.5 bar abs */
     0.3f,            /* gain_tol */
-    250.0e3f,        /* tdc_max_pa */
+    0.09f,           /* tdc_max_rel: 1.4 x the largest of 3958 healthy variant cycles (0.065) */
     60u,             /* min_samples: the window schedule sends 176 a cycle, every degree 720 */
     4u,              /* settle_cycles: from the 5th cycle after power-on every ring's peak asperity load is within 5 % of its value after 12 cycles */
     5u,              /* min_win */
@@ -44,7 +44,7 @@ static int plaus_cal_ok(const rw_plaus_cal_t *c)
            c->lvl_deg0 < c->lvl_deg1 && c->lvl_deg1 <= c->peg_deg0 && c->p_zero_pa >= 0.0f &&
            c->p_dead_pa > c->p_zero_pa && c->range_frozen_pa > 0.0f && c->offset_max_pa > 0.0f &&
            c->lvl_min_pa > 0.0f && c->lvl_max_pa > c->lvl_min_pa && c->gain_tol > 0.0f && c->gain_tol < 1.0f &&
-           c->tdc_max_pa > 0.0f && c->min_win >= 3u && rw_isfinite_f32(c->lvl_max_pa) &&
+           c->tdc_max_rel > 0.0f && c->tdc_max_rel < 1.0f && c->min_win >= 3u && rw_isfinite_f32(c->lvl_max_pa) &&
            rw_isfinite_f32(c->p_dead_pa) && rw_isfinite_f32(c->range_frozen_pa) && rw_isfinite_f32(c->offset_max_pa);
 }
 
@@ -116,6 +116,7 @@ rw_status_t rw_plaus_init(rw_plaus_t *p, const rw_plaus_cal_t *cal, float stroke
     p->offset_pa = rw_nan_f32();
     p->level_pa = rw_nan_f32();
     p->tdc_dpa = rw_nan_f32();
+    p->tdc_rel = rw_nan_f32();
     p->flags = 0u;
     p->pending = RW_PLAUS_F_START;
     p->settle_left = 0u;
@@ -257,10 +258,16 @@ static uint16_t plaus_calibration(rw_plaus_t *p, const rw_plaus_cal_t *c)
     }
     /* TDC: a sensor offset is the same in the compression and in the expansion, an angle offset
      * moves the two pegged offsets apart (V is under- or overestimated before TDC and the opposite
-     * after it): ~40 kPa per degree on the study engine at full load */
-    p->tdc_dpa = a->o - b->o;
-    if (rw_fabs_f32(p->tdc_dpa) > c->tdc_max_pa) {
-        f |= RW_PLAUS_F_TDC;
+     * after it), in proportion to the pressures of the windows: the difference relative to the sum
+     * of the two windows' mean pegged pressures (as are the noise of a reading and the bias of a
+     * polytropic exponent off the fit's) */
+    {
+        const float la = a->s_p / (float)a->n - a->o, le = b->s_p / (float)b->n - b->o;
+        p->tdc_dpa = a->o - b->o;
+        p->tdc_rel = la + le > 0.0f ? p->tdc_dpa / (la + le) : rw_nan_f32();
+        if (!(rw_fabs_f32(p->tdc_rel) <= c->tdc_max_rel)) {
+            f |= RW_PLAUS_F_TDC;
+        }
     }
     return f;
 }

@@ -58,7 +58,7 @@ typedef struct {
     float offset_max_pa;     /**< |pegging offset| above this: offset fault */
     float lvl_min_pa, lvl_max_pa; /**< plausible pegged intake level without a charge-air pressure [Pa abs] */
     float gain_tol;          /**< |level / charge-air - 1| above this: gain fault (charge-air pressure known) */
-    float tdc_max_pa;        /**< |offset_A - offset_E| above this: TDC offset [Pa] */
+    float tdc_max_rel;       /**< |offset_A - offset_E| / (mean pegged p_A + p_E) above this: TDC offset */
     uint16_t min_samples;    /**< fewer accepted samples in a cycle: missing */
     uint8_t settle_cycles;   /**< cycles after power-on flagged SETTLE (the model's start-up transient) */
     uint8_t min_win;         /**< fewest samples a window's fit needs (else the cycle is MISSING) */
@@ -92,6 +92,7 @@ typedef struct {
     float offset_pa;             /**< last pegging offset [Pa] (NaN when not fitted) */
     float level_pa;              /**< last pegged intake level [Pa abs] (NaN when not measured) */
     float tdc_dpa;               /**< last offset_A - offset_E [Pa] (NaN when not fitted) */
+    float tdc_rel;               /**< the same relative to the windows' mean pegged pressures */
     uint16_t n_samples;          /**< accepted this cycle */
     uint16_t lvl_n;              /**< in the intake window */
     uint16_t flags;              /**< verdict of the last completed cycle (RW_PLAUS_F_*) */
