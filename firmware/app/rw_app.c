@@ -4,6 +4,7 @@
 #include "rw_math.h"
 
 #define RW_APP_NEVER UINT64_MAX
+#define RW_APP_P_AMBIENT_PA 101325.0f /* standard atmosphere: IC1 SPN 102 is gauge */
 
 /* DM1 codes per rw_fault_t (PROTOCOL.md "Faults") */
 static const uint32_t rw_fault_spn[RW_FAULT_N] = {520192u, 520193u, 190u, 175u, 639u,
@@ -41,6 +42,7 @@ void rw_app_cfg_default(rw_app_cfg_t *cfg)
     cfg->pcyl_timeout_us = 50000u;   /* 315 deg at 1050 rpm */
     cfg->speed_timeout_us = 100000u; /* 5 EEC1 periods */
     cfg->et1_timeout_us = 3000000u;  /* 3 ET1 periods */
+    cfg->ic1_timeout_us = 1500000u;  /* 3 IC1 periods (500 ms) */
     cfg->fault_window_us = 1000000u;
     cfg->status_period_us = 100000u;
     cfg->diag_period_us = 50000u;    /* 35 counters in 1.75 s (bus load budget, PROTOCOL.md) */
@@ -53,7 +55,8 @@ static int cfg_ok(const rw_app_cfg_t *c)
     return c->e2e_max_delta >= 1u && c->e2e_max_delta <= 14u && c->rx_budget >= 1u &&
            c->rx_budget <= 1024u && c->pcyl_timeout_us >= 1000u && c->pcyl_timeout_us <= 10000000u &&
            c->speed_timeout_us >= 1000u && c->speed_timeout_us <= 10000000u && c->et1_timeout_us >= 1000u &&
-           c->et1_timeout_us <= 60000000u && c->fault_window_us >= 1000u && c->fault_window_us <= 60000000u &&
+           c->et1_timeout_us <= 60000000u && c->ic1_timeout_us >= 1000u && c->ic1_timeout_us <= 60000000u &&
+           c->fault_window_us >= 1000u && c->fault_window_us <= 60000000u &&
            c->status_period_us >= 1000u && c->diag_period_us >= 1000u && c->dm1_period_us >= 1000u &&
            c->wear_period_us >= 1000u && c->status_period_us <= 10000000u && c->diag_period_us <= 10000000u &&
            c->dm1_period_us <= 10000000u && c->wear_period_us <= 10000000u && c->sa != c->engine_sa &&
@@ -88,7 +91,7 @@ static void app_reset(rw_app_t *app)
 rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can_t *can,
                         const rw_hal_time_t *time)
 {
-    rw_can_filter_t filt[7];
+    rw_can_filter_t filt[8];
     uint32_t pgns[4] = {RW_PGN_PCYL, RW_PGN_PCYL_FD, RW_PGN_EEC1, RW_PGN_ET1};
     uint32_t i;
     if (app == NULL) {
@@ -130,7 +133,9 @@ rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can
     filt[5].id = RW_J1939_ID(0u, RW_PGN_REQUEST | 0xFFu, 0u);
     filt[6] = filt[0];
     filt[6].id = RW_J1939_ID(0u, RW_PGN_SVC_CMD, 0u); /* service commands, any source */
-    if (app->can.set_filters(app->can.ctx, filt, 7u) < 0) {
+    filt[7] = filt[0];
+    filt[7].id = RW_J1939_ID(0u, RW_PGN_IC1, 0u); /* boost pressure for the plausibility's gain check */
+    if (app->can.set_filters(app->can.ctx, filt, 8u) < 0) {
         return RW_E_IO;
     }
     return RW_OK;
@@ -646,7 +651,7 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         rw_svc_rx(app->svc, f, now);
         return;
     }
-    if (pgn != RW_PGN_PCYL && pgn != RW_PGN_PCYL_FD && pgn != RW_PGN_EEC1 && pgn != RW_PGN_ET1) {
+    if (pgn != RW_PGN_PCYL && pgn != RW_PGN_PCYL_FD && pgn != RW_PGN_EEC1 && pgn != RW_PGN_ET1 && pgn != RW_PGN_IC1) {
         app_count(app, RW_DIAG_UNKNOWN);
         return;
     }
@@ -664,6 +669,17 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
             app->speed_rpm = m.speed_rpm;
             app->t_speed_us = now;
             app->have_speed = 1u;
+        }
+    } else if (pgn == RW_PGN_IC1) {
+        rw_msg_ic1_t m;
+        if (rw_proto_dec_ic1(f, &m) != RW_OK) {
+            app_count(app, RW_DIAG_DLC_ERROR);
+        } else if (m.boost_ok) {
+            /* absolute = gauge + the standard atmosphere (the ambient pressure, SPN 108, is not received) */
+            app->p_boost_pa = m.boost_pa;
+            app->t_ic1_us = now;
+            app->have_ic1 = 1u;
+            rw_est_set_charge(&app->est, m.boost_pa + RW_APP_P_AMBIENT_PA);
         }
     } else if (pgn == RW_PGN_ET1) {
         rw_msg_et1_t m;
@@ -743,6 +759,10 @@ static void supervise(rw_app_t *app, uint64_t now)
         app_count(app, RW_DIAG_ET1_STALE);
     }
     app->et1_stale = st;
+    if (app->have_ic1 && !fresh(now, app->t_ic1_us, app->have_ic1, c->ic1_timeout_us)) {
+        app->have_ic1 = 0u; /* stale: the gain check falls back to the level's range */
+        rw_est_set_charge(&app->est, rw_nan_f32());
+    }
 
     if (app->pcyl_stale) {
         act |= 1u << RW_FAULT_PCYL_STALE;

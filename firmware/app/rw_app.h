@@ -134,6 +134,7 @@ typedef struct {
     uint32_t dm1_period_us;     /**< DM1 period (one DTC per frame, rotating) */
     uint32_t wear_period_us;    /**< one WEAR entry per period (when outputs are valid) */
     uint32_t time_slack_us;     /**< time check: crank phase may lead / lag the clock by this, 1 ms .. 1 s */
+    uint32_t ic1_timeout_us;    /**< IC1 boost pressure is stale after this (the gain check then uses the level's range) */
 } rw_app_cfg_t;
 
 /** The defaults of PROTOCOL.md for the study engine (stroke 290 mm, rod 570 mm). */
@@ -205,6 +206,11 @@ typedef struct {
     uint8_t tc_prob;       /**< in probation (nothing earns until the stream keeps time again) */
     uint8_t tc_pend_prob;
     uint8_t tc_started;    /**< a stream was seen since the power-up (later ones start on probation) */
+    /* the charge-air pressure for the pressure plausibility's gain check (IC1 SPN 102) */
+    uint8_t have_ic1;      /**< a valid boost pressure received (and not yet stale) */
+    uint8_t pad_ic1_[3];
+    float p_boost_pa;      /**< last IC1 SPN 102 boost pressure, gauge [Pa] */
+    uint64_t t_ic1_us;     /**< its receive time */
 } rw_app_t;
 /* 3 KiB of loop state + 2.2 KiB for carrying the estimator wear into the record */
 RW_STATIC_ASSERT(sizeof(rw_app_t) <= 6144, rw_app_t_fits_budget);

@@ -352,6 +352,38 @@ rw_status_t rw_proto_dec_et1(const rw_can_frame_t *f, rw_msg_et1_t *m)
     return RW_OK;
 }
 
+rw_status_t rw_proto_enc_ic1(const rw_msg_ic1_t *m, uint8_t sa, rw_can_frame_t *f)
+{
+    if (m == NULL || f == NULL) {
+        return RW_E_ARG;
+    }
+    frame_init(f, RW_PRIO_ET1, RW_PGN_IC1, sa, 8u, 0u);
+    if (m->boost_ok && rw_isfinite_f32(m->boost_pa)) {
+        f->data[1] = (uint8_t)round_u32(clampf(m->boost_pa / RW_PROTO_BOOST_PA_PER_BIT, 0.0f, 250.0f));
+    }
+    return RW_OK;
+}
+
+rw_status_t rw_proto_dec_ic1(const rw_can_frame_t *f, rw_msg_ic1_t *m)
+{
+    rw_status_t st;
+    if (f == NULL || m == NULL) {
+        return RW_E_ARG;
+    }
+    m->boost_pa = 0.0f;
+    m->boost_ok = 0u;
+    m->pad_[0] = m->pad_[1] = m->pad_[2] = 0u;
+    st = frame_check(f, RW_PGN_IC1, 8u, 0);
+    if (st != RW_OK) {
+        return st;
+    }
+    if (f->data[1] <= 250u) {
+        m->boost_pa = (float)f->data[1] * RW_PROTO_BOOST_PA_PER_BIT;
+        m->boost_ok = 1u;
+    }
+    return RW_OK;
+}
+
 rw_status_t rw_proto_enc_request(uint32_t pgn, uint8_t da, uint8_t sa, rw_can_frame_t *f)
 {
     if (f == NULL || pgn > 0x3FFFFu) {

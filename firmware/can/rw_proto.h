@@ -43,6 +43,7 @@
 #define RW_PGN_REQUEST 59904u /**< 0xEA00, PDU1, 3-byte payload = requested PGN */
 #define RW_PGN_EEC1 61444u    /**< 0xF004 electronic engine controller 1 */
 #define RW_PGN_ET1 65262u     /**< 0xFEEE engine temperature 1 */
+#define RW_PGN_IC1 65270u     /**< 0xFEF6 inlet / exhaust conditions 1 (SPN 102 boost pressure) */
 #define RW_PGN_DM1 65226u     /**< 0xFECA active diagnostic trouble codes */
 #define RW_PGN_PCYL 65296u    /**< 0xFF10 PropB: cylinder pressure, classic 8-byte layout */
 #define RW_PGN_PCYL_FD 65297u /**< 0xFF11 PropB: cylinder pressure, CAN FD 64-byte layout */
@@ -179,6 +180,18 @@ typedef struct {
 RW_STATIC_ASSERT(sizeof(rw_msg_et1_t) == 12, rw_msg_et1_t_size);
 rw_status_t rw_proto_enc_et1(const rw_msg_et1_t *m, uint8_t sa, rw_can_frame_t *f);
 rw_status_t rw_proto_dec_et1(const rw_can_frame_t *f, rw_msg_et1_t *m);
+
+/** IC1 (standard, PGN 65270): only SPN 102 is used, the intake manifold (boost) pressure, byte 2
+ *  (J1939-71 numbering, data[1]), gauge, 2 kPa/bit, 0..500 kPa; 0xFB..0xFF error / not available. */
+typedef struct {
+    float boost_pa;     /**< SPN 102, gauge [Pa] */
+    uint8_t boost_ok;   /**< 0 when the raw value is error / not available */
+    uint8_t pad_[3];
+} rw_msg_ic1_t;
+RW_STATIC_ASSERT(sizeof(rw_msg_ic1_t) == 8, rw_msg_ic1_t_size);
+#define RW_PROTO_BOOST_PA_PER_BIT 2000.0f
+rw_status_t rw_proto_enc_ic1(const rw_msg_ic1_t *m, uint8_t sa, rw_can_frame_t *f);
+rw_status_t rw_proto_dec_ic1(const rw_can_frame_t *f, rw_msg_ic1_t *m);
 
 /** J1939 request (PGN 59904) addressed to da. */
 rw_status_t rw_proto_enc_request(uint32_t pgn, uint8_t da, uint8_t sa, rw_can_frame_t *f);

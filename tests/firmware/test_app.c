@@ -37,7 +37,9 @@ typedef struct {
     rw_msg_dm1_t dm1;
     uint32_t diag[RW_DIAG_N_ALL];
     uint32_t dm1_spn_seen[8];
-    uint8_t p_mode;            /* pressure: 0 the test bump, 1 the study cycle, 2 a dead sensor (0 Pa) */
+    uint8_t p_mode;            /* pressure: 0 the test bump, 1 the study cycle, 2 a dead sensor (0 Pa),
+                                  3 the study cycle through a gain 1.5 */
+    float ic1_boost_pa;        /* IC1 SPN 102 sent every 500 ms when > 0 (gauge) */
     uint32_t dm1_pcyl_fmis;    /* FMIs seen in DM1 frames with SPN 520200 (bit per FMI) */
     uint32_t n_ring_na;        /* RING frames with every value not available */
     uint32_t n_cycle_implausible; /* CYCLE frames flagged implausible */
@@ -80,6 +82,7 @@ static void rig_init(rig_t *r, int fd)
         r->dm1_spn_seen[i] = 0u;
     }
     r->p_mode = 0u;
+    r->ic1_boost_pa = 0.0f;
     r->dm1_pcyl_fmis = 0u;
     r->n_ring_na = 0u;
     r->n_cycle_implausible = 0u;
@@ -87,8 +90,9 @@ static void rig_init(rig_t *r, int fd)
 
 static float rig_p_pa(const rig_t *r, uint32_t raw)
 {
-    if (r->p_mode == 1u) {
-        return rw_cal_study_trace_pa[(raw % 36000u) / 50u]; /* slots every 1 deg (step code 2) */
+    if (r->p_mode == 1u || r->p_mode == 3u) {
+        /* slots every 1 deg (step code 2) */
+        return rw_cal_study_trace_pa[(raw % 36000u) / 50u] * (r->p_mode == 3u ? 1.5f : 1.0f);
     }
     return r->p_mode == 2u ? 0.0f : test_p_pa(raw);
 }
@@ -169,6 +173,11 @@ static void rig_run(rig_t *r, uint32_t ms)
         if (r->send_eec1 && r->ms % 20u == 0u) {
             rw_msg_eec1_t e = {r->eec1_rpm, 1u, {0u, 0u, 0u}};
             (void)rw_proto_enc_eec1(&e, RW_SA_ENGINE, &f);
+            (void)r->eng.send(r->eng.ctx, &f);
+        }
+        if (r->ic1_boost_pa > 0.0f && r->ms % 500u == 3u) {
+            rw_msg_ic1_t b = {r->ic1_boost_pa, 1u, {0u, 0u, 0u}};
+            (void)rw_proto_enc_ic1(&b, RW_SA_ENGINE, &f);
             (void)r->eng.send(r->eng.ctx, &f);
         }
         if (r->ms % 1000u == 1u) {
@@ -570,6 +579,30 @@ static void test_app_dead_sensor_dm1(void)
     RW_CHECK(r->diag[RW_DIAG_PLAUS_HITS] >= 16u); /* plaus_dead as sent in DIAG */
 }
 
+/* The gain check needs the charge-air pressure: the study cycle through a gain 1.5 (peak 20 MPa,
+ * intake level 5 bar, within the level's range 0.6..5.5 bar) passes without IC1; with IC1's boost
+ * pressure (2.3 bar gauge: 3.3 bar abs) it is flagged, DM1 SPN 520200 FMI 13, and clears when IC1
+ * goes stale (the gain then unchecked). */
+static void test_app_gain_needs_ic1(void)
+{
+    rig_t *r = &g_rig;
+    const uint32_t cal_bit = 1u << RW_FAULT_PCYL_CAL;
+    rig_init(r, 0);
+    r->p_mode = 3u;
+    RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
+    RW_CHECK(rw_est_attach(&r->app.est, &g_app_model) == RW_OK);
+    rig_run(r, 1500u);
+    RW_CHECK(g_app_model.plaus.flags == 0u && (r->app.faults_active & cal_bit) == 0u);
+    r->ic1_boost_pa = 230e3f;
+    rig_run(r, 2000u);
+    RW_CHECK(r->app.have_ic1 && (g_app_model.plaus.flags & RW_PLAUS_F_GAIN) != 0u);
+    RW_CHECK((r->app.faults_active & cal_bit) != 0u && (r->dm1_pcyl_fmis & (1u << 13)) != 0u);
+    r->ic1_boost_pa = 0.0f; /* IC1 stops */
+    rig_run(r, 3000u);
+    RW_CHECK(!r->app.have_ic1 && g_app_model.plaus.flags == 0u && (r->app.faults_active & cal_bit) == 0u);
+}
+
 void rw_tests_app(void)
 {
     RW_RUN(test_app_init_checks);
@@ -581,4 +614,5 @@ void rw_tests_app(void)
     RW_RUN(test_app_time_check);
     RW_RUN(test_app_random_pcyl_flood);
     RW_RUN(test_app_dead_sensor_dm1);
+    RW_RUN(test_app_gain_needs_ic1);
 }

@@ -244,6 +244,17 @@ static void test_eec1_et1(void)
     RW_CHECK(rw_proto_dec_et1(&f, &dt) == RW_OK && dt.coolant_ok && dt.oil_ok);
     RW_CHECK_NEAR(dt.t_oil_k, 273.15 + 95.5, 1e-3, 0.0);
     RW_CHECK_NEAR(dt.t_coolant_k, 273.15 + 85.0, 1e-3, 0.0);
+    {
+        /* IC1 (PGN 65270): SPN 102 boost pressure in byte 2, gauge, 2 kPa/bit */
+        rw_msg_ic1_t b = {230e3f, 1u, {0u, 0u, 0u}}, db;
+        RW_CHECK(rw_proto_enc_ic1(&b, 0u, &f) == RW_OK);
+        RW_CHECK(f.id == 0x18FEF600u && f.data[1] == 115u && f.data[0] == 0xFFu && f.data[2] == 0xFFu);
+        RW_CHECK(rw_proto_dec_ic1(&f, &db) == RW_OK && db.boost_ok && db.boost_pa == 230e3f);
+        f.data[1] = 0xFEu; /* error indicator */
+        RW_CHECK(rw_proto_dec_ic1(&f, &db) == RW_OK && !db.boost_ok);
+        f.len = 7u;
+        RW_CHECK(rw_proto_dec_ic1(&f, &db) == RW_E_RANGE);
+    }
 }
 
 static void test_outputs_round_trip(void)
