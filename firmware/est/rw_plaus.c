@@ -30,7 +30,13 @@ const rw_plaus_cal_t *rw_plaus_cal_study(void) { return &rw_plaus_cal_study_; }
 void rw_plaus_cal_default(rw_plaus_cal_t *cal)
 {
     if (cal != NULL) {
-        *cal = rw_plaus_cal_study_;
+        /* plain bytes: a struct assignment this size is a memcpy call, and there is no libc */
+        const uint8_t *src = (const uint8_t *)&rw_plaus_cal_study_;
+        uint8_t *dst = (uint8_t *)cal;
+        size_t i;
+        for (i = 0u; i < sizeof *cal; ++i) {
+            dst[i] = src[i];
+        }
     }
 }
 

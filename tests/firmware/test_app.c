@@ -547,7 +547,8 @@ static void test_app_random_pcyl_flood(void)
  * RING frames with values); the sensor reads 0 Pa: DM1 SPN 520200 FMI 1, CYCLE flagged implausible,
  * RING frames not available, STATE degraded; the sensor back: the fault clears after the fault window
  * and its recovery is counted (DIAG plaus_rec_dead). */
-static rw_est_model_t g_app_model;
+extern rw_est_model_t rw_test_model; /* test_est_model.c: one model for the suites */
+#define g_app_model rw_test_model
 
 static void test_app_dead_sensor_dm1(void)
 {

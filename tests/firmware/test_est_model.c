@@ -10,7 +10,10 @@
 #include "rw_math.h"
 #include "rw_model_tests.h"
 
-static rw_est_model_t g_m;
+/* the one model of the unit suites (they run one after another; the target image has 128 KiB of
+ * RAM): test_plaus and test_app use it as well */
+rw_est_model_t rw_test_model;
+#define g_m rw_test_model
 static rw_est_t g_e;
 static rw_est_cal_t g_ecal;
 

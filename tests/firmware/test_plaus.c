@@ -14,7 +14,9 @@
 
 enum { TF_NONE, TF_DEAD, TF_FROZEN, TF_GAIN2, TF_OFFSET, TF_NOISE };
 
-static rw_plaus_t g_p;
+extern rw_est_model_t rw_test_model; /* test_est_model.c: one model for the suites (128 KiB target RAM) */
+#define g_m rw_test_model
+#define g_p (rw_test_model.plaus) /* the plausibility-only cases use the model's, which they re-initialise */
 static rw_plaus_cal_t g_pc;
 static uint32_t g_rng = 1u;
 
@@ -177,7 +179,6 @@ static void test_plaus_faults_flagged_and_recovered(void)
 
 /* ---- the estimator: a flagged cycle earns no wear */
 
-static rw_est_model_t g_m;
 static rw_est_t g_e;
 static rw_est_cal_t g_ecal;
 
@@ -225,6 +226,18 @@ static void est_close(int tf)
 {
     (void)rw_est_push_sample(&g_e, 0.0f, reading_pa(tf < EF_NAN_RUN ? tf : TF_NONE, 0.0f, 0.0f),
                              rw_cal_study_TRACE_RPM);
+}
+
+/* a copy of the wear table (no struct assignment: it would be a memcpy call, and the target has no libc) */
+static void wear_copy(rw_wear_tab_t *dst)
+{
+    unsigned i;
+    for (i = 0u; i < RW_WEAR_BINS; ++i) {
+        dst->liner_lsb[i] = g_m.wear.liner_lsb[i];
+    }
+    for (i = 0u; i < RW_CAL_RINGS; ++i) {
+        dst->ring_lsb[i] = g_m.wear.ring_lsb[i];
+    }
 }
 
 /* liner wear summed over the bins and ring wear summed over the rings gained since a [1e-18 m] */
@@ -285,7 +298,7 @@ static void test_plaus_est_flagged_cycle_earns_no_wear(void)
     }
     /* a healthy cycle's gain */
     rw_est_wear_flush(&g_m);
-    before = g_m.wear;
+    wear_copy(&before);
     est_cycle(TF_NONE, 0.0f);
     est_close(cases[0].tf); /* crank 0 belongs to the next cycle: its reading is the next case's */
     rw_est_wear_flush(&g_m);
@@ -293,7 +306,7 @@ static void test_plaus_est_flagged_cycle_earns_no_wear(void)
     RW_CHECK(g_m.plaus.flags == 0u && liner_ok > 0.0 && ring_ok > 0.0);
     for (i = 0u; i < sizeof cases / sizeof cases[0]; ++i) {
         rw_est_wear_flush(&g_m); /* everything before the faulty cycle in the table */
-        before = g_m.wear;
+        wear_copy(&before);
         est_cycle(cases[i].tf, cases[i].tdc_deg);
         est_close(TF_NONE);
         RW_CHECK((g_m.plaus.flags & cases[i].bit) != 0u);
@@ -306,7 +319,7 @@ static void test_plaus_est_flagged_cycle_earns_no_wear(void)
         wear_gain(&before, &liner, &ring);
         RW_CHECK(liner <= 2e-3 * liner_ok && ring <= 2e-3 * ring_ok);
         /* recovery: a healthy cycle earns again */
-        before = g_m.wear;
+        wear_copy(&before);
         est_cycle(TF_NONE, 0.0f);
         est_close(i + 1u < sizeof cases / sizeof cases[0] ? cases[i + 1u].tf : TF_NONE);
         RW_CHECK(g_m.plaus.flags == 0u);
