@@ -23,9 +23,11 @@
 #define LOAD_MIN 0.8
 #define SPEED_MIN 0.95          /* of the engine's speed */
 
-/* the deposit lag bound of rs_soak.h, from the firmware's constants */
+/* the deposit lag bound of rs_soak.h, from the firmware's constants: a round of deposits at 360 units
+ * a cycle (deposit work in the second revolution only), and the cycle whose wear waits for its
+ * plausibility verdict in the pending bank (merged during the next cycle's first revolution) */
 #define DEPOSIT_UNITS_PER_ROUND (N_ACC * (1u + RW_WEAR_SWEEP_MAX_BINS))
-RW_STATIC_ASSERT(RS_SOAK_DEPOSIT_LAG_BOUND == (DEPOSIT_UNITS_PER_ROUND + 719u) / 720u, soak_deposit_lag_bound);
+RW_STATIC_ASSERT(RS_SOAK_DEPOSIT_LAG_BOUND == (DEPOSIT_UNITS_PER_ROUND + 359u) / 360u + 1u, soak_deposit_lag_bound);
 RW_STATIC_ASSERT(RS_SOAK_RINGS == RW_WEAR_REC_RINGS, soak_rings);
 
 typedef struct {

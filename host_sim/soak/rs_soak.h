@@ -65,7 +65,7 @@
  *  one unit of deposit work to start and one per liner bin (RW_WEAR_SWEEP_MAX_BINS = 16 at most),
  *  at one unit per crank degree of advance (720 a cycle on the classic schedules):
  *  ceil(1800 x 17 / 720) = 43 (rs_soak.c checks it against the firmware's constants). */
-#define RS_SOAK_DEPOSIT_LAG_BOUND 43u
+#define RS_SOAK_DEPOSIT_LAG_BOUND 86u
 
 /** One power cut. */
 typedef struct {
