@@ -291,12 +291,13 @@ uint16_t rw_plaus_cycle_end(rw_plaus_t *p, uint32_t rejected, uint32_t order_rej
         if (order_rej != 0u) {
             f |= RW_PLAUS_F_CRANK;
         }
-        if (p->n_samples == 0u || p->p_max_pa < c->p_zero_pa) {
+        /* no cylinder at all (open / short), or a stuck reading, or a live one without compression */
+        const int none = p->n_samples == 0u || p->p_max_pa < c->p_zero_pa;
+        const int stuck = !none && p->p_max_pa - p->p_min_pa < c->range_frozen_pa;
+        if (none || (!stuck && p->p_max_pa < c->p_dead_pa)) {
             f |= RW_PLAUS_F_DEAD; /* J1939-73 FMI 1: below the normal range, most severe */
-        } else if (p->p_max_pa - p->p_min_pa < c->range_frozen_pa) {
+        } else if (stuck) {
             f |= RW_PLAUS_F_FROZEN; /* FMI 2: data erratic / incorrect (stuck) */
-        } else if (p->p_max_pa < c->p_dead_pa) {
-            f |= RW_PLAUS_F_DEAD;
         } else if ((f & RW_PLAUS_F_START) == 0u) {
             /* fitted on the first sample past the windows; none came (samples missing): fit now */
             if (!p->win[1].done) {

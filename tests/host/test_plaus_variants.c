@@ -117,8 +117,8 @@ static void healthy_cycles(const variant_t *v, unsigned n, int charge_known)
             if (fabs(g_p.offset_pa - drift) > g_max_off) {
                 g_max_off = fabs(g_p.offset_pa - drift);
             }
-            if (fabs(g_p.tdc_rel) > g_max_tdc) {
-                g_max_tdc = fabs(g_p.tdc_rel);
+            if (fabs((double)g_p.tdc_rel) > g_max_tdc) {
+                g_max_tdc = fabs((double)g_p.tdc_rel);
             }
             if (charge_known && fabs(g_p.level_pa / info.p_intake_pa - 1.0) > g_max_gain_dev) {
                 g_max_gain_dev = fabs(g_p.level_pa / info.p_intake_pa - 1.0);
@@ -221,7 +221,8 @@ static void test_plaus_variants_detection(void)
             return;
         }
         for (sparse = 0; sparse <= 1; ++sparse) {
-            double t, tdc_pos = 99.0, tdc_neg = 99.0;
+            double tdc_pos = 99.0, tdc_neg = 99.0;
+            int ti;
             const uint16_t tdc_bits = RW_PLAUS_F_TDC;
             /* gain and offset: with the charge-air pressure every cycle; gain x2 without it where
              * the doubled intake level leaves the plausible range */
@@ -232,7 +233,8 @@ static void test_plaus_variants_detection(void)
             printf("  load %.1f %s: gain x2 without the charge-air pressure (level %.0f Pa) %s\n", loads[i],
                    sparse ? "window" : "1 deg", 2.0 * info.p_intake_pa,
                    flagged_every(&tr, NAN, 2.0, 0.0, 0.0, sparse, RW_PLAUS_F_GAIN, 50u) ? "flagged" : "NOT flagged");
-            for (t = 1.0; t <= 12.0; t += 1.0) {
+            for (ti = 1; ti <= 12; ++ti) {
+                const double t = (double)ti;
                 if (tdc_pos > 90.0 && flagged_every(&tr, info.p_intake_pa, 1.0, 50e3, t, sparse, tdc_bits, 50u)) {
                     tdc_pos = t;
                 }
