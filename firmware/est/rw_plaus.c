@@ -315,6 +315,10 @@ uint16_t rw_plaus_cycle_end(rw_plaus_t *p, uint32_t rejected, uint32_t order_rej
                 f |= RW_PLAUS_F_SETTLE;
             }
         }
+        if ((f & RW_PLAUS_F_SIGNAL) != 0u && c->settle_cycles > 1u) {
+            /* the model ran a whole cycle on a wrong pressure: the next ones settle again */
+            p->settle_left = (uint8_t)(c->settle_cycles - 1u);
+        }
     }
     /* the bookkeeping of the last verdict, if the cycle had too few samples below the windows */
     while (p->bk_i <= RW_PLAUS_BK_STEPS) {

@@ -37,6 +37,9 @@
 #define RW_PLAUS_F_SETTLE 0x100u  /**< one of the cycles after power-on the model needs to settle */
 #define RW_PLAUS_N_CHECKS 9u      /**< verdict bits (index = bit position) */
 #define RW_PLAUS_F_FAULTS 0x07Fu  /**< the bits that are sensor / crank faults */
+/** The faults of a wrong signal over the whole cycle: the model's state needs to settle again after
+ *  them (the settle_cycles - 1 cycles that follow are flagged SETTLE). */
+#define RW_PLAUS_F_SIGNAL (RW_PLAUS_F_DEAD | RW_PLAUS_F_FROZEN | RW_PLAUS_F_OFFSET | RW_PLAUS_F_GAIN | RW_PLAUS_F_TDC)
 /** Bookkeeping steps of a verdict, one per sample of the next cycle (counters, windows' reset). */
 #define RW_PLAUS_BK_STEPS (RW_PLAUS_N_CHECKS + 1u)
 

@@ -290,6 +290,7 @@ static void test_plaus_est_flagged_cycle_earns_no_wear(void)
     static rw_wear_tab_t before;
     unsigned i, c;
     double liner_ok, ring_ok, liner, ring;
+    int settling;
     est_start();
     est_close(TF_NONE);
     for (c = 0u; c < 6u; ++c) {
@@ -310,6 +311,7 @@ static void test_plaus_est_flagged_cycle_earns_no_wear(void)
         est_cycle(cases[i].tf, cases[i].tdc_deg);
         est_close(TF_NONE);
         RW_CHECK((g_m.plaus.flags & cases[i].bit) != 0u);
+        settling = (g_m.plaus.flags & RW_PLAUS_F_SIGNAL) != 0u;
         if ((g_m.plaus.flags & cases[i].bit) == 0u) {
             rw_test_note("plaus_est_case_not_flagged", (double)i);
         }
@@ -318,7 +320,17 @@ static void test_plaus_est_flagged_cycle_earns_no_wear(void)
          * degree of the half-rate rings (their step across the wrap is taken in this cycle) */
         wear_gain(&before, &liner, &ring);
         RW_CHECK(liner <= 2e-3 * liner_ok && ring <= 2e-3 * ring_ok);
-        /* recovery: a healthy cycle earns again */
+        /* recovery: after a wrong signal the model settles again (3 cycles SETTLE), after a
+         * missing stretch or a crank jump the next healthy cycle earns at once */
+        for (c = 0u; c < 3u; ++c) {
+            if (c > 0u && !settling) {
+                break;
+            }
+            est_cycle(TF_NONE, 0.0f);
+            est_close(TF_NONE);
+            RW_CHECK(g_m.plaus.flags == (settling ? RW_PLAUS_F_SETTLE : 0u));
+        }
+        rw_est_wear_flush(&g_m);
         wear_copy(&before);
         est_cycle(TF_NONE, 0.0f);
         est_close(i + 1u < sizeof cases / sizeof cases[0] ? cases[i + 1u].tf : TF_NONE);
