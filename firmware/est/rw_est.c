@@ -397,7 +397,7 @@ void rw_est_wear_flush(rw_est_model_t *m)
     unsigned e, r, j;
     /* the pending wear: degrees from merge_deg on still hold the last closed cycle's (its verdict),
      * those below it the cycle in progress (credited unless something is known against it) */
-    const int open_ok = rw_plaus_pending(&m->plaus) == 0u;
+    const int open_ok = rw_plaus_pending(&m->plaus) == 0u && m->plaus.settle_left == 0u;
     for (r = 0u; r < RW_CAL_RINGS; ++r) {
         for (j = 0u; j < RW_EST_WEAR_DEG; ++j) {
             const uint16_t v = m->wpend[r][j];

@@ -4,8 +4,10 @@
  *        cylinder pressure samples and piston kinematics) and, when a model
  *        is attached (rw_est_attach), the estimator itself per accepted
  *        sample: reduced gas network (rw_gas_est), five rings (rw_ring_est
- *        with the film maps of rw_film_map), wear table (rw_wear_tab).
- *        docs/ESTIMATOR.md.
+ *        with the film maps of rw_film_map), wear table (rw_wear_tab), and the
+ *        cylinder pressure's plausibility (rw_plaus): each closing sample gives
+ *        the closed cycle's verdict, and a flagged cycle's wear, held back until
+ *        then, is dropped.  docs/ESTIMATOR.md.
  *
  * All state lives in a caller-owned rw_est_t (no heap, no globals); the
  * functions are not reentrant on the same instance, reentrant across
