@@ -8,10 +8,11 @@
  *        wear (rw_est.c holds its wear back until the verdict) and its RING frames are sent
  *        as not available (rw_app.c).
  *
- * Work: rw_plaus_sample is O(1) per accepted sample (running sums over fixed crank windows,
- * one table lookup); rw_plaus_window_end solves each window's 2 x 2 least squares once, when
- * the crank leaves it; rw_plaus_cycle_end is a handful of comparisons.  No loops in the sample
- * path; the table is filled once by rw_plaus_init (RW_PLAUS_TAB_N rw_pow_f32 calls).
+ * Work: rw_plaus_sample is O(1) per accepted sample (count and range; inside a window a
+ * running sum and one table lookup; on the first sample past a window its 2 x 2 least squares,
+ * once a cycle; on the first RW_PLAUS_BK_STEPS + 1 samples of a cycle one step of the last
+ * verdict's bookkeeping); rw_plaus_cycle_end is a handful of comparisons.  The table is filled
+ * once by rw_plaus_init (RW_PLAUS_TAB_N rw_pow_f32 calls).
  *
  * Memory: all state in the caller-owned rw_plaus_t (inside rw_est_model_t); the calibration
  * rw_plaus_cal_t is borrowed (const, flash) and must outlive the state.  Not reentrant on one
