@@ -4,11 +4,18 @@
 #include "rw_math.h"
 
 #define RW_APP_NEVER UINT64_MAX
+#define RW_APP_P_AMBIENT_PA 101325.0f /* standard atmosphere: IC1 SPN 102 is gauge */
 
 /* DM1 codes per rw_fault_t (PROTOCOL.md "Faults") */
 static const uint32_t rw_fault_spn[RW_FAULT_N] = {520192u, 520193u, 190u, 175u, 639u,
-                                                  520194u, 520195u, 520196u, 520197u, 520198u, 520199u};
-static const uint8_t rw_fault_fmi[RW_FAULT_N] = {9u, 19u, 9u, 9u, 14u, 31u, 2u, 12u, 12u, 31u, 2u};
+                                                  520194u, 520195u, 520196u, 520197u, 520198u, 520199u,
+                                                  520200u, 520200u, 520200u, 520200u, 636u, 636u};
+static const uint8_t rw_fault_fmi[RW_FAULT_N] = {9u, 19u, 9u, 9u, 14u, 31u, 2u, 12u, 12u, 31u, 2u,
+                                                 1u, 2u, 13u, 9u, 13u, 2u};
+/* the plausibility verdict bits behind each of its faults (J1939-73 FMIs: docs/ESTIMATOR.md) */
+static const uint16_t rw_fault_plaus[RW_FAULT_N - RW_FAULT_PCYL_DEAD] = {
+    RW_PLAUS_F_DEAD, RW_PLAUS_F_FROZEN, RW_PLAUS_F_OFFSET | RW_PLAUS_F_GAIN, RW_PLAUS_F_MISSING,
+    RW_PLAUS_F_TDC, RW_PLAUS_F_CRANK};
 
 void rw_app_cfg_default(rw_app_cfg_t *cfg)
 {
@@ -35,6 +42,7 @@ void rw_app_cfg_default(rw_app_cfg_t *cfg)
     cfg->pcyl_timeout_us = 50000u;   /* 315 deg at 1050 rpm */
     cfg->speed_timeout_us = 100000u; /* 5 EEC1 periods */
     cfg->et1_timeout_us = 3000000u;  /* 3 ET1 periods */
+    cfg->ic1_timeout_us = 1500000u;  /* 3 IC1 periods (500 ms) */
     cfg->fault_window_us = 1000000u;
     cfg->status_period_us = 100000u;
     cfg->diag_period_us = 50000u;    /* 37 counters in 1.85 s (bus load budget, PROTOCOL.md) */
@@ -47,7 +55,8 @@ static int cfg_ok(const rw_app_cfg_t *c)
     return c->e2e_max_delta >= 1u && c->e2e_max_delta <= 14u && c->rx_budget >= 1u &&
            c->rx_budget <= 1024u && c->pcyl_timeout_us >= 1000u && c->pcyl_timeout_us <= 10000000u &&
            c->speed_timeout_us >= 1000u && c->speed_timeout_us <= 10000000u && c->et1_timeout_us >= 1000u &&
-           c->et1_timeout_us <= 60000000u && c->fault_window_us >= 1000u && c->fault_window_us <= 60000000u &&
+           c->et1_timeout_us <= 60000000u && c->ic1_timeout_us >= 1000u && c->ic1_timeout_us <= 60000000u &&
+           c->fault_window_us >= 1000u && c->fault_window_us <= 60000000u &&
            c->status_period_us >= 1000u && c->diag_period_us >= 1000u && c->dm1_period_us >= 1000u &&
            c->wear_period_us >= 1000u && c->status_period_us <= 10000000u && c->diag_period_us <= 10000000u &&
            c->dm1_period_us <= 10000000u && c->wear_period_us <= 10000000u && c->sa != c->engine_sa &&
@@ -82,7 +91,7 @@ static void app_reset(rw_app_t *app)
 rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can_t *can,
                         const rw_hal_time_t *time)
 {
-    rw_can_filter_t filt[7];
+    rw_can_filter_t filt[8];
     uint32_t pgns[4] = {RW_PGN_PCYL, RW_PGN_PCYL_FD, RW_PGN_EEC1, RW_PGN_ET1};
     uint32_t i;
     if (app == NULL) {
@@ -124,7 +133,9 @@ rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can
     filt[5].id = RW_J1939_ID(0u, RW_PGN_REQUEST | 0xFFu, 0u);
     filt[6] = filt[0];
     filt[6].id = RW_J1939_ID(0u, RW_PGN_SVC_CMD, 0u); /* service commands, any source */
-    if (app->can.set_filters(app->can.ctx, filt, 7u) < 0) {
+    filt[7] = filt[0];
+    filt[7].id = RW_J1939_ID(0u, RW_PGN_IC1, 0u); /* boost pressure for the plausibility's gain check */
+    if (app->can.set_filters(app->can.ctx, filt, 8u) < 0) {
         return RW_E_IO;
     }
     return RW_OK;
@@ -181,7 +192,7 @@ static uint8_t next_ctr(uint8_t *c)
 /*
  * Called once per completed 720-deg cycle, after the CYCLE
  * frame is queued.  Fills app->out from the estimator model's results of
- * that cycle (rw_est_model_t.cycle: per-ring minimum film, peak asperity
+ * that cycle (rw_est_cycle(): per-ring minimum film, peak asperity
  * load, mean friction power; the liner and ring wear table) and sets
  * app->out.valid = 1; RING frames are then queued at once and WEAR entries
  * multiplexed every cfg->wear_period_us.  Without an attached model
@@ -224,9 +235,9 @@ static void rw_app_collect_outputs(rw_app_t *app)
         return;
     }
     for (r = 0u; r < RW_APP_MAX_RINGS && r < RW_CAL_RINGS; ++r) {
-        app->out.ring[r].h_min_m = m->cycle[r].h_min_m; /* nominal film, negative in mixed lubrication (RING offset -100 um) */
-        app->out.ring[r].w_asp_max_n = m->cycle[r].w_asp_max_n;
-        app->out.ring[r].p_fric_mean_w = m->cycle[r].p_fric_mean_w;
+        app->out.ring[r].h_min_m = rw_est_cycle(m)[r].h_min_m; /* nominal film, negative in mixed lubrication (RING offset -100 um) */
+        app->out.ring[r].w_asp_max_n = rw_est_cycle(m)[r].w_asp_max_n;
+        app->out.ring[r].p_fric_mean_w = rw_est_cycle(m)[r].p_fric_mean_w;
         app->out.ring_wear_pm[r] = lsb_to_pm(m->wear.ring_lsb[r]);
     }
     if (app->svc != NULL && app->svc->generation != app->svc_gen) {
@@ -296,7 +307,7 @@ static int fresh(uint64_t now, uint64_t t, uint8_t have, uint32_t timeout_us)
     return have && now >= t && now - t <= (uint64_t)timeout_us;
 }
 
-static void finish_cycle(rw_app_t *app, uint8_t incomplete)
+static void finish_cycle(rw_app_t *app, uint8_t incomplete, uint64_t now)
 {
     rw_msg_cycle_t m;
     rw_can_frame_t f;
@@ -306,10 +317,27 @@ static void finish_cycle(rw_app_t *app, uint8_t incomplete)
     m.p_max_crank_raw = rw_proto_crank_to_raw(app->cyc_p_max_deg);
     m.flags = incomplete ? RW_CYCLE_F_INCOMPLETE : 0u;
     m.counter = next_ctr(&app->ctr_cycle);
+    rw_app_collect_outputs(app);
+    if (app->est.model != NULL && app->est.model->plaus.flags != 0u) {
+        /* a flagged cycle (rw_plaus): it earned no wear; its ring results are not available and its
+         * sensor faults go to DM1 */
+        const uint16_t pf = app->est.model->plaus.flags;
+        uint32_t k, r;
+        m.flags |= RW_CYCLE_F_IMPLAUSIBLE;
+        for (k = (uint32_t)RW_FAULT_PCYL_DEAD; k < (uint32_t)RW_FAULT_N; ++k) {
+            if ((pf & rw_fault_plaus[k - (uint32_t)RW_FAULT_PCYL_DEAD]) != 0u) {
+                app->t_fault_us[k] = now;
+            }
+        }
+        for (r = 0u; r < RW_APP_MAX_RINGS; ++r) {
+            app->out.ring[r].h_min_m = rw_nan_f32();
+            app->out.ring[r].w_asp_max_n = rw_nan_f32();
+            app->out.ring[r].p_fric_mean_w = rw_nan_f32();
+        }
+    }
     if (rw_proto_enc_cycle(&m, app->cfg->sa, &f) == RW_OK) {
         txq_push(app, &f);
     }
-    rw_app_collect_outputs(app);
     if (app->out.valid) {
         queue_ring_outputs(app);
     }
@@ -470,6 +498,7 @@ static void push_samples(rw_app_t *app, const rw_msg_pcyl_t *m, uint64_t t_us, u
         if (tc != 1) {
             app_count(app, RW_DIAG_SAMPLE_TIME); /* a probation sample earns nothing either */
             app->t_fault_us[RW_FAULT_TIME] = now;
+            rw_est_mark_cycle(&app->est, RW_PLAUS_F_CRANK); /* the cycle in progress: a crank jump */
             rw_svc_event(app->svc, RW_EV_FAULT, RW_EV_FAULT_TIME, 0u, app->diag[RW_DIAG_SAMPLE_TIME]);
             if (tc == 0) {
                 continue;
@@ -486,7 +515,7 @@ static void push_samples(rw_app_t *app, const rw_msg_pcyl_t *m, uint64_t t_us, u
         time_commit(app, t_us);
         if (had_last && crank < prev) { /* the estimator's wrap rule: a cycle completed */
             float adv = crank - prev + 720.0f;
-            finish_cycle(app, (uint8_t)(gap_before || adv > app->cfg->est.max_step_deg));
+            finish_cycle(app, (uint8_t)(gap_before || adv > app->cfg->est.max_step_deg), now);
             app->cyc_p_max_pa = p;
             app->cyc_p_max_deg = crank;
         } else if (!had_last || p > app->cyc_p_max_pa) {
@@ -622,7 +651,7 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         rw_svc_rx(app->svc, f, now);
         return;
     }
-    if (pgn != RW_PGN_PCYL && pgn != RW_PGN_PCYL_FD && pgn != RW_PGN_EEC1 && pgn != RW_PGN_ET1) {
+    if (pgn != RW_PGN_PCYL && pgn != RW_PGN_PCYL_FD && pgn != RW_PGN_EEC1 && pgn != RW_PGN_ET1 && pgn != RW_PGN_IC1) {
         app_count(app, RW_DIAG_UNKNOWN);
         return;
     }
@@ -640,6 +669,17 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
             app->speed_rpm = m.speed_rpm;
             app->t_speed_us = now;
             app->have_speed = 1u;
+        }
+    } else if (pgn == RW_PGN_IC1) {
+        rw_msg_ic1_t m;
+        if (rw_proto_dec_ic1(f, &m) != RW_OK) {
+            app_count(app, RW_DIAG_DLC_ERROR);
+        } else if (m.boost_ok) {
+            /* absolute = gauge + the standard atmosphere (the ambient pressure, SPN 108, is not received) */
+            app->p_boost_pa = m.boost_pa;
+            app->t_ic1_us = now;
+            app->have_ic1 = 1u;
+            rw_est_set_charge(&app->est, m.boost_pa + RW_APP_P_AMBIENT_PA);
         }
     } else if (pgn == RW_PGN_ET1) {
         rw_msg_et1_t m;
@@ -672,7 +712,7 @@ static void supervise(rw_app_t *app, uint64_t now)
 {
     const rw_app_cfg_t *c = app->cfg;
     rw_can_bus_t bus;
-    uint16_t act = 0u;
+    uint32_t act = 0u;
     uint32_t k;
     int pcyl_ok = fresh(now, app->t_pcyl_us, app->have_pcyl, c->pcyl_timeout_us);
     int speed_ok = fresh(now, app->t_speed_us, app->have_speed, c->speed_timeout_us);
@@ -719,39 +759,48 @@ static void supervise(rw_app_t *app, uint64_t now)
         app_count(app, RW_DIAG_ET1_STALE);
     }
     app->et1_stale = st;
+    if (app->have_ic1 && !fresh(now, app->t_ic1_us, app->have_ic1, c->ic1_timeout_us)) {
+        app->have_ic1 = 0u; /* stale: the gain check falls back to the level's range */
+        rw_est_set_charge(&app->est, rw_nan_f32());
+    }
 
     if (app->pcyl_stale) {
-        act |= (uint16_t)(1u << RW_FAULT_PCYL_STALE);
+        act |= 1u << RW_FAULT_PCYL_STALE;
     }
     if (app->speed_stale) {
-        act |= (uint16_t)(1u << RW_FAULT_SPEED);
+        act |= 1u << RW_FAULT_SPEED;
     }
     if (app->et1_stale) {
-        act |= (uint16_t)(1u << RW_FAULT_OIL_T);
+        act |= 1u << RW_FAULT_OIL_T;
     }
     if (app->bus_state != (uint8_t)RW_CAN_STATE_ACTIVE || event_active(app, RW_FAULT_BUS, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_BUS);
+        act |= 1u << RW_FAULT_BUS;
     }
     if (event_active(app, RW_FAULT_PCYL_E2E, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_PCYL_E2E);
+        act |= 1u << RW_FAULT_PCYL_E2E;
     }
     if (event_active(app, RW_FAULT_RX_OVFL, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_RX_OVFL);
+        act |= 1u << RW_FAULT_RX_OVFL;
     }
     if (event_active(app, RW_FAULT_INPUT, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_INPUT);
+        act |= 1u << RW_FAULT_INPUT;
     }
     if (event_active(app, RW_FAULT_TIME, now)) {
-        act |= (uint16_t)(1u << RW_FAULT_TIME);
+        act |= 1u << RW_FAULT_TIME;
     }
     if (rw_svc_fault(app->svc)) {
-        act |= (uint16_t)(1u << RW_FAULT_NVM);
+        act |= 1u << RW_FAULT_NVM;
     }
     if (rw_svc_entropy_fault(app->svc)) {
-        act |= (uint16_t)(1u << RW_FAULT_ENTROPY);
+        act |= 1u << RW_FAULT_ENTROPY;
     }
     if (rw_svc_events_unacked(app->svc) != 0u) {
-        act |= (uint16_t)(1u << RW_FAULT_EVENTS);
+        act |= 1u << RW_FAULT_EVENTS;
+    }
+    for (k = (uint32_t)RW_FAULT_PCYL_DEAD; k < (uint32_t)RW_FAULT_N; ++k) {
+        if (event_active(app, (rw_fault_t)k, now)) {
+            act |= 1u << k;
+        }
     }
     for (k = 0u; k < (uint32_t)RW_FAULT_N; ++k) {
         if ((act & (1u << k)) != 0u && (app->faults_active & (1u << k)) == 0u && app->fault_oc[k] < 126u) {
@@ -762,18 +811,18 @@ static void supervise(rw_app_t *app, uint64_t now)
     if (!pcyl_ok || !speed_ok) {
         app->state = RW_STATE_WAIT_INPUT;
     } else {
-        app->state = (act & (uint16_t)~(1u << RW_FAULT_EVENTS)) != 0u ? RW_STATE_DEGRADED : RW_STATE_RUNNING;
+        app->state = (act & ~(1u << RW_FAULT_EVENTS)) != 0u ? RW_STATE_DEGRADED : RW_STATE_RUNNING;
     }
 }
 
 /* ------------------------------------------------------------ scheduled transmissions */
 
-static uint8_t n_faults(uint16_t act)
+static uint8_t n_faults(uint32_t act)
 {
     uint8_t n = 0u;
     uint32_t k;
     for (k = 0u; k < (uint32_t)RW_FAULT_N; ++k) {
-        n = (uint8_t)(n + (((uint32_t)act >> k) & 1u));
+        n = (uint8_t)(n + ((act >> k) & 1u));
     }
     return n;
 }
@@ -852,6 +901,8 @@ static void queue_diag(rw_app_t *app)
     /* next index: the app counters, then the estimator's */
     if (app->diag_idx + 1u == (uint32_t)RW_DIAG_N_APP) {
         app->diag_idx = (uint8_t)RW_DIAG_EST_SAMPLES_OK;
+    } else if (app->diag_idx + 1u == (uint32_t)RW_DIAG_N_EST) {
+        app->diag_idx = (uint8_t)RW_DIAG_PLAUS_CYCLES;
     } else if (app->diag_idx + 1u >= (uint32_t)RW_DIAG_N_ALL) {
         app->diag_idx = 0u;
         app->diag_burst = 0u;
@@ -1005,11 +1056,23 @@ uint32_t rw_app_diag_value(const rw_app_t *app, uint32_t index)
     case RW_DIAG_EST_CYCLES_INCOMPLETE: return d->cycles_incomplete;
     case RW_DIAG_EST_RING_NOCONV: return app->est.model != NULL ? app->est.model->diag.ring_noconv : 0u;
     case RW_DIAG_EST_RING_CLAMP: return app->est.model != NULL ? app->est.model->diag.ring_clamp : 0u;
-    default: return 0u;
+    default: break;
     }
+    if (app->est.model != NULL && index >= (uint32_t)RW_DIAG_PLAUS_CYCLES && index < (uint32_t)RW_DIAG_N_ALL) {
+        const rw_plaus_diag_t *pd = &app->est.model->plaus.diag;
+        if (index == (uint32_t)RW_DIAG_PLAUS_CYCLES) {
+            return pd->cycles;
+        }
+        if (index == (uint32_t)RW_DIAG_PLAUS_FLAGGED) {
+            return pd->flagged;
+        }
+        return index < (uint32_t)RW_DIAG_PLAUS_RECOVERED ? pd->hits[index - (uint32_t)RW_DIAG_PLAUS_HITS]
+                                                        : pd->recovered[index - (uint32_t)RW_DIAG_PLAUS_RECOVERED];
+    }
+    return 0u;
 }
 
-RW_STATIC_ASSERT(RW_DIAG_N_ALL - RW_DIAG_EST_SAMPLES_OK == 9, rw_app_est_diag_names);
+RW_STATIC_ASSERT(RW_DIAG_N_EST - RW_DIAG_EST_SAMPLES_OK == 9, rw_app_est_diag_names);
 
 const char *rw_app_diag_name(uint32_t index)
 {
@@ -1025,8 +1088,16 @@ const char *rw_app_diag_name(uint32_t index)
     if (index < (uint32_t)RW_DIAG_N_APP) {
         return names[index];
     }
-    if (index >= (uint32_t)RW_DIAG_EST_SAMPLES_OK && index < (uint32_t)RW_DIAG_N_ALL) {
+    static const char *const plaus_names[(size_t)RW_DIAG_N_ALL - (size_t)RW_DIAG_PLAUS_CYCLES] = {
+        "plaus_cycles",    "plaus_flagged",   "plaus_dead",      "plaus_frozen",    "plaus_offset",
+        "plaus_gain",      "plaus_tdc",       "plaus_missing",   "plaus_crank",     "plaus_start",
+        "plaus_settle",    "plaus_rec_dead",  "plaus_rec_frozen", "plaus_rec_offset", "plaus_rec_gain",
+        "plaus_rec_tdc",   "plaus_rec_missing", "plaus_rec_crank", "plaus_rec_start", "plaus_rec_settle"};
+    if (index >= (uint32_t)RW_DIAG_EST_SAMPLES_OK && index < (uint32_t)RW_DIAG_N_EST) {
         return est_names[index - (uint32_t)RW_DIAG_EST_SAMPLES_OK];
+    }
+    if (index >= (uint32_t)RW_DIAG_PLAUS_CYCLES && index < (uint32_t)RW_DIAG_N_ALL) {
+        return plaus_names[index - (uint32_t)RW_DIAG_PLAUS_CYCLES];
     }
     return NULL;
 }

@@ -80,8 +80,18 @@ typedef enum {
     /* the estimator model's (rw_est_model_diag_t, 0 without a model attached) */
     RW_DIAG_EST_RING_NOCONV = 39, /**< ring steps whose force balance did not close (RW_RING_F_NOCONV) */
     RW_DIAG_EST_RING_CLAMP = 40,  /**< ring steps with h0 or the film outside the tables (RW_RING_F_CLAMP) */
-    RW_DIAG_N_ALL = 41
+    RW_DIAG_N_EST = 41,
+    /* the cylinder-pressure plausibility's counters (rw_plaus_diag_t), from a fixed index */
+    RW_DIAG_PLAUS_CYCLES = 48,   /**< plausibility verdicts (completed cycles) */
+    RW_DIAG_PLAUS_FLAGGED = 49,  /**< cycles flagged (no wear credited, RING frames not available) */
+    RW_DIAG_PLAUS_HITS = 50,     /**< 50 + i: cycles with check i (RW_PLAUS_F_* bit i) */
+    RW_DIAG_PLAUS_RECOVERED = 59, /**< 59 + i: cycles with check i clear after one with it set */
+    RW_DIAG_N_ALL = 68
 } rw_diag_idx_t;
+
+RW_STATIC_ASSERT((unsigned)RW_DIAG_PLAUS_RECOVERED == (unsigned)RW_DIAG_PLAUS_HITS + RW_PLAUS_N_CHECKS &&
+                     (unsigned)RW_DIAG_N_ALL == (unsigned)RW_DIAG_PLAUS_RECOVERED + RW_PLAUS_N_CHECKS,
+                 rw_diag_plaus_block);
 
 /** DM1 faults (bit index in rw_app_t.faults_active), SPN / FMI in PROTOCOL.md. */
 typedef enum {
@@ -98,7 +108,15 @@ typedef enum {
                                   (a reset to zero, a service operation, a fault); informational: it
                                   does not make the state DEGRADED */
     RW_FAULT_TIME = 10,      /**< SPN 520199 FMI 2: samples dropped by the time check in the last window */
-    RW_FAULT_N = 11
+    /* cylinder-pressure plausibility (rw_plaus; docs/ESTIMATOR.md "Plausibility"): active while
+     * cycles are flagged and for fault_window_us after the last one */
+    RW_FAULT_PCYL_DEAD = 11,    /**< SPN 520200 FMI 1: no compression (dead sensor, reading 0) */
+    RW_FAULT_PCYL_FROZEN = 12,  /**< SPN 520200 FMI 2: stuck reading (range over the cycle ~0) */
+    RW_FAULT_PCYL_CAL = 13,     /**< SPN 520200 FMI 13: offset (pegging) or gain (intake level) out of calibration */
+    RW_FAULT_PCYL_MISSING = 14, /**< SPN 520200 FMI 9: samples missing in the cycle (gap, NaN run, too few) */
+    RW_FAULT_CRANK_TDC = 15,    /**< SPN 636 FMI 13: the crank angle's TDC reference out of calibration */
+    RW_FAULT_CRANK_JUMP = 16,   /**< SPN 636 FMI 2: the crank angle jumped (backwards, or the time check dropped it) */
+    RW_FAULT_N = 17
 } rw_fault_t;
 
 /** Configuration (const, normally in flash); rw_app_init checks every field. */
@@ -119,6 +137,7 @@ typedef struct {
     uint32_t dm1_period_us;     /**< DM1 period (one DTC per frame, rotating) */
     uint32_t wear_period_us;    /**< one WEAR entry per period (when outputs are valid) */
     uint32_t time_slack_us;     /**< time check: crank phase may lead / lag the clock by this, 1 ms .. 1 s */
+    uint32_t ic1_timeout_us;    /**< IC1 boost pressure is stale after this (the gain check then uses the level's range) */
 } rw_app_cfg_t;
 
 /** The defaults of PROTOCOL.md for the study engine (stroke 290 mm, rod 570 mm). */
@@ -159,7 +178,7 @@ typedef struct {
     float cyc_p_max_pa;    /**< peak of the cycle in progress */
     float cyc_p_max_deg;
     uint16_t txq_head, txq_count;
-    uint16_t faults_active;    /**< bit per rw_fault_t */
+    uint32_t faults_active;    /**< bit per rw_fault_t */
     uint8_t fault_oc[RW_FAULT_N]; /**< occurrence counts (0..126) */
     uint8_t have_pcyl, have_speed, have_et1, pcyl_stale, speed_stale, et1_stale;
     uint8_t ctr_status, ctr_diag, ctr_cycle, ctr_ring, ctr_wear;
@@ -190,6 +209,11 @@ typedef struct {
     uint8_t tc_prob;       /**< in probation (nothing earns until the stream keeps time again) */
     uint8_t tc_pend_prob;
     uint8_t tc_started;    /**< a stream was seen since the power-up (later ones start on probation) */
+    /* the charge-air pressure for the pressure plausibility's gain check (IC1 SPN 102) */
+    uint8_t have_ic1;      /**< a valid boost pressure received (and not yet stale) */
+    uint8_t pad_ic1_[3];
+    float p_boost_pa;      /**< last IC1 SPN 102 boost pressure, gauge [Pa] */
+    uint64_t t_ic1_us;     /**< its receive time */
 } rw_app_t;
 /* 3 KiB of loop state + 2.2 KiB for carrying the estimator wear into the record */
 RW_STATIC_ASSERT(sizeof(rw_app_t) <= 6144, rw_app_t_fits_budget);

@@ -10,7 +10,10 @@
 #include "rw_math.h"
 #include "rw_model_tests.h"
 
-static rw_est_model_t g_m;
+/* the one model of the unit suites (they run one after another; the target image has 128 KiB of
+ * RAM): test_plaus and test_app use it as well */
+rw_est_model_t rw_test_model;
+#define g_m rw_test_model
 static rw_est_t g_e;
 static rw_est_cal_t g_ecal;
 
@@ -216,11 +219,14 @@ static void test_est_model_bad_samples_never_reach_wear(void)
     }
     RW_CHECK(g_m.diag.steps == 400u);
     {
-        unsigned b, any = 0u;
-        for (b = 0u; b < RW_WEAR_BINS; ++b) {
-            any |= (g_m.wear.liner_lsb[b] != 0u);
+        /* wear did accumulate: held back (the first cycle after power-on earns none, rw_plaus) */
+        unsigned r, j, any = 0u;
+        for (r = 0u; r < RW_CAL_RINGS; ++r) {
+            for (j = 0u; j < RW_EST_WEAR_DEG; ++j) {
+                any |= (g_m.wpend[r][j] != 0u);
+            }
         }
-        RW_CHECK(any); /* wear did accumulate */
+        RW_CHECK(any);
     }
     snap = model_hash(&g_m);
     RW_CHECK(rw_est_push_sample(&g_e, 401.0f, rw_nan_f32(), 1050.0f) == RW_E_NAN);
@@ -249,13 +255,13 @@ static void test_est_model_cycle_outputs(void)
     }
     RW_CHECK(g_m.have_cycle == 1u && g_e.diag.cycles == 3u);
     for (r = 0u; r < RW_CAL_RINGS; ++r) {
-        const rw_est_ring_cycle_t *c = &g_m.cycle[r];
+        const rw_est_ring_cycle_t *c = &rw_est_cycle(&g_m)[r];
         RW_CHECK(c->h_min_m > -5e-6f && c->h_min_m < 20e-6f);
         RW_CHECK(c->w_asp_max_n >= 0.0f && c->w_asp_int_ns >= 0.0f && c->f_abs_mean_n > 0.0f);
         RW_CHECK(c->p_fric_mean_w > 0.0f && c->p_fric_mean_w < 64e3f);
     }
     /* the top ring, nearest the firing pressure, has the thinnest film */
-    RW_CHECK(g_m.cycle[0].h_min_m < g_m.cycle[2].h_min_m);
+    RW_CHECK(rw_est_cycle(&g_m)[0].h_min_m < rw_est_cycle(&g_m)[2].h_min_m);
 }
 
 /* ---- bounded work, flagged clamps */

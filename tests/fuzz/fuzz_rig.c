@@ -303,7 +303,7 @@ static void fz_check_est(fz_rig_t *r)
     FZ_REQUIRE(a->est.p_cyl_pa >= 0.0f && a->est.p_cyl_pa <= r->app_cfg.est.p_max_pa, "estimator pressure");
     for (k = 0u; k < RW_CAL_RINGS; ++k) {
         const rw_ring_out_t *o = &m->out[k];
-        const rw_est_ring_cycle_t *c = &m->cycle[k];
+        const rw_est_ring_cycle_t *c = &rw_est_cycle(m)[k];
         FZ_REQUIRE(fz_finite(o->h0_m) && fz_finite(o->h_min_m) && fz_finite(o->w_hydro_n) && fz_finite(o->w_asp_n) &&
                        fz_finite(o->f_hydro_n) && fz_finite(o->f_asp_n) && fz_finite(o->a_c_m2) &&
                        fz_finite(o->t_film_k) && fz_finite(o->mu_pas),

@@ -79,7 +79,7 @@ static void nz_run(rs_noise_t *noise, nz_run_t *res)
             }
         }
     }
-    memcpy(res->cycle, g_m.cycle, sizeof res->cycle);
+    memcpy(res->cycle, rw_est_cycle(&g_m), sizeof res->cycle);
     res->diag_noconv = g_m.diag.ring_noconv;
 }
 

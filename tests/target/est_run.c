@@ -16,6 +16,8 @@
  *   T ring lsb_hi lsb_lo                ring wear totals
  *   D steps noconv clamp collapse gas_clamp
  *   S insn_per_tick_x1000 insn_max insn_mean insn_max_step ticks_max insn_max_after_cycle_1 (target only)
+ *   P step insn                         measurement builds with -DEST_RUN_PROFILE_MIN_TICKS=T (target
+ *                                       only): every step that took more than T SysTick ticks
  * tests/sh/test_target_estimator.sh compares the two builds and checks the
  * determinism of the counts; tests/tools/bench.sh writes build/bench/target.json.
  */
@@ -177,6 +179,14 @@ int main(void)
             if (k > 720u && dtk > tmax_warm) {
                 tmax_warm = dtk; /* after the first cycle (start-up transient over) */
             }
+#ifdef EST_RUN_PROFILE_MIN_TICKS
+            if (dtk > (uint32_t)EST_RUN_PROFILE_MIN_TICKS) {
+                put_c('P');
+                put_u(k);
+                put_u((uint32_t)(((uint64_t)dtk * insn_per_tick_x1000 + 500u) / 1000u));
+                flush_line();
+            }
+#endif
             if (k > 0u) {
                 tsum += dtk;
                 if (dtk > tmax) {
