@@ -42,7 +42,8 @@ rs_status_t rs_compare_ref_liner(const rs_config_t *cfg, const rw_cal_t *cal, co
  * estimator runs `spinup` cycles of the log's start cycle from its initial state (as the
  * reference is spun up on it), then every sample of the log from that cycle on.  Per log
  * cycle: today's keys (rs_compare_metric.h), the liner wear of the cycle, whether the
- * estimator flagged it (it refused a sample or bridged a gap in it) and whether the reference
+ * estimator flagged it (its plausibility's verdict, none for the log's last cycle, or it refused
+ * a sample or bridged a gap in it) and whether the reference
  * solved it; the worst of each key over the compared cycles (complete, solved, not flagged);
  * every counter of the estimator.  A cycle the reference could not solve is never a
  * comparison: its figures are null and the exit status is RS_EXIT_FAIL; so it is when no

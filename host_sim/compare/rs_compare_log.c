@@ -29,12 +29,15 @@ typedef struct {
     double *ring_m;     /* [n_cycles * RW_CAL_RINGS] ring wear of each cycle */
     unsigned *rejected; /* [n_cycles] samples refused (NaN, range, order) */
     unsigned *gaps;     /* [n_cycles] gaps bridged */
+    int *verdict;       /* [n_cycles] the plausibility's verdict (RW_PLAUS_F_*), -1: none (the log ended) */
 } lg_est_t;
 
-/* the per-cycle flag of the estimator: a cycle it refused samples in or bridged a gap in */
+/* the per-cycle flag of the estimator: its plausibility flagged the cycle (no wear credited, RING
+ * frames not available: rw_plaus.h), or gave no verdict (the log's last cycle), or it refused
+ * samples in it or bridged a gap */
 static int est_flagged(const lg_est_t *e, size_t c)
 {
-    return e->rejected[c] > 0u || e->gaps[c] > 0u;
+    return e->verdict[c] != 0 || e->rejected[c] > 0u || e->gaps[c] > 0u;
 }
 
 static unsigned diag_rej(const rw_est_diag_t *d)
@@ -75,6 +78,10 @@ static rs_status_t est_run(const rs_log_t *log, size_t c0, int spinup, lg_est_t 
             gap0 = e->est.diag.gaps;
         }
         (void)rw_est_push_sample(&e->est, (float)log->crank_deg[k], (float)log->p_pa[k], (float)log->speed_rpm[k]);
+        if (c > c0 && k == log->cycle_start[c]) {
+            /* the previous cycle's verdict, given at this cycle's first sample */
+            e->verdict[c - 1] = e->model.plaus.have_verdict ? (int)e->model.plaus.flags : -1;
+        }
         for (r = 0; r < (int)RW_CAL_RINGS; ++r) {
             e->h_m[r][k] = e->model.out[r].h_min_m;
             e->w_n[r][k] = e->model.out[r].w_asp_n;
@@ -110,6 +117,7 @@ static void est_free(lg_est_t *e)
     free(e->ring_m);
     free(e->rejected);
     free(e->gaps);
+    free(e->verdict);
 }
 
 static rs_status_t est_alloc(lg_est_t *e, size_t n, size_t n_cycles)
@@ -125,7 +133,14 @@ static rs_status_t est_alloc(lg_est_t *e, size_t n, size_t n_cycles)
     e->ring_m = calloc(n_cycles * RW_CAL_RINGS, sizeof(double));
     e->rejected = calloc(n_cycles, sizeof(unsigned));
     e->gaps = calloc(n_cycles, sizeof(unsigned));
-    return (ok && e->liner_m && e->ring_m && e->rejected && e->gaps) ? RS_OK : RS_E_MEM;
+    e->verdict = malloc(n_cycles * sizeof(int));
+    if (e->verdict != NULL) {
+        size_t c;
+        for (c = 0; c < n_cycles; ++c) {
+            e->verdict[c] = -1;
+        }
+    }
+    return (ok && e->liner_m && e->ring_m && e->rejected && e->gaps && e->verdict) ? RS_OK : RS_E_MEM;
 }
 
 /* the time step of the step ending at sample k (the first: from the spin-up's end) */
@@ -201,6 +216,11 @@ static void emit_cycle(rs_json_t *j, const rs_log_t *log, const rs_trans_res_t *
     }
     rs_json_bool(j, "complete", complete);
     rs_json_bool(j, "est_flagged", flagged);
+    if (e->verdict[c] >= 0) {
+        rs_json_int(j, "est_verdict", (long)e->verdict[c]);
+    } else {
+        rs_json_null(j, "est_verdict");
+    }
     rs_json_int(j, "est_rejected", (long)e->rejected[c]);
     rs_json_int(j, "est_gaps", (long)e->gaps[c]);
     rs_json_bool(j, "ref_solved", ok);

@@ -55,7 +55,10 @@ if [ "$(cat "$T/steady.rc")" -eq 0 ] && python3 - "$T/steady.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 lim = {"h_min_rel_err": 0.05, "h_rms_rel_err": 0.05, "friction_rel_err": 0.10, "w_asp_rel_err": 0.15}
-assert d["mode"] == "transient" and d["cycles_compared"] == 3 and d["est_cycles_flagged"] == 0, d["cycles_compared"]
+# the log's last cycle has no verdict of the estimator's plausibility (it is given at the next
+# cycle's first sample): flagged, not compared
+assert d["mode"] == "transient" and d["cycles_compared"] == 2 and d["est_cycles_flagged"] == 1, d["cycles_compared"]
+assert d["cycles"][2]["est_verdict"] is None and d["cycles"][0]["est_verdict"] == 0
 assert d["ref_cycles_unsolved"] == 0
 okk = True
 for r in d["worst"]["rings"]:
@@ -65,23 +68,25 @@ for r in d["worst"]["rings"]:
 okk &= d["worst"]["wear_max_rel_err"] <= 0.10
 print("   steady log worst wear_max_rel_err %.4f (<= 0.10)" % d["worst"]["wear_max_rel_err"])
 # the same cycle three times: the same figures in each (the estimator is spun up)
-e = [c["rings"][0]["w_asp_rel_err"] for c in d["cycles"]]
+e = [c["rings"][0]["w_asp_rel_err"] for c in d["cycles"][:2]]
 assert max(e) - min(e) < 2e-3, e
 for k in ("rej_nan", "rej_range", "rej_order", "gaps", "ring_noconv", "ring_clamp"):
     assert k in d["estimator_diag"], k
 sys.exit(0 if okk else 1)
 PY
-then ok "compare steady log: 3 cycles compared, targets met"; else bad "compare steady log (rc $(cat "$T/steady.rc")): $(tail -1 "$T/steady.err")"; fi
+then ok "compare steady log: 2 cycles compared (the last unjudged), targets met"; else bad "compare steady log (rc $(cat "$T/steady.rc")): $(tail -1 "$T/steady.err")"; fi
 
 check_log nanrun
 if [ "$(cat "$T/nanrun.rc")" -eq 0 ] && python3 - "$T/nanrun.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 c = {x["cycle"]: x for x in d["cycles"]}
-# the NaN run is in cycle 1 (N/4 of 4): the estimator refused its 20 samples and flagged it
+# the NaN run is in cycle 1 (N/4 of 4): the estimator refused its 20 samples and its plausibility
+# flagged it MISSING (0x20); cycle 3, the last, has no verdict
 assert c[1]["est_flagged"] and not c[1]["compared"] and c[1]["est_rejected"] == 20, c[1]
-assert all(c[k]["compared"] for k in (0, 2, 3)), [c[k]["compared"] for k in c]
-assert d["est_cycles_flagged"] == 1 and d["cycles_compared"] == 3
+assert c[1]["est_verdict"] & 0x20, c[1]["est_verdict"]
+assert all(c[k]["compared"] for k in (0, 2)) and not c[3]["compared"], [c[k]["compared"] for k in c]
+assert d["est_cycles_flagged"] == 2 and d["cycles_compared"] == 2
 assert d["estimator_diag"]["rej_nan"] == 20
 print("   nanrun: cycle 1 flagged, rej_nan", d["estimator_diag"]["rej_nan"])
 PY
