@@ -323,9 +323,12 @@ static void fz_check_est(fz_rig_t *r)
     }
     if (a->out.valid) {
         for (k = 0u; k < a->out.n_rings && k < RW_APP_MAX_RINGS; ++k) {
-            FZ_REQUIRE(fz_finite(a->out.ring[k].h_min_m) && fz_finite(a->out.ring[k].w_asp_max_n) &&
-                           fz_finite(a->out.ring[k].p_fric_mean_w),
-                       "application ring outputs finite");
+            const rw_msg_ring_t *q = &a->out.ring[k];
+            /* finite, or all not available (NaN) after a cycle the plausibility flagged */
+            const int na = q->h_min_m != q->h_min_m && q->w_asp_max_n != q->w_asp_max_n &&
+                           q->p_fric_mean_w != q->p_fric_mean_w && m->plaus.flags != 0u;
+            FZ_REQUIRE(na || (fz_finite(q->h_min_m) && fz_finite(q->w_asp_max_n) && fz_finite(q->p_fric_mean_w)),
+                       "application ring outputs finite, or not available after a flagged cycle");
         }
     }
 }

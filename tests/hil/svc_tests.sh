@@ -128,31 +128,33 @@ sread svc_r12
 ecu_stop
 ok_if svc-reset-reported-until-ack 'grep -q "^service event age 0 seq 1 kind reset what corrupt .* boot 1 .* unacked 1$" "$OUT/svc_r10.txt" && grep -q "events_unacked 1" "$OUT/svc_r10.txt" && grep -qi "06 F0 FF" "$OUT/svc_dm1b.txt" && [ $rca -eq 0 ] && grep -q "events_unacked 0" "$OUT/svc_r11.txt" && grep -q "events_unacked 0" "$OUT/svc_r12.txt" && grep -q "^service event age 0 seq 2 kind service what ack .* value 1 boot 2 " "$OUT/svc_r12.txt"' \
     "after the restart: $(grep '^service event age 0' "$OUT/svc_r10.txt"); DM1 520198 $(grep -ci '06 F0 FF' "$OUT/svc_dm1b.txt") of $(grep -c . "$OUT/svc_dm1b.txt"); ack: $(sres $OUT/svc_ack.txt); after ack + restart: $(grep '^service status' "$OUT/svc_r12.txt")"
-# 7. the estimator's wear goes into the record: the engine played for 6 cycles, a shutdown
+# 7. the estimator's wear goes into the record: the engine played for 20 cycles (the first 4 after
+#    power-on earn no wear: START, SETTLE, docs/ESTIMATOR.md "Plausibility"; the deposit into the
+#    table trails the verdicts by up to ~28 cycles), a shutdown
 #    (SIGTERM: the deferred wear deposited, then the commit), a restart: the table read back holds
 #    at least what was read before the shutdown in every bin (plus the deposits the table had not
-#    caught up with: nothing lost), and 3 more cycles add to it
+#    caught up with: nothing lost), and 10 more cycles (4 of them settling again) add to it
 EN="$OUT/svc_est.nvm"
 rm -f "$EN"
 ecu_start est1 --nvm "$EN" --nvm-init --key-file "$SK" $LOSSLESS
 # the play is faster than real time (--rate ecu): the product's ECU takes it only in bench mode,
 # which an authenticated service operation switches on (RAM only: each power-up needs it again)
 svc --key-file "$SK" bench 600 > "$OUT/svc_bench1.txt" 2>&1; rcb1=$?
-"$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 6 --rate ecu --schedule full > "$OUT/est_p1.txt" 2>&1
+"$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 20 --rate ecu --schedule full > "$OUT/est_p1.txt" 2>&1
 sread est_r1
 ecu_stop
 ecu_start est2 --nvm "$EN" --key-file "$SK" $LOSSLESS
 svc --key-file "$SK" bench 600 > "$OUT/svc_bench2.txt" 2>&1; rcb2=$?
 sread est_r2
-"$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 3 --rate ecu --schedule full > "$OUT/est_p2.txt" 2>&1
+"$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 10 --rate ecu --schedule full > "$OUT/est_p2.txt" 2>&1
 sread est_r3
 ecu_stop
 n1=$(tsum "$OUT/est_r1.txt" | cut -d: -f1); s1=$(tsum "$OUT/est_r1.txt" | cut -d: -f2); s3=$(tsum "$OUT/est_r3.txt" | cut -d: -f2)
 s2=$(tsum "$OUT/est_r2.txt" | cut -d: -f2)
-ok_if svc-bench-mode-by-service '[ $rcb1 -eq 0 ] && [ $rcb2 -eq 0 ] && [ "$(val $OUT/est_p1.txt sample_bench)" -gt 1000 ] && [ "$(val $OUT/est_p1.txt sample_time)" -eq 0 ] && [ "$(val $OUT/est_p1.txt est_cycles)" -eq 5 ]' \
+ok_if svc-bench-mode-by-service '[ $rcb1 -eq 0 ] && [ $rcb2 -eq 0 ] && [ "$(val $OUT/est_p1.txt sample_bench)" -gt 1000 ] && [ "$(val $OUT/est_p1.txt sample_time)" -eq 0 ] && [ "$(val $OUT/est_p1.txt est_cycles)" -eq 19 ]' \
     "bench 600: $(sres $OUT/svc_bench1.txt), $(sres $OUT/svc_bench2.txt); play --rate ecu: est_cycles $(val $OUT/est_p1.txt est_cycles), sample_bench $(val $OUT/est_p1.txt sample_bench), sample_time $(val $OUT/est_p1.txt sample_time)"
 ok_if svc-estimator-wear-persists '[ "${n1:-0}" -gt 10 ] && tcover "$OUT/est_r2.txt" "$OUT/est_r1.txt" && [ "${s2:-0}" -gt "${s1:-0}" ] && [ "${s3:-0}" -gt "${s2:-0}" ]' \
-    "after 6 cycles nonzero:sum $(tsum $OUT/est_r1.txt) pm, after a restart $(tsum $OUT/est_r2.txt), after 3 more cycles $(tsum $OUT/est_r3.txt)"
+    "after 20 cycles nonzero:sum $(tsum $OUT/est_r1.txt) pm, after a restart $(tsum $OUT/est_r2.txt), after 10 more cycles $(tsum $OUT/est_r3.txt)"
 
 dump_stop $SCD "$OUT/svc_out.log" "1FFFFFA0#$MARK"
 emit "$OUT/svc_out.log" svc_out.log

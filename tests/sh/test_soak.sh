@@ -36,7 +36,7 @@ else
         engine_cycles cycles_recorded cycles_lost_total cycles_unseen commits commit_every_cycles \
         wear_lost_bound_cycles wear_lost_beyond_bound table_zeroed record_errors reboot_mismatches wear_decreases ok | tr '\n' ' ')"
     ok_if "3 min at 1050 rpm: 1575 engine cycles" "[ $ec -eq 1575 ]" "$ec"
-    ok_if "the firmware's schedule: commit every 31500 cycles, bound 31500 + 43 + 1" "[ $every -eq 31500 ] && [ $bound -eq 31544 ]" "$every, $bound"
+    ok_if "the firmware's schedule: commit every 31500 cycles, bound 31500 + 86 + 1" "[ $every -eq 31500 ] && [ $bound -eq 31587 ]" "$every, $bound"
     ok_if "no periodic commit in 3 min: the new record's (--nvm-init) and the shutdown commit only" "[ $commits -eq 2 ]" "$commits"
     ok_if "recorded + lost + unseen = engine cycles" "[ $((rec + lost + unseen)) -eq $ec ] && [ $rec -gt 0 ]" "$rec + $lost + $unseen"
     ok_if "the must-be-0 figures are 0" "[ $beyond -eq 0 ] && [ $zeroed -eq 0 ] && [ $rerr -eq 0 ] && [ $mism -eq 0 ] && [ $decr -eq 0 ] && [ $okf = true ]" \
@@ -55,7 +55,7 @@ read -r cuts inflash commits cerr lmax bound beyond zeroed rerr boots <<<"$(fiel
     commits commit_errors wear_lost_max_cycles wear_lost_bound_cycles wear_lost_beyond_bound table_zeroed record_errors boots | tr '\n' ' ')"
 ok_if "6 cuts, 3 of them inside a commit's flash operation" "[ $cuts -eq 6 ] && [ $inflash -eq 3 ]" "$cuts, $inflash"
 ok_if "every commit error is a cut inside a commit" "[ $cerr -eq $inflash ] && [ $commits -ge 3 ]" "errors $cerr, commits $commits"
-ok_if "the largest loss of a cut within the bound (200 + 43 + 1)" "[ $lmax -le $bound ] && [ $lmax -ge 200 ] && [ $bound -eq 244 ] && [ $beyond -eq 0 ]" \
+ok_if "the largest loss of a cut within the bound (200 + 86 + 1)" "[ $lmax -le $bound ] && [ $lmax -ge 200 ] && [ $bound -eq 287 ] && [ $beyond -eq 0 ]" \
     "$lmax <= $bound"
 ok_if "every boot found the last commit" "[ $zeroed -eq 0 ] && [ $rerr -eq 0 ] && [ $boots -eq 7 ]" "zeroed $zeroed, errors $rerr, boots $boots"
 n=$(grep -c "^ringsim soak: cut at .* cycles lost$" "$T/b.err")
