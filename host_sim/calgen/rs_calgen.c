@@ -13,7 +13,6 @@
 #include "rw_gt.h"
 #include "rw_kin.h"
 
-#define CG_PI 3.14159265358979323846
 #define CG_RG_PA 1.0e6   /* forcing magnitude R1 of the generating solves (the problem is linear in it) */
 #define CG_P_BASE_PA 1.0e5
 #define CG_MU_PAS 0.01   /* isoviscous generating viscosity (scales out) */
@@ -252,7 +251,7 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
     cg_ring_t g;
     rs_status_t st;
     const int nx = RS_CALGEN_NX;
-    const double circ = CG_PI * cfg->bore_m - rc->gap_width_m;
+    const double circ = RS_PI * cfg->bore_m - rc->gap_width_m;
     const double q0 = log(CG_H0_MIN + (double)RW_FM_H_SHIFT);
     /* node CG_KINK_NODE at H0 = 0.5, where the flow and shear factors are clamped
      * (rs_film: H >= 0.5): the maps of flat faces have a kink there */
@@ -310,7 +309,7 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
     rt->c_u_m = (float)(6.0 * (double)rt->width_m);
     rt->c_s_m2 = (float)(12.0 * (double)rt->width_m * (double)rt->width_m);
     rt->f_elastic_n = (float)((double)rt->p_elastic_pa * (double)rt->width_m * (double)rt->circ_m);
-    rt->back_m2 = (float)((double)rt->back_height_m * (CG_PI * rc->back_diameter_m - rc->gap_width_m));
+    rt->back_m2 = (float)((double)rt->back_height_m * (RS_PI * rc->back_diameter_m - rc->gap_width_m));
     rt->flank_m2 = (float)((double)rt->radial_width_m * (double)rt->circ_m);
     rt->weight_n = (float)((double)rt->mass_kg * 9.81);
     rt->t_lo = (float)exp(q0);
@@ -612,7 +611,7 @@ rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rs_cal_t *
             /* Eq. 19 per unit area, derived: ring depth and liner area per (N m) of load x travel */
             rw_cal_ring_t *rt = &cal->ring[r];
             rt->wear_ring_k = (float)((double)cal->wear_kappa / (3.0 * (double)rt->bl_m2 * (double)rt->yield_pa));
-            rt->wear_liner_k = (float)((double)cal->wear_kappa / (3.0 * CG_PI * (double)cal->bore_m * (double)cal->liner_yield_pa));
+            rt->wear_liner_k = (float)((double)cal->wear_kappa / (3.0 * RS_PI * (double)cal->bore_m * (double)cal->liner_yield_pa));
         }
     }
     rs_cycle_shapes_free(&sh);

@@ -71,12 +71,11 @@ static rs_status_t est_run(const rs_log_t *log, size_t c0, int spinup, lg_est_t 
             (void)rw_est_push_sample(&e->est, (float)log->crank_deg[k], (float)log->p_pa[k], (float)log->speed_rpm[k]);
         }
     }
+    /* the table and the counters at the start cycle's first sample; each cycle's end is the next one's start */
+    wear_snap(&e->model, l0, r0);
+    rej0 = diag_rej(&e->est.diag);
+    gap0 = e->est.diag.gaps;
     for (k = log->cycle_start[c0]; k < log->n; ++k) {
-        if (k == log->cycle_start[c]) {
-            wear_snap(&e->model, l0, r0);
-            rej0 = diag_rej(&e->est.diag);
-            gap0 = e->est.diag.gaps;
-        }
         (void)rw_est_push_sample(&e->est, (float)log->crank_deg[k], (float)log->p_pa[k], (float)log->speed_rpm[k]);
         if (c > c0 && k == log->cycle_start[c]) {
             /* the previous cycle's verdict, given at this cycle's first sample */
@@ -99,6 +98,10 @@ static rs_status_t est_run(const rs_log_t *log, size_t c0, int spinup, lg_est_t 
             }
             e->rejected[c] = diag_rej(&e->est.diag) - rej0;
             e->gaps[c] = (unsigned)e->est.diag.gaps - gap0;
+            memcpy(l0, l1, sizeof l0);
+            memcpy(r0, r1, sizeof r0);
+            rej0 = diag_rej(&e->est.diag);
+            gap0 = e->est.diag.gaps;
             ++c;
         }
     }

@@ -50,18 +50,18 @@ static double cyl_volume_m3(const rs_config_t *cfg, double th, double *x_m)
     return vc + ap * kin.x_m;
 }
 
-rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_lt_gas_t *gas, rs_err_t *err)
+/* the gas side at (load, speed) with the full-load heat release q_full_j of rs_trace_calibrate
+ * (calibrated once by the callers that evaluate many states) */
+static rs_status_t lt_gas_q(const rs_config_t *cfg, double q_full_j, double load, double speed_rpm, rs_lt_gas_t *gas,
+                            rs_err_t *err)
 {
     rs_trace_t tr;
     rs_synth_info_t info;
     rs_status_t st;
-    if (cfg == NULL || gas == NULL || err == NULL) {
-        return RS_E_ARG;
-    }
     if ((st = check_state(load, speed_rpm, err)) != RS_OK) {
         return st;
     }
-    if ((st = rs_trace_synth(cfg, load, speed_rpm, RS_LT_STEP_DEG, &tr, &info, err)) != RS_OK) {
+    if ((st = rs_trace_synth_q(cfg, q_full_j, load, load, speed_rpm, RS_LT_STEP_DEG, &tr, &info, err)) != RS_OK) {
         return st;
     }
     st = rs_lt_gas_trace(cfg, &tr, speed_rpm, gas, err);
@@ -72,6 +72,19 @@ rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_
         gas->load = load;
     }
     return st;
+}
+
+rs_status_t rs_lt_gas(const rs_config_t *cfg, double load, double speed_rpm, rs_lt_gas_t *gas, rs_err_t *err)
+{
+    double q_full_j;
+    rs_status_t st;
+    if (cfg == NULL || gas == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    if ((st = check_state(load, speed_rpm, err)) != RS_OK || (st = rs_trace_calibrate(cfg, &q_full_j, err)) != RS_OK) {
+        return st;
+    }
+    return lt_gas_q(cfg, q_full_j, load, speed_rpm, gas, err);
 }
 
 rs_status_t rs_lt_gas_trace(const rs_config_t *cfg, const rs_trace_t *tr, double speed_rpm, rs_lt_gas_t *gas,
@@ -335,6 +348,7 @@ rs_status_t rs_liner_temp_table(const rs_config_t *cfg, int n_speed, const doubl
                                 rs_err_t *err)
 {
     int i, j, k;
+    double q_full_j; /* the heat-release calibration once for every node */
     const double dt = 10.0; /* the step of the sensitivities: exact, the model is linear in T_c, T_o */
     if (cfg == NULL || speed_rpm == NULL || load == NULL || z_m == NULL || tab == NULL || err == NULL) {
         return RS_E_ARG;
@@ -356,12 +370,18 @@ rs_status_t rs_liner_temp_table(const rs_config_t *cfg, int n_speed, const doubl
     memcpy(tab->z_m, z_m, sizeof(double) * (size_t)n_z);
     tab->t_coolant0_k = cfg->lh_t_coolant_rated_k;
     tab->t_oil0_k = cfg->lh_t_oil_rated_k;
+    {
+        const rs_status_t st = rs_trace_calibrate(cfg, &q_full_j, err);
+        if (st != RS_OK) {
+            return st;
+        }
+    }
     for (i = 0; i < n_speed; ++i) {
         for (j = 0; j < n_load; ++j) {
             rs_lt_gas_t gas;
             rs_lt_res_t r0, rc, ro;
             rs_status_t st;
-            if ((st = rs_lt_gas(cfg, load[j], speed_rpm[i], &gas, err)) != RS_OK ||
+            if ((st = lt_gas_q(cfg, q_full_j, load[j], speed_rpm[i], &gas, err)) != RS_OK ||
                 (st = rs_lt_wall(cfg, &gas, tab->t_coolant0_k, tab->t_oil0_k, NULL, &r0, err)) != RS_OK ||
                 (st = rs_lt_wall(cfg, &gas, tab->t_coolant0_k - dt, tab->t_oil0_k, NULL, &rc, err)) != RS_OK ||
                 (st = rs_lt_wall(cfg, &gas, tab->t_coolant0_k, tab->t_oil0_k - dt, NULL, &ro, err)) != RS_OK) {
@@ -509,11 +529,17 @@ rs_status_t rs_lt_table_check(const rs_config_t *cfg, const rs_lt_table_t *tab, 
                               double z_min_m, double z_max_m, rs_lt_table_err_t *e, rs_err_t *err)
 {
     int a, b, ic, io, k;
-    double tl[4];
+    double tl[4], q_full_j;
     if (cfg == NULL || tab == NULL || e == NULL || err == NULL || n_speed < 1 || n_load < 1) {
         return RS_E_ARG;
     }
     memset(e, 0, sizeof *e);
+    {
+        const rs_status_t st = rs_trace_calibrate(cfg, &q_full_j, err);
+        if (st != RS_OK) {
+            return st;
+        }
+    }
     for (a = 0; a < 4; ++a) {
         tl[a] = cfg->lh_t_ambient_k + (cfg->lh_t_coolant_rated_k - cfg->lh_t_ambient_k) * a / 3.0;
     }
@@ -526,7 +552,7 @@ rs_status_t rs_lt_table_check(const rs_config_t *cfg, const rs_lt_table_t *tab, 
                                           : tab->load[0] + (tab->load[tab->n_load - 1] - tab->load[0]) * b / (n_load - 1);
             rs_lt_gas_t gas;
             rs_status_t st;
-            if ((st = rs_lt_gas(cfg, ld, sp, &gas, err)) != RS_OK) {
+            if ((st = lt_gas_q(cfg, q_full_j, ld, sp, &gas, err)) != RS_OK) {
                 return st;
             }
             ++e->states;
