@@ -40,6 +40,15 @@ char *rw_test_fmt_i(char *buf, long v);
 char *rw_test_fmt_e(char *buf, double v); /* %.6e-like */
 
 #define RW_RUN(fn) rw_test_run(#fn, fn)
+/** Run fn when the suite's set-up succeeded (ok non-zero); else record fn as failed with why. */
+#define RW_RUN_IF(ok, fn, why)         \
+    do {                               \
+        if (ok) {                      \
+            RW_RUN(fn);                \
+        } else {                       \
+            rw_test_fail(#fn, (why));  \
+        }                              \
+    } while (0)
 #define RW_CHECK(cond) rw_test_check((cond) ? 1 : 0, __FILE__, __LINE__, #cond)
 /** |got - want| <= abs_tol + rel_tol*|want| (NaN never passes). */
 #define RW_CHECK_NEAR(got, want, abs_tol, rel_tol) \

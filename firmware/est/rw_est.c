@@ -272,7 +272,7 @@ static void est_lt_work(rw_est_model_t *m, float speed_rpm)
     if (k >= 2u) {
         const unsigned n = k - 2u;
         const float tq = c->lt_t_coolant0_k + rw_lt_mix_node_f32(&lt->tab, &lt->mix, n, lt->dtc_k, lt->dto_k);
-        lt->t_k[n] += lt->alpha * (tq - lt->t_k[n]);
+        lt->t_k[n] = rw_lt_lag_step_f32(lt->t_k[n], tq, lt->alpha);
         if (n > 0u) {
             est_lt_segment(lt, c, n - 1u);
         }

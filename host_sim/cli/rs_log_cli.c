@@ -15,6 +15,7 @@
 
 static const char *const g_help =
     "usage: ringsim log --engine FILE --scenario NAME [--cycles N] [--seed N] [--step DEG]\n"
+    "                   [--rpm N] [--load L]\n"
     "                   [--noise FRAC | --noise-abs-pa SD] [--format csv|candump] [--fd]\n"
     "                   [--iface NAME] [--epoch-s SEC] [--out FILE]\n"
     "       ringsim log --read LOG [--format csv|candump] [--fd] [--iface NAME] [--epoch-s SEC]\n"
@@ -24,8 +25,9 @@ static const char *const g_help =
     "linear in time within a cycle), the pressure of each cycle from the engine's synthetic\n"
     "trace at that cycle's load and speed (the full-load calibration done once), oil and\n"
     "coolant temperatures always.  Scenarios (their numbers: docs/LOGS.md):\n"
-    "  steady     full load, rated speed          warmup    load 0.5, oil and coolant 40 C ->\n"
-    "  ramp       700 -> 1050 rpm, propeller law             85 / 80 C, compressed in time\n"
+    "  steady     full load, rated speed (or      warmup    load 0.5, oil and coolant 40 C ->\n"
+    "             --rpm, --load)                          85 / 80 C, compressed in time\n"
+    "  ramp       700 -> 1050 rpm, propeller law\n"
     "  loadstep   load 0.5 -> 1.0 at cycle N/4    misfire   cycle N/2 motored (no combustion)\n"
     "  noise      2 % white noise + 0..50 kPa     idle      500 rpm, load 0.1\n"
     "             offset drift                    overspeed 110 % of rated speed, full load\n"
@@ -38,6 +40,10 @@ static const char *const g_help =
     "  --cycles N         engine cycles, 1..100000 (default 20; loadstep, misfire and the\n"
     "                     faults need >= 4)\n"
     "  --seed N           the noise's PRNG seed, 0..2147483647 (default 1)\n"
+    "  --rpm N            steady: the speed [rpm], 50..5000 (default the engine's rated\n"
+    "                     speed_rpm)\n"
+    "  --load L           steady: the load (heat release and charge air as fractions of\n"
+    "                     full load), (0, 2] (default 1)\n"
     "  --step DEG         sample spacing, a divisor of 720 in (0, 10] (default 1; candump:\n"
     "                     on the 0.02 deg grid, a frame per sample above 7.5 deg)\n"
     "  --noise FRAC       noise: sd as a fraction of the reading, 0..1 (default 0.02)\n"
@@ -61,7 +67,7 @@ static const char *const g_help =
 typedef struct {
     const char *engine, *out, *iface, *read;
     int scenario, cycles, seed, format, fd;
-    double step, noise, noise_abs, epoch;
+    double step, noise, noise_abs, epoch, rpm, load;
 } log_args_t;
 
 static int parse(int argc, char **argv, log_args_t *a)
@@ -71,6 +77,8 @@ static int parse(int argc, char **argv, log_args_t *a)
                            RS_OPT_INT("--cycles", &a->cycles, 1, RS_SCN_MAX_CYCLES),
                            RS_OPT_INT("--seed", &a->seed, 0, 2147483647L),
                            RS_OPT_DBLB("--step", &a->step, 0.0, 10.0, RS_CLI_LO_OPEN),
+                           RS_OPT_DBL("--rpm", &a->rpm, 50.0, 5000.0),
+                           RS_OPT_DBLB("--load", &a->load, 0.0, 2.0, RS_CLI_LO_OPEN),
                            RS_OPT_DBL("--noise", &a->noise, 0.0, 1.0),
                            RS_OPT_DBL("--noise-abs-pa", &a->noise_abs, 0.0, 1e7),
                            RS_OPT_CHOICE("--format", &a->format, "csv|candump"),
@@ -97,12 +105,14 @@ static int parse(int argc, char **argv, log_args_t *a)
     a->noise = d.noise_frac;
     a->noise_abs = 0.0;
     a->epoch = 0.0;
+    a->rpm = 0.0;
+    a->load = 0.0;
     if ((r = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
         return r;
     }
     if (a->read != NULL) {
         static const char *const gen_only[] = {"--engine", "--scenario", "--cycles", "--seed", "--step",
-                                               "--noise", "--noise-abs-pa"};
+                                               "--noise", "--noise-abs-pa", "--rpm", "--load"};
         size_t k;
         for (k = 0; k < sizeof gen_only / sizeof gen_only[0]; ++k) {
             if (rs_cli_given(opts, gen_only[k])) {
@@ -113,6 +123,9 @@ static int parse(int argc, char **argv, log_args_t *a)
         return rs_cli_usage(PROG, "missing --engine FILE (or --read LOG)");
     } else if (a->scenario < 0) {
         return rs_cli_usage(PROG, "missing --scenario NAME");
+    }
+    if ((rs_cli_given(opts, "--rpm") || rs_cli_given(opts, "--load")) && a->scenario != (int)RS_SCN_STEADY) {
+        return rs_cli_usage(PROG, "--rpm and --load set the steady scenario's point only");
     }
     if (rs_cli_given(opts, "--noise") && rs_cli_given(opts, "--noise-abs-pa")) {
         return rs_cli_usage(PROG, "--noise and --noise-abs-pa exclude each other");
@@ -225,6 +238,8 @@ int rs_log_main(int argc, char **argv)
     o.step_deg = a.step;
     o.noise_frac = a.noise;
     o.noise_abs_pa = a.noise_abs;
+    o.steady_rpm = a.rpm;
+    o.steady_load = a.load;
     t0 = rs_cli_now_s();
     if ((st = rs_scenario_log(&cfg, &o, &log, &in, &err)) != RS_OK) {
         return rs_cli_error(PROG, st, &err);

@@ -14,8 +14,8 @@ static const char *const g_help =
     "Write a synthetic cylinder-pressure trace (CSV: crank_deg,p_cyl_pa,speed_rpm;\n"
     "firing TDC at 360 deg) for the engine to stdout.  The heat release is\n"
     "calibrated to [combustion] p_peak_pa at full load and [engine] speed_rpm;\n"
-    "--load (0 < FRAC <= 1.2, default 1) scales it, --rpm (default: the engine's)\n"
-    "sets the speed; charge-air and exhaust gauge pressures scale with\n"
+    "--load (0 < FRAC <= 2, default 1; above 1 an overload) scales it, --rpm\n"
+    "(default: the engine's) sets the speed; charge-air and exhaust gauge pressures scale with\n"
     "load * (rpm/rated)^2.  --step (default 0.5) is the sample spacing [deg].\n"
     "A summary (peak pressure and angle, IMEP, heat release) goes to stderr.\n"
     "\n" RS_CLI_HELP_EXIT;
@@ -29,7 +29,7 @@ typedef struct {
 static int parse(int argc, char **argv, trace_args_t *a)
 {
     rs_cli_opt_t opts[] = {RS_OPT_STR("--engine", &a->engine),
-                           RS_OPT_DBLB("--load", &a->load, 0.0, 1.2, RS_CLI_LO_OPEN),
+                           RS_OPT_DBLB("--load", &a->load, 0.0, RS_TRACE_SYNTH_MAX_LOAD, RS_CLI_LO_OPEN),
                            RS_OPT_DBLB("--rpm", &a->rpm, 0.0, 20000.0, RS_CLI_LO_OPEN),
                            RS_OPT_DBLB("--step", &a->step, 0.0, 10.0, RS_CLI_LO_OPEN),
                            RS_OPT_END};

@@ -37,6 +37,15 @@
  */
 float rw_lt_lag_alpha_f32(float dt_s, float tau_s);
 double rw_lt_lag_alpha_f64(double dt_s, double tau_s);
+/**
+ * One lag step of one value: t_k + alpha (t_qs_k - t_k) (the backward Euler step above, alpha from
+ * rw_lt_lag_alpha_*).  Inline: the estimator takes it once per depth node in its update window.
+ */
+static inline float rw_lt_lag_step_f32(float t_k, float t_qs_k, float alpha) { return t_k + alpha * (t_qs_k - t_k); }
+static inline double rw_lt_lag_step_f64(double t_k, double t_qs_k, double alpha)
+{
+    return t_k + alpha * (t_qs_k - t_k);
+}
 
 /**
  * A view of reduced-form tables: flat arrays owned by the caller.  Value (i, j, k) of dt0_k, s_cool,

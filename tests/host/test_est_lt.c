@@ -277,14 +277,7 @@ static void test_calibration_away_from_rated_speed(void)
     rs_pipeline_free(&pl);
 }
 
-#define RUN_OK(fn)                                             \
-    do {                                                       \
-        if (g_ok) {                                            \
-            RW_RUN(fn);                                        \
-        } else {                                               \
-            rw_test_fail(#fn, "setup (engine file / tables)"); \
-        }                                                      \
-    } while (0)
+#define RUN_OK(fn) RW_RUN_IF(g_ok, fn, "setup (engine file / tables)")
 
 int main(void)
 {

@@ -234,55 +234,13 @@ static void test_cold_coolant_gives_thicker_films(void)
 /* a log of n_cyc copies of tr at rpm (temperatures tc[c], to[c] per cycle; NULL: no columns) */
 static int log_make(rs_log_t *log, const rs_trace_t *tr, int n_cyc, double rpm, const double *tc, const double *to)
 {
-    const size_t n = (size_t)n_cyc * tr->n;
-    size_t k, c;
-    memset(log, 0, sizeof *log);
-    log->n = n;
-    log->time_s = calloc(n, sizeof(double));
-    log->crank_deg = calloc(n, sizeof(double));
-    log->theta_deg = calloc(n, sizeof(double));
-    log->p_pa = calloc(n, sizeof(double));
-    log->speed_rpm = calloc(n, sizeof(double));
-    log->cycle_start = calloc((size_t)n_cyc + 1u, sizeof(size_t));
-    if (tc != NULL) {
-        log->t_coolant_k = calloc(n, sizeof(double));
-        log->t_oil_k = calloc(n, sizeof(double));
+    double r[NCYC];
+    rs_err_t err;
+    int c;
+    for (c = 0; c < NCYC; ++c) {
+        r[c] = rpm;
     }
-    if (!log->time_s || !log->crank_deg || !log->theta_deg || !log->p_pa || !log->speed_rpm || !log->cycle_start ||
-        (tc != NULL && (!log->t_coolant_k || !log->t_oil_k))) {
-        return -1;
-    }
-    log->n_cycles = (size_t)n_cyc;
-    for (c = 0; c < (size_t)n_cyc; ++c) {
-        log->cycle_start[c] = c * tr->n;
-        for (k = 0; k < tr->n; ++k) {
-            const size_t i = c * tr->n + k;
-            log->crank_deg[i] = tr->crank_deg[k];
-            log->theta_deg[i] = tr->crank_deg[k] + 720.0 * (double)c;
-            log->p_pa[i] = tr->p_pa[k];
-            log->speed_rpm[i] = rpm;
-            log->time_s[i] = (log->theta_deg[i] - log->theta_deg[0]) / (6.0 * rpm);
-            if (tc != NULL) {
-                log->t_coolant_k[i] = tc[c];
-                log->t_oil_k[i] = to[c];
-            }
-        }
-    }
-    log->cycle_start[n_cyc] = n;
-    return 0;
-}
-
-static void log_drop(rs_log_t *log)
-{
-    free(log->time_s);
-    free(log->crank_deg);
-    free(log->theta_deg);
-    free(log->p_pa);
-    free(log->speed_rpm);
-    free(log->t_coolant_k);
-    free(log->t_oil_k);
-    free(log->cycle_start);
-    memset(log, 0, sizeof *log);
+    return n_cyc <= NCYC && rs_log_tile(tr, n_cyc, r, tc, to, log, &err) == RS_OK ? 0 : -1;
 }
 
 static int transient(const rs_config_t *cfg, const rs_log_t *log, rs_trans_res_t *res)
@@ -380,7 +338,7 @@ static void test_transient_lags_a_temperature_step(void)
         RW_CHECK_NEAR(res.cyc[NCYC - 1].t_liner_tdc1_k, want1, 1e-9, 0.0);
         rs_trans_res_free(&res);
     }
-    log_drop(&log);
+    rs_log_free(&log);
     rs_trace_free(&tr);
 }
 
@@ -410,7 +368,7 @@ static void test_transient_without_temperatures_uses_the_rated_ones(void)
         }
         rs_trans_res_free(&res);
     }
-    log_drop(&log);
+    rs_log_free(&log);
     rs_trace_free(&tr);
 }
 
@@ -487,7 +445,7 @@ static void test_periodic_log_on_the_model_is_the_periodic_cycle(void)
     }
     rs_trans_res_free(&t);
     rs_cycle_res_free(&p);
-    log_drop(&log);
+    rs_log_free(&log);
     rs_pipeline_free(&pl);
     rs_trace_free(&tr);
 }

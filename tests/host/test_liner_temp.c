@@ -288,14 +288,7 @@ static void test_bad_input(void)
     RW_CHECK(rs_liner_temp(&g_cfg, &st, NULL, &r, &err) == RS_E_VALUE && strstr(err.msg, "coolant") != NULL);
 }
 
-#define RUN_CFG(fn)                                              \
-    do {                                                         \
-        if (g_cfg_ok) {                                          \
-            RW_RUN(fn);                                          \
-        } else {                                                 \
-            rw_test_fail(#fn, "study engine file did not load"); \
-        }                                                        \
-    } while (0)
+#define RUN_CFG(fn) RW_RUN_IF(g_cfg_ok, fn, "study engine file did not load")
 
 int main(void)
 {

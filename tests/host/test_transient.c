@@ -44,51 +44,11 @@ static void opt_of(rs_cycle_opt_t *opt)
     opt->n_snap = 0;
 }
 
-/* a log of the 1-deg trace: n_cyc cycles, cycle c at rpm[c], time integrating 1/speed */
+/* a log of the 1-deg trace: n_cyc cycles, cycle c at rpm[c] (rs_log_tile) */
 static int log_make(rs_log_t *log, int n_cyc, const double *rpm)
 {
-    const size_t n = (size_t)n_cyc * g_tr.n;
-    size_t k, c;
-    double t = 0.0;
-    memset(log, 0, sizeof *log);
-    log->n = n;
-    log->time_s = calloc(n, sizeof(double));
-    log->crank_deg = calloc(n, sizeof(double));
-    log->theta_deg = calloc(n, sizeof(double));
-    log->p_pa = calloc(n, sizeof(double));
-    log->speed_rpm = calloc(n, sizeof(double));
-    log->cycle_start = calloc((size_t)n_cyc + 1u, sizeof(size_t));
-    if (!log->time_s || !log->crank_deg || !log->theta_deg || !log->p_pa || !log->speed_rpm || !log->cycle_start) {
-        return -1;
-    }
-    log->n_cycles = (size_t)n_cyc;
-    for (c = 0; c < (size_t)n_cyc; ++c) {
-        log->cycle_start[c] = c * g_tr.n;
-        for (k = 0; k < g_tr.n; ++k) {
-            const size_t i = c * g_tr.n + k;
-            log->crank_deg[i] = g_tr.crank_deg[k];
-            log->theta_deg[i] = g_tr.crank_deg[k] + 720.0 * (double)c;
-            log->p_pa[i] = g_tr.p_pa[k];
-            log->speed_rpm[i] = rpm[c];
-            if (i > 0) {
-                t += (log->theta_deg[i] - log->theta_deg[i - 1]) / (6.0 * rpm[c]);
-            }
-            log->time_s[i] = t;
-        }
-    }
-    log->cycle_start[n_cyc] = n;
-    return 0;
-}
-
-static void log_drop(rs_log_t *log)
-{
-    free(log->time_s);
-    free(log->crank_deg);
-    free(log->theta_deg);
-    free(log->p_pa);
-    free(log->speed_rpm);
-    free(log->cycle_start);
-    memset(log, 0, sizeof *log);
+    rs_err_t err;
+    return rs_log_tile(&g_tr, n_cyc, rpm, NULL, NULL, log, &err) == RS_OK ? 0 : -1;
 }
 
 static int periodic(const rs_pipeline_t *pl, rs_cycle_res_t *res)
@@ -200,7 +160,7 @@ static void test_periodic_log_is_the_periodic_cycle(void)
     rs_wear_free(&w);
     rs_cycle_res_free(&p);
     rs_trans_res_free(&t);
-    log_drop(&log);
+    rs_log_free(&log);
 }
 
 static void test_speed_step_settles_to_the_new_periodic_state(void)
@@ -233,7 +193,7 @@ static void test_speed_step_settles_to_the_new_periodic_state(void)
     }
     rs_cycle_res_free(&p);
     rs_trans_res_free(&t);
-    log_drop(&log);
+    rs_log_free(&log);
 }
 
 static void test_unusable_samples_are_bridged_and_counted(void)
@@ -262,7 +222,7 @@ static void test_unusable_samples_are_bridged_and_counted(void)
         RW_CHECK(isfinite(t.rec[r][720 + 360].h_min_m));
     }
     rs_trans_res_free(&t);
-    log_drop(&log);
+    rs_log_free(&log);
 }
 
 static void test_no_complete_cycle_is_an_error(void)
@@ -282,7 +242,7 @@ static void test_no_complete_cycle_is_an_error(void)
     log.p_pa[100] = log.p_pa[99];
     RW_CHECK(rs_trans_start_cycle(&log, "x.csv", &c, &tr, &err) == RS_OK && c == 0 && tr.n == 720);
     rs_trace_free(&tr);
-    log_drop(&log);
+    rs_log_free(&log);
 }
 
 int main(void)

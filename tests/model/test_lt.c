@@ -15,7 +15,7 @@ static void test_lt_lag_exact_response(void)
     int n;
     for (n = 1; n <= 2000; ++n) {
         double exact, d;
-        t += a * (1.0 - t);
+        t = rw_lt_lag_step_f64(t, 1.0, a);
         exact = 1.0 - rw_exp_f64(-(double)n * dt / tau);
         d = t - exact;
         d = d < 0.0 ? -d : d;
@@ -27,6 +27,10 @@ static void test_lt_lag_exact_response(void)
     RW_CHECK(worst > 0.0 && worst < dt / (2.0 * tau));
     RW_CHECK_NEAR(a, dt / (tau + dt), 0.0, 1e-15);
     RW_CHECK_NEAR((double)rw_lt_lag_alpha_f32((float)dt, (float)tau), a, 0.0, 1e-6);
+    /* the step itself: the weighted mean of the old value and the target, both precisions */
+    RW_CHECK_NEAR(rw_lt_lag_step_f64(300.0, 400.0, 0.25), 325.0, 0.0, 1e-12);
+    RW_CHECK(rw_lt_lag_step_f32(300.0f, 400.0f, 0.25f) == 325.0f);
+    RW_CHECK(rw_lt_lag_step_f64(300.0, 400.0, 0.0) == 300.0 && rw_lt_lag_step_f64(300.0, 400.0, 1.0) == 400.0);
 }
 
 static void test_lt_lag_limits(void)

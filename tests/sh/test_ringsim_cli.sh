@@ -31,7 +31,7 @@ expect "unknown flag trace" 2 "unknown option '-x'" "$RS" trace -x
 expect "missing engine" 2 "missing --engine" "$RS" gas --out "$T/o"
 expect "missing out" 2 "missing --out" "$RS" gas --engine "$ENGINE"
 expect "flag without value" 2 "needs a value" "$RS" trace --engine
-expect "bad load" 2 "--load: expected a number in \(0, 1.2\], got '2'" "$RS" trace --engine "$ENGINE" --load 2
+expect "bad load" 2 "--load: expected a number in \(0, 2\], got '2.5'" "$RS" trace --engine "$ENGINE" --load 2.5
 expect "bad rpm" 2 "--rpm: expected a number" "$RS" trace --engine "$ENGINE" --rpm abc
 expect "load with trace" 2 "--load applies" "$RS" gas --engine "$ENGINE" --trace x.csv --load 1 --out "$T/o"
 

@@ -240,16 +240,16 @@ static double mean_finite(const double *v, size_t a, size_t b)
     return n > 0 ? s / (double)n : NAN;
 }
 
-/* T += alpha (T_qs - T) on every array of the profile (the lag of the wall, model/engine/rw_lt) */
+/* the lag of the wall (model/engine/rw_lt) on every array of the profile */
 static void lt_lag(rs_lt_res_t *t, const rs_lt_res_t *qs, double alpha)
 {
     int i;
     for (i = 0; i < RS_LT_NZ; ++i) {
-        t->t_wall_k[i] += alpha * (qs->t_wall_k[i] - t->t_wall_k[i]);
-        t->q_wpm2[i] += alpha * (qs->q_wpm2[i] - t->q_wpm2[i]);
+        t->t_wall_k[i] = rw_lt_lag_step_f64(t->t_wall_k[i], qs->t_wall_k[i], alpha);
+        t->q_wpm2[i] = rw_lt_lag_step_f64(t->q_wpm2[i], qs->q_wpm2[i], alpha);
     }
     for (i = 0; i < RS_MAX_RINGS; ++i) {
-        t->t_ring_k[i] += alpha * (qs->t_ring_k[i] - t->t_ring_k[i]);
+        t->t_ring_k[i] = rw_lt_lag_step_f64(t->t_ring_k[i], qs->t_ring_k[i], alpha);
     }
 }
 

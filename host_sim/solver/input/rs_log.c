@@ -457,28 +457,38 @@ static rs_status_t parse_candump(build_t *b, const char *text, rs_err_t *err)
 
 /* ---- entry points ---------------------------------------------------------------- */
 
-rs_status_t rs_log_from_trace(const rs_trace_t *tr, double rpm, rs_log_t *log, rs_err_t *err)
+rs_status_t rs_log_tile(const rs_trace_t *tr, int n_cyc, const double *rpm_cyc, const double *t_coolant_k,
+                        const double *t_oil_k, rs_log_t *log, rs_err_t *err)
 {
     build_t b;
     size_t i;
+    int c;
     rs_status_t st = RS_OK;
-    double sp;
-    if (tr == NULL || log == NULL || err == NULL) {
+    double t0 = 0.0;
+    if (tr == NULL || log == NULL || err == NULL || tr->n == 0 || (t_coolant_k == NULL) != (t_oil_k == NULL)) {
         return RS_E_ARG;
     }
     memset(log, 0, sizeof *log);
-    sp = rpm > 0.0 ? rpm : (tr->has_speed ? tr->speed_rpm : 0.0);
     b.log = log;
     b.cap = 0;
     b.max = RS_LOG_MAX_SAMPLES;
     b.name = "trace";
     b.hint = "";
-    if (!(sp > 0.0)) {
+    if (n_cyc < 1) {
+        st = rs_fail(err, RS_E_VALUE, "trace: expected at least 1 cycle, got %d", n_cyc);
+    } else if (rpm_cyc == NULL && !tr->has_speed) {
         st = rs_fail(err, RS_E_VALUE, "trace: a one-cycle trace needs its speed: no speed_rpm column and no rpm given");
+    } else if (t_oil_k != NULL) {
+        st = build_temps(&b, err);
     }
-    for (i = 0; st == RS_OK && i < tr->n; ++i) {
-        st = push(&b, (int)i + 1, (tr->crank_deg[i] - tr->crank_deg[0]) / (6.0 * sp), tr->crank_deg[i], tr->p_pa[i],
-                  sp, NAN, NAN, err);
+    for (c = 0; st == RS_OK && c < n_cyc; ++c) {
+        const double sp = rpm_cyc != NULL ? rpm_cyc[c] : tr->speed_rpm;
+        for (i = 0; st == RS_OK && i < tr->n; ++i) {
+            st = push(&b, (int)i + 1, t0 + (tr->crank_deg[i] - tr->crank_deg[0]) / (6.0 * sp), tr->crank_deg[i],
+                      tr->p_pa[i], sp, t_oil_k != NULL ? t_oil_k[c] : NAN,
+                      t_coolant_k != NULL ? t_coolant_k[c] : NAN, err);
+        }
+        t0 += 120.0 / sp;
     }
     if (st == RS_OK) {
         st = finish(&b, (int)tr->n, err);
@@ -487,9 +497,23 @@ rs_status_t rs_log_from_trace(const rs_trace_t *tr, double rpm, rs_log_t *log, r
         rs_log_free(log);
         return st;
     }
-    log->src = RS_LOG_CSV_CYCLE;
-    log->periodic = 1;
+    log->src = RS_LOG_CSV;
+    log->periodic = 0;
     return RS_OK;
+}
+
+rs_status_t rs_log_from_trace(const rs_trace_t *tr, double rpm, rs_log_t *log, rs_err_t *err)
+{
+    rs_status_t st;
+    if (tr == NULL || log == NULL || err == NULL) {
+        return RS_E_ARG;
+    }
+    st = rs_log_tile(tr, 1, rpm > 0.0 ? &rpm : NULL, NULL, NULL, log, err);
+    if (st == RS_OK) {
+        log->src = RS_LOG_CSV_CYCLE;
+        log->periodic = 1;
+    }
+    return st;
 }
 
 /* the first line that is neither blank nor a comment */

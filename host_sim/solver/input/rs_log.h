@@ -99,6 +99,15 @@ void rs_log_free(rs_log_t *log);
  *  it has none). */
 rs_status_t rs_log_from_trace(const rs_trace_t *tr, double rpm, rs_log_t *log, rs_err_t *err);
 
+/** A multi-cycle log of n_cyc copies of a one-cycle trace (crank in [0, 720)): cycle c at speed
+ *  rpm_cyc[c] (NULL: tr's speed_rpm), starting at the end of cycle c - 1 (720 deg at its speed;
+ *  cycle 0 at 0 s), its samples at (crank - first crank) / (6 rpm_cyc[c]) after that; coolant and
+ *  oil temperatures t_coolant_k[c], t_oil_k[c] of each cycle (both NULL: no temperature columns).
+ *  src RS_LOG_CSV, periodic 0, cycles indexed.  Errors: RS_E_ARG, RS_E_VALUE (n_cyc < 1, a speed,
+ *  crank or more than RS_LOG_MAX_SAMPLES samples, as rs_log_parse), RS_E_MEM; log empty then. */
+rs_status_t rs_log_tile(const rs_trace_t *tr, int n_cyc, const double *rpm_cyc, const double *t_coolant_k,
+                        const double *t_oil_k, rs_log_t *log, rs_err_t *err);
+
 /** theta_deg and the cycles (n_cycles, cycle_start) of a log whose other arrays are set (a log
  *  built in memory, e.g. rs_scenario.h), replacing any there: RS_OK or RS_E_MEM. */
 rs_status_t rs_log_index(rs_log_t *log, rs_err_t *err);

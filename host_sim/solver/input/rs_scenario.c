@@ -17,6 +17,8 @@ void rs_scenario_defaults(rs_scn_opts_t *o)
     o->noise_frac = RS_SCN_NOISE_FRAC;
     o->noise_abs_pa = 0.0;
     o->q_full_j = 0.0;
+    o->steady_rpm = 0.0;
+    o->steady_load = 0.0;
 }
 
 const char *rs_scenario_name(rs_scn_kind_t kind)
@@ -52,9 +54,11 @@ typedef struct {
 } cyc_t;
 
 /* speed at the start of cycle c (c = 0..n) */
-static double speed_at(const rs_config_t *cfg, rs_scn_kind_t k, int c, int n)
+static double speed_at(const rs_config_t *cfg, const rs_scn_opts_t *o, int c, int n)
 {
-    switch (k) {
+    switch (o->kind) {
+    case RS_SCN_STEADY:
+        return o->steady_rpm > 0.0 ? o->steady_rpm : cfg->speed_rpm;
     case RS_SCN_IDLE:
         return RS_SCN_IDLE_RPM;
     case RS_SCN_OVERSPEED:
@@ -66,11 +70,17 @@ static double speed_at(const rs_config_t *cfg, rs_scn_kind_t k, int c, int n)
     }
 }
 
-static cyc_t plan(const rs_config_t *cfg, rs_scn_kind_t k, int c, double rpm_mean, double overload,
+static cyc_t plan(const rs_config_t *cfg, const rs_scn_opts_t *o, int c, double rpm_mean, double overload,
                   const rs_scn_info_t *in)
 {
+    const rs_scn_kind_t k = o->kind;
     cyc_t y = {1.0, 1.0, 0};
     switch (k) {
+    case RS_SCN_STEADY:
+        if (o->steady_load > 0.0) {
+            y.load = y.boost = o->steady_load;
+        }
+        break;
     case RS_SCN_WARMUP:
         y.load = y.boost = RS_SCN_PART_LOAD;
         break;
@@ -155,6 +165,14 @@ static rs_status_t check(const rs_scn_opts_t *o, rs_err_t *err)
     if (!(o->noise_frac >= 0.0 && o->noise_frac <= 1.0) || !(o->noise_abs_pa >= 0.0 && o->noise_abs_pa <= 1e7)) {
         return rs_fail(err, RS_E_VALUE, "scenario %s: --noise in [0, 1], --noise-abs-pa in [0, 1e7], got %.6g, %.6g",
                        nm, o->noise_frac, o->noise_abs_pa);
+    }
+    if ((o->steady_rpm != 0.0 || o->steady_load != 0.0) && o->kind != RS_SCN_STEADY) {
+        return rs_fail(err, RS_E_VALUE, "scenario %s: --rpm and --load set the steady scenario's point only", nm);
+    }
+    if (!(o->steady_rpm == 0.0 || (o->steady_rpm >= 50.0 && o->steady_rpm <= 5000.0)) ||
+        !(o->steady_load == 0.0 || (o->steady_load > 0.0 && o->steady_load <= RS_TRACE_SYNTH_MAX_LOAD))) {
+        return rs_fail(err, RS_E_VALUE, "scenario %s: --rpm 0 or in [50, 5000], --load 0 or in (0, %g], got %.6g, %.6g",
+                       nm, RS_TRACE_SYNTH_MAX_LOAD, o->steady_rpm, o->steady_load);
     }
     return RS_OK;
 }
@@ -260,8 +278,8 @@ rs_status_t rs_scenario_log(const rs_config_t *cfg, const rs_scn_opts_t *o, rs_l
     /* the time of the last sample, for the drift and the warm-up's time constant */
     t_last = 0.0;
     for (c = 0; c < o->cycles; ++c) {
-        const double n0 = speed_at(cfg, o->kind, c, o->cycles);
-        const double n1 = speed_at(cfg, o->kind, c + 1, o->cycles);
+        const double n0 = speed_at(cfg, o, c, o->cycles);
+        const double n1 = speed_at(cfg, o, c + 1, o->cycles);
         const double tc = 240.0 / (n0 + n1);
         const double a = (n1 - n0) / tc;
         const double phi = 720.0 - o->step_deg;
@@ -276,12 +294,12 @@ rs_status_t rs_scenario_log(const rs_config_t *cfg, const rs_scn_opts_t *o, rs_l
         return rs_fail(err, RS_E_MEM, "scenario %s: out of memory", rs_scenario_name(o->kind));
     }
     for (c = 0; c < o->cycles; ++c) {
-        const double n0 = speed_at(cfg, o->kind, c, o->cycles);
-        const double n1 = speed_at(cfg, o->kind, c + 1, o->cycles);
+        const double n0 = speed_at(cfg, o, c, o->cycles);
+        const double n1 = speed_at(cfg, o, c + 1, o->cycles);
         const double tc = 240.0 / (n0 + n1);
         const double a = (n1 - n0) / tc;
         const double rpm_mean = 0.5 * (n0 + n1);
-        const cyc_t y = plan(cfg, o->kind, c, rpm_mean, overload, &in);
+        const cyc_t y = plan(cfg, o, c, rpm_mean, overload, &in);
         size_t k;
         if (tr.p_pa == NULL || y.load != prev.load || y.boost != prev.boost || rpm_mean != prev_rpm) {
             rs_trace_free(&tr);

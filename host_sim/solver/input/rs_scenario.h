@@ -73,9 +73,12 @@ typedef struct {
     double noise_abs_pa; /**< noise: absolute sd [Pa] (> 0: replaces noise_frac) */
     double q_full_j;     /**< > 0: the full-load heat release to use (rs_trace_calibrate of the same
                               engine: many logs, one calibration); 0: calibrated here */
+    double steady_rpm;   /**< steady only: the speed [rpm] (0: [engine] speed_rpm), 0 or in [50, 5000] */
+    double steady_load;  /**< steady only: heat release and charge-air load (0: full load, 1), 0 or in
+                              (0, RS_TRACE_SYNTH_MAX_LOAD] */
 } rs_scn_opts_t;
 
-/** Defaults: steady, 20 cycles, seed 1, 1 deg, 2 % noise, calibrated here. */
+/** Defaults: steady (rated speed, full load), 20 cycles, seed 1, 1 deg, 2 % noise, calibrated here. */
 void rs_scenario_defaults(rs_scn_opts_t *o);
 
 /** Figures of a generated log (for the summary line and the tests). */

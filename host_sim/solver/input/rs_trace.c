@@ -468,8 +468,8 @@ rs_status_t rs_trace_synth(const rs_config_t *cfg, double load, double rpm, doub
         return RS_E_ARG;
     }
     memset(out, 0, sizeof *out);
-    if (!(load > 0.0) || !(load <= 1.2)) {
-        return rs_fail(err, RS_E_VALUE, "--load: expected a number in (0, 1.2], got %.6g", load);
+    if (!(load > 0.0) || !(load <= RS_TRACE_SYNTH_MAX_LOAD)) {
+        return rs_fail(err, RS_E_VALUE, "--load: expected a number in (0, %g], got %.6g", RS_TRACE_SYNTH_MAX_LOAD, load);
     }
     if (!(rpm > 0.0) || !(rpm <= 20000.0)) {
         return rs_fail(err, RS_E_VALUE, "--rpm: expected a number in (0, 20000], got %.6g", rpm);

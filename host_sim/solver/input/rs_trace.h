@@ -96,7 +96,7 @@ double rs_trace_p_pa(const rs_trace_t *tr, double crank_deg);
  * RS_E_SOLVER, "[combustion] heat-release calibration failed: ...".  Variants: the
  * heat release scales with load; the charge-air and exhaust gauge pressures
  * scale with load * (rpm / rated)^2 (turbocharger pressure rise ~ mass flow^2).
- * @param load     0 < load <= 1.2 (fraction of full load)
+ * @param load     0 < load <= RS_TRACE_SYNTH_MAX_LOAD (fraction of full load; above 1 an overload)
  * @param rpm      > 0 (speed of this trace; stored in the result)
  * @param step_deg output spacing, 0 < step <= 10, must divide 720 within 1e-9
  */
