@@ -49,7 +49,9 @@
 #define RW_FM_H_SHIFT 2.5f    /**< q = ln(H0 + shift) */
 #define RW_WEAR_BINS 200u     /**< liner depth bins */
 #define RW_GAS_NG 33u         /**< nodes of the orifice flow function table */
-#define RW_MU_NT 30u          /**< viscosity table: temperature nodes (from the coldest start up, 10 K apart) */
+/** viscosity table: temperature nodes (from the coldest start up, 10 K apart; the study engine's
+ *  290 .. 650 K: its hottest liner node, at load 2.0, is 623 K) */
+#define RW_MU_NT 37u
 #define RW_MU_NP 9u           /**< viscosity table: pressure nodes */
 #define RW_ASP_N 81u          /**< asperity-table nodes */
 /* deformation correction maps (docs/ESTIMATOR.md "Face deformation") on a run of film nodes:
@@ -69,7 +71,7 @@
 /* liner temperature tables (docs/THERMAL.md "Reduced form"): speed nodes, load nodes per speed,
  * depth nodes on a uniform grid from the liner top to the deepest point a ring face reaches */
 #define RW_LT_NS 4u
-#define RW_LT_NL 8u
+#define RW_LT_NL 9u
 #define RW_LT_NZ 32u
 
 /** The tables of one ring face (film maps, deformation correction, asperity tables): they depend
@@ -172,9 +174,7 @@ typedef struct {
     float lt_tau_s;                         /**< the wall's lumped time constant [s] (0: no lag) */
     float lt_dz_m, lt_inv_dz_pm;            /**< depth step [m] and its inverse */
     float lt_rated_rpm, lt_rated_imep_pa;   /**< the power-on state (rated speed, full load) */
-    float lt_dt0_k[RW_LT_NS][RW_LT_NL][RW_LT_NZ];  /**< T_w - T_c0 at (T_c0, T_o0) [K] */
-    float lt_s_cool[RW_LT_NS][RW_LT_NL][RW_LT_NZ]; /**< dT_w / dT_c [-] */
-    float lt_s_oil[RW_LT_NS][RW_LT_NL][RW_LT_NZ];  /**< dT_w / dT_o [-] */
+    /* (the tables lt_dt0_k, lt_s_cool, lt_s_oil: at the end of the struct) */
     /* gas network (isothermal chambers, study Eq. 15-16) */
     float cd_area_m2[RW_CAL_CHAMBERS + 1u]; /**< Cd A of gaps 1..5 */
     float rt_over_v[RW_CAL_CHAMBERS];       /**< R T_i / V_i [J/(kg m^3)] */
@@ -194,6 +194,11 @@ typedef struct {
     float kin_xp_m[RW_CAL_KIN_N];   /**< dx/dtheta [m/rad] (velocity at 1 rad/s) */
     float kin_xpp_m[RW_CAL_KIN_N];  /**< d2x/dtheta2 [m/rad^2] (acceleration at 1 rad/s) */
     rw_cal_ring_t ring[RW_CAL_RINGS];
+    /* the liner temperature tables (13.5 KiB, read once per depth node and cycle): last, so that the
+     * fields the estimator reads on every sample sit at small offsets from the struct's base */
+    float lt_dt0_k[RW_LT_NS][RW_LT_NL][RW_LT_NZ];  /**< T_w - T_c0 at (T_c0, T_o0) [K] */
+    float lt_s_cool[RW_LT_NS][RW_LT_NL][RW_LT_NZ]; /**< dT_w / dT_c [-] */
+    float lt_s_oil[RW_LT_NS][RW_LT_NL][RW_LT_NZ];  /**< dT_w / dT_o [-] */
 } rw_cal_t;
 
 /* one face ~22.7 KiB of maps (film 15.8, asperity 4.0, deformation correction 2.0); the study's

@@ -92,16 +92,25 @@ static void test_tables_against_model(void)
     }
     RW_CHECK_NEAR(tab->z_m[RW_LT_NZ - 1u], ring_depth_max_m(), 1e-6, 0.0);
     /* 3 x 4 states mostly between the nodes, coolant and oil each 20 C .. rated (16 pairs), every
-     * 2.5 mm from ring 1 at TDC to ring 5's lower face at BDC */
-    RW_CHECK(rs_lt_table_check(&g_cfg, tab, 3, 4, g_cfg.ring[0].position_m, ring_depth_max_m(), &e, &err) == RS_OK);
+     * 2.5 mm from ring 1 at TDC to ring 5's lower face at BDC: loads to 1.5 (the validated 16 MPa
+     * peak is load 1.25) */
+    RW_CHECK(rs_lt_table_check(&g_cfg, tab, 3, 4, 1.5, g_cfg.ring[0].position_m, ring_depth_max_m(), &e, &err) ==
+             RS_OK);
     rw_test_note("calibration tables: depth nodes", (double)RW_LT_NZ);
     rw_test_note("calibration tables: depth step [m]", (double)g_cal.lt_dz_m);
-    rw_test_note("calibration tables max |error| over the rings' depths [K]", e.max_abs_k);
+    rw_test_note("calibration tables max |error| over the rings' depths, loads to 1.5 [K]", e.max_abs_k);
     rw_test_note("  at depth [m]", e.at_z_m);
     rw_test_note("  at coolant [K]", e.at_t_coolant_k);
-    /* 2.05 K at the tables' corner (1260 rpm, load 1.5: the nodes now reach the overspeed trip and
-     * 1.5 x load; 1.03 K when they stopped at 1050 rpm and 1.1) */
+    /* 2.37 K (2.05 K when load 1.5 was the last node; 1.03 K when the nodes stopped at 1050 rpm and
+     * 1.1) */
     RW_CHECK(e.states == 12 && e.max_abs_k < 2.5);
+    /* and to the last node, load 2.0 (24 MPa at rated speed: the accepted range), where the top of
+     * the liner is at 600 K: 3.55 K at 880 rpm, load 2.0, 20 C coolant, 32 mm deep */
+    RW_CHECK(rs_lt_table_check(&g_cfg, tab, 3, 4, 0.0, g_cfg.ring[0].position_m, ring_depth_max_m(), &e, &err) ==
+             RS_OK);
+    rw_test_note("calibration tables max |error| over the rings' depths, loads to 2.0 [K]", e.max_abs_k);
+    rw_test_note("  at load", e.at_load);
+    RW_CHECK(e.states == 12 && e.max_abs_k < 4.0);
     free(tab);
 }
 

@@ -236,8 +236,12 @@ static void test_reduced_form(void)
      * coolant / oil pairs each, every 2.5 mm from ring 1 at TDC to ring 5's lower face at BDC; 2.3 K at
      * the corner 1260 rpm, load 1.5 since the nodes reach the overspeed trip and 1.5 x load (1.6 K
      * when they stopped at 1050 rpm and load 1.1) */
-    RW_CHECK(rs_lt_table_check(&g_cfg, &tab, 3, 4, g_cfg.ring[0].position_m, z_max, &e, &err) == RS_OK);
+    RW_CHECK(rs_lt_table_check(&g_cfg, &tab, 3, 4, 1.5, g_cfg.ring[0].position_m, z_max, &e, &err) == RS_OK);
     RW_CHECK(e.max_abs_k <= 2.5);
+    rw_test_note("reduced form max |error|, loads to 1.5 [K]", e.max_abs_k);
+    /* the last node, load 2.0 (the accepted peak pressure): 2.9 K at 880 rpm, load 2.0 */
+    RW_CHECK(rs_lt_table_check(&g_cfg, &tab, 3, 4, 0.0, g_cfg.ring[0].position_m, z_max, &e, &err) == RS_OK);
+    RW_CHECK(e.max_abs_k <= 3.5);
     /* the crude form (wall = coolant or oil + a load rise) is not good enough: why the
      * sensitivities are in the tables */
     RW_CHECK(e.max_abs_const_k > 10.0);

@@ -3,10 +3,11 @@
 #  - the accepted range is not hard-coded: no literal of it in the calibration generator or the
 #    application (the values come from the engine file, once);
 #  - gen_cal takes [limits] from the file it is given: another engine file, another header;
-#  - `ringsim compare --trace LOG` on a log at 1260 rpm (accepted: the overspeed trip; above the
-#    validated 1155 rpm): every cycle with a verdict is out of calibration (est_verdict 512 =
-#    RW_PLAUS_F_OOC, est_ooc), compared and not flagged, and its credited ring wear (the estimate
-#    times ooc_wear_factor) is not below the reference's.
+#  - `ringsim compare --trace LOG` on logs at 1260 rpm (accepted: the overspeed trip; above the
+#    validated 1155 rpm) and at a 20 MPa peak (accepted; above the validated 16 MPa): every cycle
+#    with a verdict is out of calibration (est_verdict 512 = RW_PLAUS_F_OOC, est_ooc), compared and
+#    not flagged, and its credited ring wear (the estimate times ooc_wear_factor) is not below the
+#    reference's.
 # Usage: BUILD=build bash tests/sh/test_limits.sh
 set -u
 BUILD=${BUILD:-build}
@@ -44,12 +45,15 @@ sed -e 's/^valid_rpm_max = 1155 /valid_rpm_max = 1300 /' "$ENGINE" > "$T/bad.ini
 ok_if "gen_cal refuses valid_rpm_max above accept_rpm_max" '[ $rc -ne 0 ] && [ ! -e "$T/bad.h" ]' \
     "exit $rc: $(head -1 "$T/bad.log")"
 
-# a log at the overspeed trip: out of calibration, compared, credited conservatively
-sed -e 's/^speed_rpm = 1050 /speed_rpm = 1260 /; s/^valid_rpm_max = 1155 /valid_rpm_max = 1300 /' \
-    -e 's/^accept_rpm_max = 1260 /accept_rpm_max = 1400 /' "$ENGINE" > "$T/eng1260.ini"
-"$RS" log --engine "$T/eng1260.ini" --scenario steady --cycles 3 --out "$T/l1260.csv" 2>/dev/null
-if "$RS" compare --engine "$ENGINE" --trace "$T/l1260.csv" --quiet > "$T/c.json" 2>"$T/c.err"; then
-    if out=$(python3 - "$T/c.json" <<'PY'
+# logs of the study engine, its own traces, outside the validated range: every cycle with a verdict
+# out of calibration, compared, credited conservatively (the credited wear, estimate x
+# ooc_wear_factor 1.15, at least the reference's on every ring)
+ooc_log() { # NAME WHAT LOG-ARGS...
+    local name=$1 what=$2 out
+    shift 2
+    "$RS" log --engine "$ENGINE" --scenario steady --cycles 3 "$@" --out "$T/$name.csv" 2>/dev/null
+    if "$RS" compare --engine "$ENGINE" --trace "$T/$name.csv" --quiet > "$T/$name.json" 2>"$T/$name.err"; then
+        if out=$(python3 - "$T/$name.json" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 cyc = [c for c in d["cycles"] if c["est_verdict"] is not None]
@@ -57,24 +61,19 @@ assert len(cyc) == 2 and d["est_cycles_ooc"] == 2, (len(cyc), d["est_cycles_ooc"
 for c in cyc:
     assert c["est_verdict"] == 512 and c["est_ooc"] and not c["est_flagged"] and c["compared"], c
 rat = [r["ring_wear_cycle_m"]["est"] / r["ring_wear_cycle_m"]["ref"] for c in cyc for r in c["rings"]]
-# A KNOWN MISS since the liner temperature model (issue 16): ooc_wear_factor 1.15 was derived on the
-# linear profile; on the heat model this log's credited ring wear is 0.57 / 0.68 / 0.80 of the
-# reference's on rings 3 / 4 / 2 (rings 1 and 5, 96 % of the pack's ring wear: 0.98 / 1.04), so the
-# rule is no longer conservative here and the factor must be re-derived (docs/ESTIMATOR.md
-# "Limits").  Held at its measured values so that a further regression fails (all rings 0.55,
-# rings 1 and 5 0.95).
-assert min(rat) >= 0.55, rat
-big = [c["rings"][i]["ring_wear_cycle_m"]["est"] / c["rings"][i]["ring_wear_cycle_m"]["ref"] for c in cyc for i in (0, 4)]
-assert min(big) >= 0.95, big
-print("credited / reference ring wear %.3f .. %.3f (known miss: below 1 on rings 2-4)" % (min(rat), max(rat)))
+assert min(rat) >= 1.0, rat
+print("credited / reference ring wear %.3f .. %.3f" % (min(rat), max(rat)))
 PY
-    ); then
-        ok "compare at 1260 rpm: out of calibration, compared, $out"
+        ); then
+            ok "compare at $what: out of calibration, compared, $out"
+        else
+            bad "compare at $what" "$out"
+        fi
     else
-        bad "compare at 1260 rpm" "$out"
+        bad "compare --trace a log at $what" "$(tail -2 "$T/$name.err")"
     fi
-else
-    bad "compare --trace a 1260 rpm log" "$(tail -2 "$T/c.err")"
-fi
+}
+ooc_log l1260 "1260 rpm (the overspeed trip), full load" --rpm 1260
+ooc_log l20 "a 20 MPa overload (load 1.61, 1050 rpm)" --load 1.61
 summary
 exit $?

@@ -407,13 +407,14 @@ rs_status_t rs_liner_temp_table(const rs_config_t *cfg, int n_speed, const doubl
     return RS_OK;
 }
 
-/* the study nodes: speeds idle (0.48 rated) .. rated; loads low idle .. 110 % */
 /* speed and load nodes of the ECU's tables: from idle to the overspeed trip (120 % of rated, the
- * accepted range of [limits]) and from idle load to 1.5 (the validated 16 MPa peak is load 1.25): an
- * operating point beyond the last node is clamped to it, so the nodes cover the validated range with
- * a margin (at 1.1 / 1050 rpm last, the 110 % speed and 16 MPa logs missed the liner wear target) */
+ * accepted range of [limits]) and from idle load to 2.0 (the validated 16 MPa peak is load 1.25,
+ * load 2.0 peaks at 24.3 MPa at rated speed on the study engine: the accepted 25 MPa).  An operating
+ * point beyond the last node is clamped to it, so the nodes cover the accepted range: with 1.5 last,
+ * a 20 MPa overload (load 1.61, IMEP 2.99 MPa) read its liner too cold and its ring 3 wear 1.29 x
+ * low (issue 16); with 1.1 last, the 110 % speed and 16 MPa logs missed the liner wear target */
 static const double lt_speed_frac[] = {500.0 / 1050.0, 750.0 / 1050.0, 1.0, 1.2};
-static const double lt_loads[] = {0.05, 0.15, 0.3, 0.5, 0.75, 1.0, 1.25, 1.5};
+static const double lt_loads[] = {0.05, 0.15, 0.3, 0.5, 0.75, 1.0, 1.25, 1.5, 2.0};
 #define LT_N_SPEED ((int)(sizeof lt_speed_frac / sizeof lt_speed_frac[0]))
 #define LT_N_LOAD ((int)(sizeof lt_loads / sizeof lt_loads[0]))
 
@@ -523,10 +524,10 @@ double rs_lt_table_eval(const rs_lt_table_t *tab, double speed_rpm, double imep_
 }
 
 rs_status_t rs_lt_table_check(const rs_config_t *cfg, const rs_lt_table_t *tab, int n_speed, int n_load,
-                              double z_min_m, double z_max_m, rs_lt_table_err_t *e, rs_err_t *err)
+                              double load_max, double z_min_m, double z_max_m, rs_lt_table_err_t *e, rs_err_t *err)
 {
     int a, b, ic, io, k;
-    double tl[4], q_full_j;
+    double tl[4], q_full_j, ld_hi;
     rw_lt_tab_f64_t vt, vc;
     rs_lt_table_t *crude;
     if (cfg == NULL || tab == NULL || e == NULL || err == NULL || n_speed < 1 || n_load < 1) {
@@ -556,6 +557,7 @@ rs_status_t rs_lt_table_check(const rs_config_t *cfg, const rs_lt_table_t *tab, 
     }
     lt_view(tab, &vt);
     lt_view(crude, &vc);
+    ld_hi = load_max > 0.0 && load_max < tab->load[tab->n_load - 1] ? load_max : tab->load[tab->n_load - 1];
     for (a = 0; a < 4; ++a) {
         tl[a] = cfg->lh_t_ambient_k + (cfg->lh_t_coolant_rated_k - cfg->lh_t_ambient_k) * a / 3.0;
     }
@@ -564,8 +566,7 @@ rs_status_t rs_lt_table_check(const rs_config_t *cfg, const rs_lt_table_t *tab, 
                                        : tab->speed_rpm[0] + (tab->speed_rpm[tab->n_speed - 1] - tab->speed_rpm[0]) *
                                                                  a / (n_speed - 1);
         for (b = 0; b < n_load; ++b) {
-            const double ld = n_load == 1 ? tab->load[0]
-                                          : tab->load[0] + (tab->load[tab->n_load - 1] - tab->load[0]) * b / (n_load - 1);
+            const double ld = n_load == 1 ? tab->load[0] : tab->load[0] + (ld_hi - tab->load[0]) * b / (n_load - 1);
             rs_lt_gas_t gas;
             rs_status_t st;
             if ((st = lt_gas_q(cfg, q_full_j, ld, sp, &gas, err)) != RS_OK) {

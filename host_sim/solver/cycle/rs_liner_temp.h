@@ -125,7 +125,7 @@ rs_status_t rs_lt_fit_scale(const rs_config_t *cfg, double *scale, rs_err_t *err
 /* ---- the reduced form for the estimator ---------------------------------------------------- */
 
 #define RS_LT_TAB_MAX_SPEED 4
-#define RS_LT_TAB_MAX_LOAD 8
+#define RS_LT_TAB_MAX_LOAD 9
 #define RS_LT_TAB_MAX_Z 48
 
 /**
@@ -186,12 +186,13 @@ double rs_lt_table_eval(const rs_lt_table_t *tab, double speed_rpm, double imep_
                         double t_oil_k, double z_m);
 
 /**
- * Check the tables against the full model on n_speed x n_load states (uniform in the node
- * ranges, so mostly between nodes), coolant and oil each at [liner_heat] t_ambient_k .. the rated
- * value (4 levels, all combinations), depths every grid node in z_min_m .. z_max_m (the ECU needs
- * the depths the rings reach: [ring.1] position_m .. ring N's lower face at BDC).
+ * Check the tables against the full model on n_speed x n_load states (uniform in the speed nodes'
+ * range and in the loads from the first node to load_max, so mostly between nodes; load_max <= 0
+ * or above the last node: the last node), coolant and oil each at [liner_heat] t_ambient_k .. the
+ * rated value (4 levels, all combinations), depths every grid node in z_min_m .. z_max_m (the ECU
+ * needs the depths the rings reach: [ring.1] position_m .. ring N's lower face at BDC).
  */
 rs_status_t rs_lt_table_check(const rs_config_t *cfg, const rs_lt_table_t *tab, int n_speed, int n_load,
-                              double z_min_m, double z_max_m, rs_lt_table_err_t *e, rs_err_t *err);
+                              double load_max, double z_min_m, double z_max_m, rs_lt_table_err_t *e, rs_err_t *err);
 
 #endif /* RS_LINER_TEMP_H */
