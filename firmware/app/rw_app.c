@@ -833,7 +833,7 @@ static void supervise(rw_app_t *app, uint64_t now)
     if (!pcyl_ok || !speed_ok) {
         app->state = RW_STATE_WAIT_INPUT;
     } else {
-        app->state = (act & ~(1u << RW_FAULT_EVENTS)) != 0u ? RW_STATE_DEGRADED : RW_STATE_RUNNING;
+        app->state = (act & ~RW_FAULTS_INFO) != 0u ? RW_STATE_DEGRADED : RW_STATE_RUNNING;
     }
 }
 
@@ -902,7 +902,7 @@ static void queue_dm1(rw_app_t *app)
                 m.spn = rw_fault_spn[k];
                 m.fmi = rw_fault_fmi[k];
                 m.oc = app->fault_oc[k];
-                m.lamps = RW_DM1_AWL_ON;
+                m.lamps = (app->faults_active & RW_FAULTS_AWL) != 0u ? RW_DM1_AWL_ON : 0x00u;
                 app->dm1_idx = (uint8_t)((k + 1u) % (uint32_t)RW_FAULT_N);
                 break;
             }

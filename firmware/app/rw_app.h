@@ -129,6 +129,14 @@ typedef enum {
     RW_FAULT_N = 20
 } rw_fault_t;
 
+/** Informational faults: reported in DM1 but they do not make the state DEGRADED (the record's
+ *  unacknowledged events; an out-of-calibration cycle, whose data are valid and credited by the rule). */
+#define RW_FAULTS_INFO ((1u << RW_FAULT_EVENTS) | (1u << RW_FAULT_OOC_HIGH) | (1u << RW_FAULT_OOC_LOW))
+/** Faults that light the amber warning lamp (DM1 lamp status, the ECU's state over all its active
+ *  faults, J1939-73 5.7.1): all but the out-of-calibration ones (the engine may run there: a governor
+ *  transient, a short overload, start and run-down below the validated speed). */
+#define RW_FAULTS_AWL (((1u << RW_FAULT_N) - 1u) & ~((1u << RW_FAULT_OOC_HIGH) | (1u << RW_FAULT_OOC_LOW)))
+
 /** Configuration (const, normally in flash); rw_app_init checks every field. */
 typedef struct {
     rw_est_cal_t est;           /**< estimator calibration */

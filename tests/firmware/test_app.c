@@ -45,6 +45,7 @@ typedef struct {
     uint32_t n_cycle_implausible; /* CYCLE frames flagged implausible */
     uint32_t n_cycle_ooc;      /* CYCLE frames flagged out of calibration */
     uint32_t dm1_ooc_fmis;     /* FMIs seen in DM1 frames with SPN 520201 (bit per FMI) */
+    uint8_t dm1_ooc_lamps;     /* lamp bytes of those frames, OR-ed */
     uint8_t et1_mask;          /* ET1 carries: bit 0 the coolant, bit 1 the oil temperature (0: no ET1) */
     uint32_t et1_period_ms;    /* ET1 period */
 } rig_t;
@@ -92,6 +93,7 @@ static void rig_init(rig_t *r, int fd)
     r->n_cycle_implausible = 0u;
     r->n_cycle_ooc = 0u;
     r->dm1_ooc_fmis = 0u;
+    r->dm1_ooc_lamps = 0u;
     r->et1_mask = 3u;
     r->et1_period_ms = 1000u;
 }
@@ -155,6 +157,7 @@ static void drain_engine_rx(rig_t *r)
             }
             if (r->dm1.spn == 520201u) {
                 r->dm1_ooc_fmis |= 1u << (r->dm1.fmi & 31u);
+                r->dm1_ooc_lamps |= r->dm1.lamps;
             }
             if (r->dm1.spn != 0u) {
                 r->dm1_spn_seen[(r->dm1.spn == 190u ? 2u : (r->dm1.spn == 639u ? 4u : (r->dm1.spn & 7u)))] =
@@ -637,6 +640,9 @@ static void test_app_out_of_calibration_dm1(void)
     RW_CHECK(g_app_model.plaus.flags == RW_PLAUS_F_OOC && (r->app.faults_active & hi) != 0u &&
              (r->app.faults_active & lo) == 0u);
     RW_CHECK((r->dm1_ooc_fmis & (1u << 16)) != 0u && (r->dm1_ooc_fmis & (1u << 18)) == 0u);
+    /* informational: the state stays RUNNING, the amber lamp off (no other fault is active) */
+    RW_CHECK(r->app.state == RW_STATE_RUNNING && (r->app.faults_active & RW_FAULTS_AWL) == 0u);
+    RW_CHECK(r->dm1_ooc_lamps == 0u);
     RW_CHECK(r->n_cycle_ooc >= 8u && r->n_cycle_implausible <= 5u); /* the power-on cycles only */
     RW_CHECK(r->n_ring > 5u * r->n_cycle_implausible && r->n_ring_na <= 5u * r->n_cycle_implausible);
     RW_CHECK(rw_app_diag_value(&r->app, RW_DIAG_EST_OOC) >= 8u &&
@@ -653,6 +659,7 @@ static void test_app_out_of_calibration_dm1(void)
     rig_run(r, 2500u);
     RW_CHECK((g_app_model.plaus.flags & RW_PLAUS_F_OOC) != 0u && (r->app.faults_active & lo) != 0u &&
              (r->app.faults_active & hi) == 0u && (r->dm1_ooc_fmis & (1u << 18)) != 0u);
+    RW_CHECK(r->app.state == RW_STATE_RUNNING && r->dm1_ooc_lamps == 0u);
     ooc = r->n_cycle_ooc;
     r->raw_per_ms = RAW_PER_MS;
     r->eec1_rpm = 1050.0f;

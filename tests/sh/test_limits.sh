@@ -29,7 +29,7 @@ fi
 
 # gen_cal: the header carries the file's [limits]
 sed -e 's/^accept_rpm_max = 1260 /accept_rpm_max = 1200 /; s/^valid_rpm_max = 1155 /valid_rpm_max = 1100 /' \
-    -e 's/^valid_p_max_pa = 16e6 /valid_p_max_pa = 17.5e6 /; s/^ooc_wear_factor = 1.15 /ooc_wear_factor = 1.4 /' \
+    -e 's/^valid_p_max_pa = 16e6 /valid_p_max_pa = 17.5e6 /; s/^ooc_wear_factor = 1.2 /ooc_wear_factor = 1.4 /' \
     -e 's/^accept_p_max_pa = 25e6 /accept_p_max_pa = 30e6 /; s/^accept_rpm_min = 100 /accept_rpm_min = 150 /' \
     -e 's/^valid_rpm_min = 500 /valid_rpm_min = 550 /' "$ENGINE" > "$T/eng.ini"
 if "$GEN" "$T/eng.ini" "$T/cal.h" rw_cal_t1 > "$T/gen.log" 2>&1; then
@@ -47,7 +47,7 @@ ok_if "gen_cal refuses valid_rpm_max above accept_rpm_max" '[ $rc -ne 0 ] && [ !
 
 # logs of the study engine, its own traces, outside the validated range: every cycle with a verdict
 # out of calibration, compared, credited conservatively (the credited wear, estimate x
-# ooc_wear_factor 1.15, at least the reference's on every ring)
+# ooc_wear_factor, at least the reference's on every ring)
 ooc_log() { # NAME WHAT LOG-ARGS...
     local name=$1 what=$2 out
     shift 2
