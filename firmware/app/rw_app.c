@@ -1,6 +1,8 @@
 /* ECU application loop.  See rw_app.h and docs/PROTOCOL.md. */
 #include "rw_app.h"
 
+#include "rw_lt.h"
+
 #include "rw_math.h"
 
 #define RW_APP_NEVER UINT64_MAX
@@ -694,12 +696,20 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         if (rw_proto_dec_et1(f, &m) != RW_OK) {
             app_count(app, RW_DIAG_DLC_ERROR);
         } else {
-            if (m.coolant_ok) {
+            /* a value outside the known range (model/engine/rw_lt: a sender's garbage, e.g. the oil
+             * raw 0 = 0.15 K) is a field error and does not refresh: the last known one is held for
+             * et1_timeout_us, then the temperature is stale (its DTC, the estimator's fallback) */
+            const int cool_known = m.coolant_ok && rw_lt_temp_known_f32(m.t_coolant_k);
+            const int oil_known = m.oil_ok && rw_lt_temp_known_f32(m.t_oil_k);
+            if ((m.coolant_ok && !cool_known) || (m.oil_ok && !oil_known)) {
+                app_count(app, RW_DIAG_FIELD_ERROR);
+            }
+            if (cool_known) {
                 app->t_coolant_k = m.t_coolant_k;
                 app->t_et1_cool_us = now;
                 app->have_et1_cool = 1u;
             }
-            if (m.oil_ok) {
+            if (oil_known) {
                 app->t_oil_k = m.t_oil_k;
                 app->t_et1_us = now;
                 app->have_et1 = 1u;

@@ -279,11 +279,11 @@ static void est_lt_work(rw_est_model_t *m, float speed_rpm)
     } else if (k == 1u) {
         rw_lt_mix_f32(&lt->tab, lt->speed_rpm, lt->imep_pa, &lt->mix);
     } else {
-        /* the means of the temperatures given since the previous update; none given: the last one
-         * (a caller on ET1 frames, 1 Hz, gives one every ~9 cycles; NaN when it went stale) */
-        const float tc = lt->n_coolant != 0u ? lt->sum_coolant_k / (float)lt->n_coolant : lt->t_coolant_in_k;
-        const float to = lt->n_oil != 0u ? lt->sum_oil_k / (float)lt->n_oil : lt->t_oil_in_k;
-        const int okc = rw_isfinite_f32(tc), oko = rw_isfinite_f32(to);
+        /* the means of the known temperatures given since the previous update; none given: the last
+         * one (a caller on ET1 frames, 1 Hz, gives one every ~9 cycles; NaN when it went stale) */
+        const float tc = lt->n_coolant != 0u ? c->lt_t_coolant0_k + lt->sum_coolant_k / (float)lt->n_coolant
+                                             : lt->t_coolant_in_k;
+        const float to = lt->n_oil != 0u ? c->lt_t_oil0_k + lt->sum_oil_k / (float)lt->n_oil : lt->t_oil_in_k;
         lt->sum_coolant_k = 0.0f;
         lt->sum_oil_k = 0.0f;
         lt->n_coolant = 0u;
@@ -303,22 +303,19 @@ static void est_lt_work(rw_est_model_t *m, float speed_rpm)
             return;
         }
         lt->speed_rpm = speed_rpm;
-        /* the fallback keeps the rated difference T_c0 - T_o0: dT_c = dT_o */
-        if (okc && oko) {
-            lt->dtc_k = tc - c->lt_t_coolant0_k;
-            lt->dto_k = to - c->lt_t_oil0_k;
-        } else if (oko) {
-            lt->dtc_k = to - c->lt_t_oil0_k;
-            lt->dto_k = lt->dtc_k;
+        /* the fallback (model/engine/rw_lt, the reference's too) keeps the rated difference T_c0 - T_o0 */
+        switch (rw_lt_temps_f32(tc, to, c->lt_t_coolant0_k, c->lt_t_oil0_k, &lt->dtc_k, &lt->dto_k)) {
+        case RW_LT_TEMPS_COOLANT_SUB:
             rw_sat_inc_u16(&m->diag.lt_coolant_sub);
-        } else if (okc) {
-            lt->dtc_k = tc - c->lt_t_coolant0_k;
-            lt->dto_k = lt->dtc_k;
+            break;
+        case RW_LT_TEMPS_OIL_SUB:
             rw_sat_inc_u16(&m->diag.lt_oil_sub);
-        } else {
-            lt->dtc_k = 0.0f;
-            lt->dto_k = 0.0f;
+            break;
+        case RW_LT_TEMPS_RATED:
             rw_sat_inc_u16(&m->diag.lt_rated);
+            break;
+        default:
+            break;
         }
     }
 }
@@ -327,14 +324,26 @@ void rw_est_set_temps(rw_est_t *est, float t_coolant_k, float t_oil_k)
 {
     if (est != NULL && est->model != NULL) {
         rw_est_lt_t *lt = &est->model->lt;
+        const rw_cal_t *c = est->model->cal;
         lt->t_coolant_in_k = t_coolant_k;
         lt->t_oil_in_k = t_oil_k;
-        if (rw_isfinite_f32(t_coolant_k) && lt->n_coolant != 0xFFFFu) {
-            lt->sum_coolant_k += t_coolant_k;
+        /* the known ones (finite, within RW_LT_T_MIN_K .. RW_LT_T_MAX_K) as deviations from the rated
+         * values (float keeps them exact); a full count halves sum and count (a mean weighted to
+         * the recent values: an engine stopped with the ECU on keeps giving them) */
+        if (rw_lt_temp_known_f32(t_coolant_k)) {
+            if (lt->n_coolant == 0xFFFFu) {
+                lt->sum_coolant_k *= 0.5f;
+                lt->n_coolant = 0x7FFFu;
+            }
+            lt->sum_coolant_k += t_coolant_k - c->lt_t_coolant0_k;
             lt->n_coolant++;
         }
-        if (rw_isfinite_f32(t_oil_k) && lt->n_oil != 0xFFFFu) {
-            lt->sum_oil_k += t_oil_k;
+        if (rw_lt_temp_known_f32(t_oil_k)) {
+            if (lt->n_oil == 0xFFFFu) {
+                lt->sum_oil_k *= 0.5f;
+                lt->n_oil = 0x7FFFu;
+            }
+            lt->sum_oil_k += t_oil_k - c->lt_t_oil0_k;
             lt->n_oil++;
         }
     }

@@ -90,8 +90,8 @@ typedef struct {
     uint16_t ring_collapse;  /**< ring steps radially collapsed */
     uint16_t gas_clamp;      /**< chamber pressures clamped */
     uint16_t bridged;        /**< steps over a gap */
-    /* liner temperature updates (one per plausible-IMEP engine cycle) made with a fallback
-     * (rw_est_set_temps): DIAG 41..43 */
+    /* liner temperature updates (one per engine cycle once a plausible IMEP exists) made with a
+     * fallback (rw_est_set_temps, model/engine/rw_lt rw_lt_temps_f32): DIAG 42..44 */
     uint16_t lt_coolant_sub; /**< coolant unknown: the oil temperature plus the rated difference */
     uint16_t lt_oil_sub;     /**< oil unknown: the coolant temperature minus the rated difference */
     uint16_t lt_rated;       /**< both unknown: the rated temperatures */
@@ -156,7 +156,7 @@ RW_STATIC_ASSERT(sizeof(rw_est_wear_acc_t) == (size_t)5u * RW_EST_WEAR_DEG, rw_e
  * plausible cycle's IMEP, the speed and the coolant / oil temperatures, lagged by the wall's time
  * constant (rw_lt_lag_alpha_f32).  Power-on: the rated profile (the hottest normal state); the first
  * plausible cycle sets the profile without lag (equilibrium start).  The temperatures of an update are
- * the means of the finite values given (rw_est_set_temps) since the previous update, over the cycle
+ * the means of the known values given (rw_est_set_temps) since the previous update, over the cycle
  * as the reference's per-cycle profile (rs_transient) when the caller passes them every sample; with
  * none given since (a caller on ET1 frames, 1 Hz) the last one given (NaN: stale, the fallback).
  */
@@ -168,8 +168,9 @@ typedef struct {
     float imep_k_pm;             /**< 1 / stroke: IMEP = imep_k_pm rw_est_cycle_buf_t.imep_sum */
     float imep_pa;               /**< IMEP of the last plausible cycle [Pa] (rated until the first) */
     float t_coolant_in_k, t_oil_in_k; /**< the last rw_est_set_temps (NaN: unknown or stale) */
-    float sum_coolant_k, sum_oil_k; /**< sums of the finite ones given since the last update */
-    uint16_t n_coolant, n_oil;   /**< their counts (saturating: the sums stop at 65535 values) */
+    float sum_coolant_k, sum_oil_k; /**< sums of the known ones given since the last update, as deviations
+                                         from lt_t_coolant0_k / lt_t_oil0_k [K] */
+    uint16_t n_coolant, n_oil;   /**< their counts (at 65535 sum and count halve) */
     float dtc_k, dto_k;          /**< the update's T_c - T_c0, T_o - T_o0 after the fallback [K] */
     float alpha;                 /**< the update's lag weight */
     float speed_rpm;             /**< the update's speed */
@@ -322,7 +323,9 @@ void rw_est_set_charge(rw_est_t *est, float p_charge_pa);
  * Coolant and oil temperature [K] (ET1), NaN when unknown or stale: the next liner temperature update
  * uses them, with the fallback of docs/THERMAL.md "ET1 fallback" (one unknown: the other one plus or
  * minus the rated difference; both: the rated temperatures, the thinnest films), each fallback
- * counted per update.  O(1); no effect without a model.  Until the first call both are unknown.
+ * counted per update.  A value outside (RW_LT_T_MIN_K, RW_LT_T_MAX_K) = (200, 450) K is unknown (a
+ * sender's garbage; model/engine/rw_lt).  O(1); no effect without a model.  Until the first call
+ * both are unknown.
  */
 void rw_est_set_temps(rw_est_t *est, float t_coolant_k, float t_oil_k);
 

@@ -47,6 +47,35 @@ static inline double rw_lt_lag_step_f64(double t_k, double t_qs_k, double alpha)
     return t_k + alpha * (t_qs_k - t_k);
 }
 
+/** The coolant and oil temperatures a liner profile is made from: finite and within
+ *  (RW_LT_T_MIN_K, RW_LT_T_MAX_K), else unknown (a sensor's garbage: ET1's raw 0 decodes as 0.15 K). */
+#define RW_LT_T_MIN_K 200.0
+#define RW_LT_T_MAX_K 450.0
+
+/** Which temperatures a profile was made from (rw_lt_temps_*). */
+typedef enum {
+    RW_LT_TEMPS_OK = 0,          /**< both known */
+    RW_LT_TEMPS_COOLANT_SUB = 1, /**< coolant unknown: the oil temperature plus the rated difference */
+    RW_LT_TEMPS_OIL_SUB = 2,     /**< oil unknown: the coolant temperature minus the rated difference */
+    RW_LT_TEMPS_RATED = 3        /**< both unknown: the rated temperatures (the hottest normal state, the
+                                      thinnest films: wear over- rather than under-estimated) */
+} rw_lt_temps_t;
+
+/** 1 when t_k is a known temperature (finite, within the range above), else 0. */
+int rw_lt_temp_known_f32(float t_k);
+int rw_lt_temp_known_f64(double t_k);
+
+/**
+ * The one fallback rule of both sides: the deviations *dtc_k = T_c - t_coolant0_k and *dto_k =
+ * T_o - t_oil0_k to evaluate the profile at, from the given t_coolant_k, t_oil_k (each NaN, or
+ * outside the range above: unknown) and the rated t_coolant0_k, t_oil0_k.  One unknown: it keeps
+ * the rated difference to the other (dT_c = dT_o); both: 0, 0.  Pure, O(1).
+ */
+rw_lt_temps_t rw_lt_temps_f32(float t_coolant_k, float t_oil_k, float t_coolant0_k, float t_oil0_k, float *dtc_k,
+                              float *dto_k);
+rw_lt_temps_t rw_lt_temps_f64(double t_coolant_k, double t_oil_k, double t_coolant0_k, double t_oil0_k,
+                              double *dtc_k, double *dto_k);
+
 /**
  * A view of reduced-form tables: flat arrays owned by the caller.  Value (i, j, k) of dt0_k, s_cool,
  * s_oil at [i st_speed + j st_load + k]; IMEP node (i, j) at imep_pa[i st_imep + j].

@@ -11,6 +11,36 @@ RW_REAL RW_FN(rw_lt_lag_alpha)(RW_REAL dt_s, RW_REAL tau_s)
     return dt_s / (tau_s + dt_s);
 }
 
+int RW_FN(rw_lt_temp_known)(RW_REAL t_k)
+{
+    return RW_ISFINITE(t_k) && t_k > (RW_REAL)RW_LT_T_MIN_K && t_k < (RW_REAL)RW_LT_T_MAX_K;
+}
+
+rw_lt_temps_t RW_FN(rw_lt_temps)(RW_REAL t_coolant_k, RW_REAL t_oil_k, RW_REAL t_coolant0_k, RW_REAL t_oil0_k,
+                                 RW_REAL *dtc_k, RW_REAL *dto_k)
+{
+    const int kc = RW_FN(rw_lt_temp_known)(t_coolant_k);
+    const int ko = RW_FN(rw_lt_temp_known)(t_oil_k);
+    if (kc && ko) {
+        *dtc_k = t_coolant_k - t_coolant0_k;
+        *dto_k = t_oil_k - t_oil0_k;
+        return RW_LT_TEMPS_OK;
+    }
+    if (ko) {
+        *dtc_k = t_oil_k - t_oil0_k;
+        *dto_k = *dtc_k;
+        return RW_LT_TEMPS_COOLANT_SUB;
+    }
+    if (kc) {
+        *dtc_k = t_coolant_k - t_coolant0_k;
+        *dto_k = *dtc_k;
+        return RW_LT_TEMPS_OIL_SUB;
+    }
+    *dtc_k = RW_C(0.0);
+    *dto_k = RW_C(0.0);
+    return RW_LT_TEMPS_RATED;
+}
+
 void RW_FN(rw_lt_bracket)(unsigned n, const RW_REAL *a, RW_REAL v, unsigned *i, RW_REAL *f)
 {
     unsigned k;

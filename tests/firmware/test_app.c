@@ -47,6 +47,7 @@ typedef struct {
     uint32_t dm1_ooc_fmis;     /* FMIs seen in DM1 frames with SPN 520201 (bit per FMI) */
     uint8_t dm1_ooc_lamps;     /* lamp bytes of those frames, OR-ed */
     uint8_t et1_mask;          /* ET1 carries: bit 0 the coolant, bit 1 the oil temperature (0: no ET1) */
+    float et1_oil_k;           /* the oil temperature it carries [K] */
     uint32_t et1_period_ms;    /* ET1 period */
 } rig_t;
 
@@ -95,6 +96,7 @@ static void rig_init(rig_t *r, int fd)
     r->dm1_ooc_fmis = 0u;
     r->dm1_ooc_lamps = 0u;
     r->et1_mask = 3u;
+    r->et1_oil_k = 368.15f;
     r->et1_period_ms = 1000u;
 }
 
@@ -196,7 +198,7 @@ static void rig_run(rig_t *r, uint32_t ms)
             (void)r->eng.send(r->eng.ctx, &f);
         }
         if (r->ms % r->et1_period_ms == 1u && r->et1_mask != 0u) {
-            rw_msg_et1_t t = {358.15f, 368.15f, (uint8_t)(r->et1_mask & 1u), (uint8_t)(r->et1_mask >> 1), {0u, 0u}};
+            rw_msg_et1_t t = {358.15f, r->et1_oil_k, (uint8_t)(r->et1_mask & 1u), (uint8_t)(r->et1_mask >> 1), {0u, 0u}};
             (void)rw_proto_enc_et1(&t, RW_SA_ENGINE, &f);
             (void)r->eng.send(r->eng.ctx, &f);
         }
@@ -711,6 +713,22 @@ static void test_app_et1_stale_dtcs(void)
     RW_CHECK((a->faults_active & (cool_bit | oil_bit)) == 0u && a->state == RW_STATE_RUNNING);
     RW_CHECK(rw_isfinite_f32(g_app_model.lt.t_coolant_in_k) && rw_isfinite_f32(g_app_model.lt.t_oil_in_k));
     RW_CHECK(a->diag[RW_DIAG_ET1_STALE] == 2u);
+    /* the oil sender sends garbage: raw 0 decodes as 0.15 K, outside the known range (model/engine/
+     * rw_lt): a field error each frame, the last known value held for the timeout, then stale (its
+     * DTC, the estimator's fallback); a known value again: recovered */
+    {
+        const uint32_t fe = a->diag[RW_DIAG_FIELD_ERROR];
+        r->et1_oil_k = 0.15f;
+        rig_run(r, 200u);
+        RW_CHECK(a->diag[RW_DIAG_FIELD_ERROR] >= fe + 1u && (a->faults_active & oil_bit) == 0u);
+        RW_CHECK_NEAR(g_app_model.lt.t_oil_in_k, 368.15f, 0.05, 0.0); /* held */
+        rig_run(r, 1500u);
+        RW_CHECK((a->faults_active & oil_bit) != 0u && (a->faults_active & cool_bit) == 0u);
+        RW_CHECK(!rw_isfinite_f32(g_app_model.lt.t_oil_in_k) && a->diag[RW_DIAG_ET1_STALE] == 3u);
+        r->et1_oil_k = 368.15f;
+        rig_run(r, 1500u);
+        RW_CHECK((a->faults_active & oil_bit) == 0u && rw_isfinite_f32(g_app_model.lt.t_oil_in_k));
+    }
 }
 
 void rw_tests_app(void)

@@ -184,6 +184,50 @@ static void test_est_lt_et1_fallback_counted(void)
     rw_est_set_temps(NULL, 1.0f, 1.0f);
 }
 
+/* A sender's garbage is unknown, not a temperature: ET1's oil raw 0 decodes as 0.15 K, a coolant of
+ * 500 K is no engine's; each takes the fallback (counted) as a stale value does, and does not enter
+ * the means.  An engine stopped with the ECU on keeps giving temperatures with no update: past 65535
+ * values the mean stays the mean (sum and count halve). */
+static void test_est_lt_et1_implausible_and_long_pauses(void)
+{
+    const rw_cal_t *c = &rw_cal_study;
+    const rw_est_model_diag_t *d = &g_m.diag;
+    const float dc = c->lt_t_coolant0_k - c->lt_t_oil0_k;
+    uint16_t n_oil, n_cool;
+    unsigned k;
+    lt_start();
+    lt_cycles(6u, 0);
+    n_oil = d->lt_oil_sub;
+    n_cool = d->lt_coolant_sub;
+    rw_est_set_temps(&g_e, 340.0f, 0.15f);
+    lt_cycles(0u, 0);
+    RW_CHECK(d->lt_oil_sub == n_oil + 1u && d->lt_coolant_sub == n_cool);
+    RW_CHECK_NEAR(g_m.lt.dto_k + c->lt_t_oil0_k, 340.0f - dc, 1e-3, 0.0);
+    rw_est_set_temps(&g_e, 500.0f, 330.0f);
+    lt_cycles(0u, 0);
+    RW_CHECK(d->lt_coolant_sub == n_cool + 1u && d->lt_oil_sub == n_oil + 1u);
+    RW_CHECK_NEAR(g_m.lt.dtc_k + c->lt_t_coolant0_k, 330.0f + dc, 1e-3, 0.0);
+    /* a garbage value among good ones is left out of the mean */
+    lt_run(0u, 300u, 0);
+    for (k = 301u; k <= 720u + 300u; ++k) {
+        rw_est_set_temps(&g_e, k == 500u ? 0.15f : 345.0f, k == 600u ? rw_inf_f32() : 325.0f);
+        (void)rw_est_push_sample(&g_e, (float)(k % 720u), rw_cal_study_trace_pa[k % 720u], rw_cal_study_TRACE_RPM);
+    }
+    RW_CHECK_NEAR(g_m.lt.dtc_k + c->lt_t_coolant0_k, 345.0f, 1e-3, 0.0);
+    RW_CHECK_NEAR(g_m.lt.dto_k + c->lt_t_oil0_k, 325.0f, 1e-3, 0.0);
+    lt_run(300u, 720u, 0);
+    /* 100 000 values with no update (the engine stopped): 60 000 at 300 K, then 40 000 at 310 K;
+     * the update's mean is a mean of recent values, between the two, and the count never wraps */
+    for (k = 0u; k < 100000u; ++k) {
+        const float t = k < 60000u ? 300.0f : 310.0f;
+        rw_est_set_temps(&g_e, t, t);
+    }
+    RW_CHECK(g_m.lt.n_coolant >= 0x7FFFu && g_m.lt.n_oil == g_m.lt.n_coolant);
+    lt_cycles(0u, 0);
+    RW_CHECK(g_m.lt.dtc_k + c->lt_t_coolant0_k > 304.0f && g_m.lt.dtc_k + c->lt_t_coolant0_k < 310.0f);
+    RW_CHECK(g_m.lt.dto_k + c->lt_t_oil0_k > 304.0f && g_m.lt.dto_k + c->lt_t_oil0_k < 310.0f);
+}
+
 static void test_est_lt_viscosity_cold_start(void)
 {
     /* the viscosity table reaches the coldest start the liner tables cover (20 C) and stays within
@@ -210,5 +254,6 @@ void rw_tests_est_lt(void)
     RW_RUN(test_est_lt_profile_follows_et1);
     RW_RUN(test_est_lt_imep_and_flagged_cycles);
     RW_RUN(test_est_lt_et1_fallback_counted);
+    RW_RUN(test_est_lt_et1_implausible_and_long_pauses);
     RW_RUN(test_est_lt_viscosity_cold_start);
 }

@@ -44,8 +44,31 @@ static void test_lt_lag_limits(void)
     RW_CHECK(rw_lt_lag_alpha_f64(1e9, 52.0) > 0.999999); /* a long pause: the new profile */
 }
 
+/* the one fallback rule of both sides: known = finite and within (200, 450) K */
+static void test_lt_temps_fallback(void)
+{
+    double dc, dd;
+    float fc, fd;
+    RW_CHECK(rw_lt_temps_f64(350.0, 340.0, 358.15, 353.15, &dc, &dd) == RW_LT_TEMPS_OK);
+    RW_CHECK_NEAR(dc, 350.0 - 358.15, 1e-12, 0.0);
+    RW_CHECK_NEAR(dd, 340.0 - 353.15, 1e-12, 0.0);
+    RW_CHECK(rw_lt_temps_f64(rw_nan_f64(), 340.0, 358.15, 353.15, &dc, &dd) == RW_LT_TEMPS_COOLANT_SUB);
+    RW_CHECK_NEAR(dc, 340.0 - 353.15, 1e-12, 0.0);
+    RW_CHECK(dd == dc);
+    RW_CHECK(rw_lt_temps_f64(350.0, 0.15, 358.15, 353.15, &dc, &dd) == RW_LT_TEMPS_OIL_SUB); /* ET1 oil raw 0 */
+    RW_CHECK_NEAR(dd, 350.0 - 358.15, 1e-12, 0.0);
+    RW_CHECK(rw_lt_temps_f64(500.0, rw_inf_f64(), 358.15, 353.15, &dc, &dd) == RW_LT_TEMPS_RATED);
+    RW_CHECK(dc == 0.0 && dd == 0.0);
+    RW_CHECK(rw_lt_temps_f32(rw_nan_f32(), rw_nan_f32(), 358.15f, 353.15f, &fc, &fd) == RW_LT_TEMPS_RATED);
+    RW_CHECK(fc == 0.0f && fd == 0.0f);
+    RW_CHECK(rw_lt_temps_f32(300.0f, 310.0f, 358.15f, 353.15f, &fc, &fd) == RW_LT_TEMPS_OK);
+    RW_CHECK(rw_lt_temp_known_f32(200.5f) && !rw_lt_temp_known_f32(199.5f) && !rw_lt_temp_known_f32(450.0f));
+    RW_CHECK(rw_lt_temp_known_f64(449.9) && !rw_lt_temp_known_f64(-rw_nan_f64()));
+}
+
 void rw_tests_lt(void)
 {
     RW_RUN(test_lt_lag_exact_response);
+    RW_RUN(test_lt_temps_fallback);
     RW_RUN(test_lt_lag_limits);
 }

@@ -240,6 +240,20 @@ static double mean_finite(const double *v, size_t a, size_t b)
     return n > 0 ? s / (double)n : NAN;
 }
 
+/* the mean of v[a .. b) over the known temperatures (rw_lt_temp_known_f64), NaN when none */
+static double mean_known(const double *v, size_t a, size_t b)
+{
+    double s = 0.0;
+    size_t k, n = 0;
+    for (k = a; k < b; ++k) {
+        if (rw_lt_temp_known_f64(v[k])) {
+            s += v[k];
+            ++n;
+        }
+    }
+    return n > 0 ? s / (double)n : NAN;
+}
+
 /* the lag of the wall (model/engine/rw_lt) on every array of the profile */
 static void lt_lag(rs_lt_res_t *t, const rs_lt_res_t *qs, double alpha)
 {
@@ -276,8 +290,11 @@ static rs_status_t liner_profiles(const rs_config_t *cfg, const rs_log_t *log, s
     }
     for (c = c0; c < log->n_cycles; ++c) {
         const size_t a = log->cycle_start[c], b = log->cycle_start[c + 1];
-        const double tc = rated ? cfg->lh_t_coolant_rated_k : mean_finite(log->t_coolant_k, a, b);
-        const double to = rated ? cfg->lh_t_oil_rated_k : mean_finite(log->t_oil_k, a, b);
+        /* the cycle's means of the known temperatures; the fallback of an unknown one is the
+         * estimator's (model/engine/rw_lt rw_lt_temps_f64) */
+        double tc = rated ? cfg->lh_t_coolant_rated_k : mean_known(log->t_coolant_k, a, b);
+        double to = rated ? cfg->lh_t_oil_rated_k : mean_known(log->t_oil_k, a, b);
+        double dtc, dto;
         rs_trace_t tr;
         rs_lt_gas_t gas;
         rs_lt_res_t own;
@@ -299,15 +316,19 @@ static rs_status_t liner_profiles(const rs_config_t *cfg, const rs_log_t *log, s
             }
         }
         tr.n = n;
-        whole = whole && isfinite(tc) && isfinite(to) && rs_trace_check_cycle(&tr, "cycle", &e2) == RS_OK;
+        res->cyc[c].liner_temps = (int)rw_lt_temps_f64(tc, to, cfg->lh_t_coolant_rated_k, cfg->lh_t_oil_rated_k, &dtc,
+                                                       &dto);
+        tc = cfg->lh_t_coolant_rated_k + dtc;
+        to = cfg->lh_t_oil_rated_k + dto;
+        whole = whole && rs_trace_check_cycle(&tr, "cycle", &e2) == RS_OK;
         if (whole && rs_lt_gas_trace(cfg, &tr, mean_finite(log->speed_rpm, a, b), &gas, err) == RS_OK &&
             rs_lt_wall(cfg, &gas, tc, to, &lo, &own, err) == RS_OK) {
             res->cyc[c].liner_model = 1;
             qs = own;
         } else if (c == c0) {
             rs_trace_free(&tr);
-            return rs_fail(err, RS_E_VALUE, "transient: no liner temperature for the start cycle (its coolant and oil "
-                                            "temperatures must be finite)");
+            return rs_fail(err, RS_E_VALUE, "transient: no liner temperature for the start cycle (its pressure "
+                                            "must be a whole cycle)");
         }
         rs_trace_free(&tr);
         if (c == c0) {

@@ -76,6 +76,9 @@ typedef struct {
     int liner_model;         /**< opt->liner_model: 1 = the cycle's own liner temperature (else the previous cycle's) */
     double t_liner_tdc1_k;   /**< opt->liner_model: the (lagged) liner temperature at ring 1's TDC depth [K] */
     double t_liner_qs_tdc1_k; /**< opt->liner_model: the quasi-steady one it lags behind [K] */
+    int liner_temps;         /**< opt->liner_model: the temperatures it was made from (rw_lt_temps_t: 0 the
+                                  log's, 1 / 2 coolant / oil unknown in the cycle and substituted, 3 both:
+                                  the rated ones; the estimator's rule) */
 } rs_trans_cycle_t;
 
 typedef struct {
