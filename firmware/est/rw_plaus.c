@@ -106,6 +106,7 @@ static void plaus_cycle_reset(rw_plaus_t *p)
     p->p_max_pa = -3.0e38f;
     p->n_samples = 0u;
     p->pending = 0u;
+    p->cal_flags = 0u; /* the closed cycle's checks are in its verdict; the windows reset later */
 }
 
 rw_status_t rw_plaus_init(rw_plaus_t *p, const rw_plaus_cal_t *cal, float stroke_m, float rod_m)

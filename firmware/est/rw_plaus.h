@@ -112,7 +112,8 @@ typedef struct {
     uint16_t lvl_n;              /**< in the intake window */
     uint16_t flags;              /**< verdict of the last completed cycle (RW_PLAUS_F_*) */
     uint16_t pending;            /**< bits known for the cycle in progress (MISSING, CRANK, START) */
-    uint16_t cal_flags;          /**< OFFSET / GAIN / TDC / MISSING of this cycle's fits (valid when win[1].done) */
+    uint16_t cal_flags;          /**< OFFSET / GAIN / TDC / MISSING / OOC of this cycle's fits (valid when
+                                      win[1].done; 0 from the close on) */
     uint16_t bk_flags, bk_rec;   /**< the last verdict's bits and recoveries, counted by the next cycle */
     uint8_t settle_left;         /**< cycles still flagged SETTLE */
     uint8_t have_verdict;        /**< flags valid */

@@ -392,6 +392,9 @@ static void test_plaus_est_out_of_calibration(void)
             rw_test_note("plaus_ooc_point_wrong", (double)i);
         }
         RW_CHECK(pts[i].flags == 0u || g_m.plaus.ooc_below == pts[i].below);
+        /* after the close the open cycle knows nothing of the closed one's checks (a flush in its
+         * first degrees credits its wear as it is, not times the factor) */
+        RW_CHECK(g_m.plaus.cal_flags == 0u);
         RW_CHECK(g_m.plaus.diag.ooc == (pts[i].flags != 0u ? 1u : 0u)); /* the 5th cycle's verdict counted */
         RW_CHECK(g_m.plaus.diag.flagged == 4u);                           /* START, SETTLE x 3: not the OOC ones */
     }
