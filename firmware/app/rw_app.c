@@ -322,11 +322,20 @@ static void finish_cycle(rw_app_t *app, uint8_t incomplete, uint64_t now)
     m.flags = incomplete ? RW_CYCLE_F_INCOMPLETE : 0u;
     m.counter = next_ctr(&app->ctr_cycle);
     rw_app_collect_outputs(app);
-    if (app->est.model != NULL && (app->est.model->plaus.flags & RW_PLAUS_F_OOC) != 0u) {
-        /* out of the validated range (docs/ESTIMATOR.md "Limits"): reported, its wear credited by the
-         * conservative rule, its ring results sent (they are the estimate, the CYCLE bit qualifies them) */
+    if (app->est.model != NULL && (app->est.model->plaus.flags & (RW_PLAUS_F_OOC | RW_PLAUS_F_NOWEAR)) ==
+                                      RW_PLAUS_F_OOC) {
+        /* out of the validated range (docs/ESTIMATOR.md "Limits"), and not flagged: reported, its wear
+         * credited by the conservative rule, its ring results sent (they are the estimate, the CYCLE bit
+         * qualifies them); counted in est_ooc (rw_plaus_diag_t ooc) alike.  Each side it lies on raises
+         * its DTC (a speed below the range and a peak above it: both) */
+        const uint8_t dir = app->est.model->plaus.ooc_dir;
         m.flags |= RW_CYCLE_F_OOC;
-        app->t_fault_us[app->est.model->plaus.ooc_below ? RW_FAULT_OOC_LOW : RW_FAULT_OOC_HIGH] = now;
+        if ((dir & RW_PLAUS_OOC_BELOW) != 0u) {
+            app->t_fault_us[RW_FAULT_OOC_LOW] = now;
+        }
+        if ((dir & RW_PLAUS_OOC_ABOVE) != 0u) {
+            app->t_fault_us[RW_FAULT_OOC_HIGH] = now;
+        }
     }
     if (app->est.model != NULL && (app->est.model->plaus.flags & RW_PLAUS_F_NOWEAR) != 0u) {
         /* a flagged cycle (rw_plaus): it earned no wear; its ring results are not available and its

@@ -119,7 +119,7 @@ rw_status_t rw_plaus_init(rw_plaus_t *p, const rw_plaus_cal_t *cal, float stroke
     p->bk_flags = 0u;
     p->bk_rec = 0u;
     p->bk_i = RW_PLAUS_BK_STEPS + 1u;
-    p->ooc_below = 0u;
+    p->ooc_dir = 0u;
     plaus_cycle_reset(p);
     plaus_win_reset(p);
     p->p_charge_pa = rw_nan_f32();
@@ -226,10 +226,10 @@ static void plaus_win_add(const rw_plaus_t *pc, rw_plaus_win_t *w, float table_d
  * outside the validated range; once a cycle, on the first sample past window E */
 static uint16_t plaus_ooc(rw_plaus_t *p, float speed_rpm)
 {
-    const int below = speed_rpm < p->valid_rpm_min;
-    const int out = below | (p->p_max_pa > p->valid_p_max_pa) | (speed_rpm > p->valid_rpm_max);
-    p->ooc_below = (uint8_t)below;
-    return out ? RW_PLAUS_F_OOC : 0u;
+    const unsigned below = speed_rpm < p->valid_rpm_min ? RW_PLAUS_OOC_BELOW : 0u;
+    const unsigned above = (p->p_max_pa > p->valid_p_max_pa) | (speed_rpm > p->valid_rpm_max) ? RW_PLAUS_OOC_ABOVE : 0u;
+    p->ooc_dir = (uint8_t)(below | above);
+    return p->ooc_dir != 0u ? RW_PLAUS_F_OOC : 0u;
 }
 
 void rw_plaus_sample_win(rw_plaus_t *p, float crank_deg, float p_pa, float speed_rpm)

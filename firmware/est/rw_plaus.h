@@ -44,6 +44,9 @@
  *  refused).  Not a fault: reported, and the cycle's wear is credited by the conservative rule of
  *  rw_est (times rw_cal_t ooc_wear_factor), not dropped; counted in rw_plaus_diag_t.ooc. */
 #define RW_PLAUS_F_OOC 0x200u
+/** rw_plaus_t ooc_dir: which side(s) of the validated range an out-of-calibration cycle lies on */
+#define RW_PLAUS_OOC_ABOVE 1u
+#define RW_PLAUS_OOC_BELOW 2u
 /** The bits whose cycle earns no wear (every bit but RW_PLAUS_F_OOC). */
 #define RW_PLAUS_F_NOWEAR 0x1FFu
 /** The faults of a wrong signal over the whole cycle: the model's state needs to settle again after
@@ -118,7 +121,8 @@ typedef struct {
     uint8_t settle_left;         /**< cycles still flagged SETTLE */
     uint8_t have_verdict;        /**< flags valid */
     uint8_t bk_i;                /**< next bookkeeping step of the last verdict (> RW_PLAUS_BK_STEPS: none) */
-    uint8_t ooc_below;           /**< the last out-of-calibration check: 1 = the speed below the validated range */
+    uint8_t ooc_dir;             /**< the last out-of-calibration check: RW_PLAUS_OOC_ABOVE (peak or speed above
+                                      the validated range) | RW_PLAUS_OOC_BELOW (speed below it) */
     rw_plaus_diag_t diag;
 } rw_plaus_t;
 

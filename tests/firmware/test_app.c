@@ -617,6 +617,8 @@ static void test_app_gain_needs_ic1(void)
     rig_run(r, 2000u);
     RW_CHECK(r->app.have_ic1 && (g_app_model.plaus.flags & RW_PLAUS_F_GAIN) != 0u);
     RW_CHECK((r->app.faults_active & cal_bit) != 0u && (r->dm1_pcyl_fmis & (1u << 13)) != 0u);
+    /* a flagged cycle is not reported out of calibration (it earns nothing; as est_ooc counts) */
+    RW_CHECK((r->app.faults_active & (1u << RW_FAULT_OOC_HIGH)) == 0u);
     r->ic1_boost_pa = 0.0f; /* IC1 stops */
     rig_run(r, 3000u);
     RW_CHECK(!r->app.have_ic1 && g_app_model.plaus.flags == RW_PLAUS_F_OOC && (r->app.faults_active & cal_bit) == 0u);
@@ -662,6 +664,15 @@ static void test_app_out_of_calibration_dm1(void)
     RW_CHECK((g_app_model.plaus.flags & RW_PLAUS_F_OOC) != 0u && (r->app.faults_active & lo) != 0u &&
              (r->app.faults_active & hi) == 0u && (r->dm1_ooc_fmis & (1u << 18)) != 0u);
     RW_CHECK(r->app.state == RW_STATE_RUNNING && r->dm1_ooc_lamps == 0u);
+    /* below the speed and above the peak (a 20 MPa reading at 450 rpm): both sides' DTCs */
+    r->p_mode = 3u;
+    rig_run(r, 2500u);
+    RW_CHECK(g_app_model.plaus.flags == RW_PLAUS_F_OOC &&
+             g_app_model.plaus.ooc_dir == (RW_PLAUS_OOC_ABOVE | RW_PLAUS_OOC_BELOW));
+    RW_CHECK((r->app.faults_active & (hi | lo)) == (hi | lo));
+    r->p_mode = 1u;
+    rig_run(r, 2500u);
+    RW_CHECK((r->app.faults_active & (hi | lo)) == lo);
     ooc = r->n_cycle_ooc;
     r->raw_per_ms = RAW_PER_MS;
     r->eec1_rpm = 1050.0f;

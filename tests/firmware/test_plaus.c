@@ -374,9 +374,10 @@ static void test_plaus_est_out_of_calibration(void)
                {1150.0f, 1.0f, 0u, 0u},               /* inside: validated to 1155 rpm */
                {520.0f, 1.0f, 0u, 0u},                /* inside: from 500 */
                {1050.0f, 1.15f, 0u, 0u},              /* 15.3 MPa peak: validated to 16 */
-               {1200.0f, 1.0f, RW_PLAUS_F_OOC, 0u},   /* above the validated speed, below the trip (1260) */
-               {450.0f, 1.0f, RW_PLAUS_F_OOC, 1u},    /* below idle */
-               {1050.0f, 1.3f, RW_PLAUS_F_OOC, 0u}};  /* 17.3 MPa peak */
+               {1200.0f, 1.0f, RW_PLAUS_F_OOC, RW_PLAUS_OOC_ABOVE},  /* above the validated speed, below the trip */
+               {450.0f, 1.0f, RW_PLAUS_F_OOC, RW_PLAUS_OOC_BELOW},   /* below idle */
+               {1050.0f, 1.3f, RW_PLAUS_F_OOC, RW_PLAUS_OOC_ABOVE},  /* 17.3 MPa peak */
+               {450.0f, 1.3f, RW_PLAUS_F_OOC, RW_PLAUS_OOC_ABOVE | RW_PLAUS_OOC_BELOW}}; /* both sides */
     unsigned i, c, b;
     double liner_ref = 0.0, ring_ref = 0.0, liner = 0.0, ring = 0.0;
     const double g = (double)rw_cal_study.ooc_wear_factor;
@@ -391,7 +392,7 @@ static void test_plaus_est_out_of_calibration(void)
         if (f != pts[i].flags) {
             rw_test_note("plaus_ooc_point_wrong", (double)i);
         }
-        RW_CHECK(pts[i].flags == 0u || g_m.plaus.ooc_below == pts[i].below);
+        RW_CHECK(pts[i].flags == 0u || g_m.plaus.ooc_dir == pts[i].below);
         /* after the close the open cycle knows nothing of the closed one's checks (a flush in its
          * first degrees credits its wear as it is, not times the factor) */
         RW_CHECK(g_m.plaus.cal_flags == 0u);
