@@ -359,16 +359,21 @@ static inline float est_lt_at(const rw_est_lt_t *lt, float inv_dz, float z_m)
 
 float rw_est_liner_t_k(const rw_est_model_t *m, float z_m)
 {
-    const float zc = z_m > 0.0f ? z_m : 0.0f;
+    /* clamped to the grid before the index conversion (NaN and below the top: the top; beyond the
+     * last node or inf: the last node) */
+    const float z_end = m->cal->lt_dz_m * (float)(RW_LT_NZ - 1u);
+    const float zc = z_m > 0.0f ? (z_m < z_end ? z_m : z_end) : 0.0f;
     return est_lt_at(&m->lt, m->cal->lt_inv_dz_pm, zc);
 }
 
 /* the liner temperature grid's invariants: a positive step whose inverse is given, rings below the
- * liner top (z = position + travel >= 0: the lookup's unsigned index) and within the grid */
+ * liner top (z = position + travel >= 0: the lookup's unsigned index) and within the grid; the
+ * reference temperatures known, the lag's time constant finite and not negative, the speed nodes
+ * and each speed's IMEP nodes increasing (rw_lt_bracket's precondition) */
 static int est_lt_cal_ok(const rw_cal_t *c)
 {
     const float z_end = c->lt_dz_m * (float)(RW_LT_NZ - 1u);
-    unsigned r;
+    unsigned r, i, j;
     if (!(c->lt_dz_m > 0.0f) || !rw_isfinite_f32(c->lt_dz_m) ||
         !(rw_fabs_f32(c->lt_dz_m * c->lt_inv_dz_pm - 1.0f) < 1e-4f) || !(c->stroke_m > 0.0f)) {
         return 0;
@@ -378,7 +383,31 @@ static int est_lt_cal_ok(const rw_cal_t *c)
             return 0;
         }
     }
+    if (!rw_lt_temp_known_f32(c->lt_t_coolant0_k) || !rw_lt_temp_known_f32(c->lt_t_oil0_k) ||
+        !(c->lt_tau_s >= 0.0f) || !rw_isfinite_f32(c->lt_tau_s)) {
+        return 0;
+    }
+    for (i = 0u; i < RW_LT_NS; ++i) {
+        if (!rw_isfinite_f32(c->lt_speed_rpm[i]) || (i > 0u && !(c->lt_speed_rpm[i] > c->lt_speed_rpm[i - 1u]))) {
+            return 0;
+        }
+        for (j = 0u; j < RW_LT_NL; ++j) {
+            if (!rw_isfinite_f32(c->lt_imep_pa[i][j]) ||
+                (j > 0u && !(c->lt_imep_pa[i][j] > c->lt_imep_pa[i][j - 1u]))) {
+                return 0;
+            }
+        }
+    }
     return 1;
+}
+
+/* the limits' invariants ([limits], rs_config checks them on the host): the factor finite and at
+ * least 1 (the rule only adds), the validated range inside the accepted one */
+static int est_limits_cal_ok(const rw_cal_t *c)
+{
+    return c->ooc_wear_factor >= 1.0f && c->ooc_wear_factor <= 10.0f && c->valid_rpm_min >= c->rpm_min &&
+           c->valid_rpm_max > c->valid_rpm_min && c->valid_rpm_max <= c->rpm_max && c->valid_p_max_pa > 0.0f &&
+           c->valid_p_max_pa <= c->p_max_pa;
 }
 
 rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
@@ -387,7 +416,7 @@ rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
     if (m == NULL || cal == NULL) {
         return RW_E_ARG;
     }
-    if (!est_lt_cal_ok(cal)) {
+    if (!est_lt_cal_ok(cal) || !est_limits_cal_ok(cal)) {
         return RW_E_CONFIG;
     }
     m->cal = cal;

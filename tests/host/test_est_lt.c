@@ -18,6 +18,7 @@
 #include "rs_pipeline.h"
 #include "rw_cal_study.h"
 #include "rw_est.h"
+#include "rw_math.h"
 #include "rw_trace_study.h"
 
 static void out(const char *s)
@@ -238,16 +239,48 @@ static void test_linear_mode_ignores_et1(void)
     g_cal = save;
 }
 
+/* rw_est_model_init refuses a calibration that breaks one invariant of the liner temperature grid
+ * or of the limits: one mutation per invariant, each on an otherwise good calibration */
 static void test_model_init_checks_grid(void)
 {
-    const float dz = g_cal.lt_dz_m;
+    static rw_cal_t bad;
+    enum { N_MUT = 14 };
+    int k;
     RW_CHECK(rw_est_model_init(&g_m, &g_cal) == RW_OK);
-    g_cal.lt_dz_m = 0.0f;
-    RW_CHECK(rw_est_model_init(&g_m, &g_cal) == RW_E_CONFIG);
-    g_cal.lt_dz_m = 0.5f * dz; /* the grid ends above ring 5's travel; the inverse inconsistent too */
-    RW_CHECK(rw_est_model_init(&g_m, &g_cal) == RW_E_CONFIG);
-    g_cal.lt_dz_m = dz;
+    for (k = 0; k < N_MUT; ++k) {
+        bad = g_cal;
+        switch (k) {
+        case 0: bad.lt_dz_m = 0.0f; break;
+        case 1: bad.lt_inv_dz_pm *= 1.01f; break;                      /* the inverse alone inconsistent */
+        case 2: /* the grid ends above ring 5's travel, the inverse consistent */
+            bad.lt_dz_m *= 0.5f;
+            bad.lt_inv_dz_pm *= 2.0f;
+            break;
+        case 3: bad.ring[0].position_m = -1e-3f; break;               /* a ring above the liner top */
+        case 4: bad.lt_t_coolant0_k = rw_nan_f32(); break;
+        case 5: bad.lt_t_oil0_k = 0.15f; break;
+        case 6: bad.lt_tau_s = -1.0f; break;
+        case 7: bad.lt_speed_rpm[2] = bad.lt_speed_rpm[1]; break;     /* not increasing */
+        case 8: bad.lt_imep_pa[1][3] = bad.lt_imep_pa[1][4]; break;
+        case 9: bad.ooc_wear_factor = rw_nan_f32(); break;
+        case 10: bad.ooc_wear_factor = 0.9f; break;                   /* the rule would take wear away */
+        case 11: bad.valid_rpm_max = bad.rpm_max + 1.0f; break;        /* validated beyond accepted */
+        case 12: bad.valid_p_max_pa = bad.p_max_pa * 1.01f; break;
+        default: bad.valid_rpm_min = bad.rpm_min - 1.0f; break;
+        }
+        RW_CHECK(rw_est_model_init(&g_m, &bad) == RW_E_CONFIG);
+        if (rw_est_model_init(&g_m, &bad) != RW_E_CONFIG) {
+            rw_test_note("calibration mutation accepted", (double)k);
+        }
+    }
     RW_CHECK(rw_est_model_init(&g_m, &g_cal) == RW_OK);
+    /* the lookup clamps any depth to the grid (the index conversion never sees inf or NaN) */
+    {
+        const float top = rw_est_liner_t_k(&g_m, 0.0f);
+        const float bot = rw_est_liner_t_k(&g_m, g_cal.lt_dz_m * (float)(RW_LT_NZ - 1u));
+        RW_CHECK(rw_est_liner_t_k(&g_m, rw_inf_f32()) == bot && rw_est_liner_t_k(&g_m, 1e30f) == bot);
+        RW_CHECK(rw_est_liner_t_k(&g_m, -rw_inf_f32()) == top && rw_est_liner_t_k(&g_m, rw_nan_f32()) == top);
+    }
 }
 
 /* A run away from the rated speed (ringsim compare --rpm 750): the pipeline carries the run's speed
