@@ -95,6 +95,10 @@ typedef enum {
     RW_DIAG_N_ALL = 68
 } rw_diag_idx_t;
 
+/* the counters the DIAG schedule cycles through (diag_period_us) */
+RW_STATIC_ASSERT((unsigned)RW_DIAG_N_APP + ((unsigned)RW_DIAG_N_EST - (unsigned)RW_DIAG_EST_SAMPLES_OK) +
+                         ((unsigned)RW_DIAG_N_ALL - (unsigned)RW_DIAG_PLAUS_CYCLES) == 61u,
+                 rw_diag_cycled_61);
 RW_STATIC_ASSERT((unsigned)RW_DIAG_PLAUS_RECOVERED == (unsigned)RW_DIAG_PLAUS_HITS + RW_PLAUS_N_CHECKS &&
                      (unsigned)RW_DIAG_N_ALL == (unsigned)RW_DIAG_PLAUS_RECOVERED + RW_PLAUS_N_CHECKS,
                  rw_diag_plaus_block);
@@ -151,7 +155,8 @@ typedef struct {
     uint32_t et1_timeout_us;    /**< each ET1 temperature (coolant, oil) is stale this long after its last frame */
     uint32_t fault_window_us;   /**< event faults (E2E, overflow, rejects) stay active this long */
     uint32_t status_period_us;  /**< STATUS period */
-    uint32_t diag_period_us;    /**< one DIAG counter per period (whole table = RW_DIAG_N_ALL - 4 periods) */
+    uint32_t diag_period_us;    /**< one DIAG counter per period (the whole table: the 61 counters
+                                     of the three blocks, RW_DIAG_N_APP + N_EST - EST_SAMPLES_OK + N_ALL - PLAUS_CYCLES) */
     uint32_t dm1_period_us;     /**< DM1 period (one DTC per frame, rotating) */
     uint32_t wear_period_us;    /**< one WEAR entry per period (when outputs are valid) */
     uint32_t time_slack_us;     /**< time check: crank phase may lead / lag the clock by this, 1 ms .. 1 s */

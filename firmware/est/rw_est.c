@@ -870,7 +870,7 @@ void rw_est_step(rw_est_model_t *m, float crank_deg, float p_cyl_pa, float speed
      * in its two windows only (rw_est.h): not during the merge of the pending wear and the liner
      * temperature's update (0 .. 274 deg), nor around firing TDC to the end of the plausibility's
      * expansion window (360 .. 500 deg), where the ring steps cost most (the table lags the model by
-     * ~33 cycles) */
+     * ~28 cycles, measured in tests/host/test_soak.c; bound 101) */
     {
         const int window = crank_deg >= (float)RW_EST_DEPOSIT_B_DEG ||
                            (crank_deg >= (float)RW_EST_DEPOSIT_A_DEG && crank_deg < (float)RW_EST_WEAR_DEG);

@@ -148,9 +148,9 @@ static void test_cycle_study_findings(void)
          * asperity friction, 110 N mean load, follows the inter-ring gas load of
          * the expansion stroke; 0.41 on the linear profile): a documented miss of
          * the model (docs/VALIDATION.md "Lubrication"), reported above, held
-         * above uniform so that it cannot drift unseen; every other ring keeps
-         * the study's finding. */
-        RW_CHECK(a_dc / a_all > (r == 1 ? 1.0 / 3.0 : 0.4));
+         * just below its measured value (0.34) so that it cannot drift unseen;
+         * every other ring keeps the study's finding. */
+        RW_CHECK(a_dc / a_all > (r == 1 ? 0.34 : 0.4));
     }
     rw_test_note("pack: mean |hydrodynamic friction| [N]", fh / (double)g_base.n);
     rw_test_note("pack: mean |asperity friction| [N]", fa / (double)g_base.n);

@@ -277,7 +277,7 @@ static void test_transient_lags_a_temperature_step(void)
     rs_lt_gas_t gas;
     rs_lt_res_t qs[2], want;
     rs_err_t err;
-    const double z1 = 0.03;
+    const double z1 = rs_lt_calib_depth_m(&g_heat.cfg); /* ring 1 at TDC */
     double dmax = 0.0, dt_cycle;
     size_t c;
     int i, j;

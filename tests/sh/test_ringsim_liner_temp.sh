@@ -92,6 +92,14 @@ t = [c["t_liner_tdc1_k"] for c in w["cycles"]]
 q = [c["t_liner_qs_tdc1_k"] for c in w["cycles"]]
 # the start cycle at its quasi-steady profile; then the wall lags (52 s) behind the warming log
 assert t[0] == q[0] and all(abs(a - t[0]) <= abs(c - t[0]) + 1e-9 for a, c in zip(t[1:], q[1:])), (t, q)
+# and it does move, by the backward-Euler step of the wall: t_i = t_(i-1) + alpha (q_i - t_(i-1)),
+# alpha = dt / (tau + dt), dt the cycle's time in the log (the figures are printed to 6 digits)
+ts = [c["time_s"] for c in w["cycles"]]
+assert t[-1] != t[0], t
+for i in range(1, len(t)):
+    dt = ts[i] - ts[i - 1]
+    want = t[i - 1] + dt / (52.0 + dt) * (q[i] - t[i - 1])
+    assert abs(t[i] - want) < 2e-3 + 1e-3 * abs(q[i] - t[i - 1]), (i, t[i], want)
 print("   warm-up log t_liner_tdc1_k", t, "quasi-steady", q)
 PY
 then ok "cycle --trace LOG: per-cycle lagged liner temperature; rated without the columns"

@@ -117,7 +117,7 @@ fi
 
 # ---- the running-in integration is robust: a rounding-level change of kappa (x (1 + 1e-5)) moves the
 # wear at 160 mm by less than 0.3 % and no ring's share by more than 0.3 points (before the last step
-# held the mean of its two cycles, a 7e-6 change of kappa moved 160 mm by 3 % and ring 5's share
+# held the mean of its last cycles (RUNIN_MEAN_CYCLES), a 7e-6 change of kappa moved 160 mm by 3 % and ring 5's share
 # by 2 points: the phase of the steps' period-2 oscillation; docs/VALIDATION.md)
 kap=$(grep -E '^kappa *=' "$ENGINE" | head -1 | awk '{print $3}')
 kap1=$(awk -v k="$kap" 'BEGIN { printf "%.9e", k * (1 + 1e-5) }')

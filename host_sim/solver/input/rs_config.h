@@ -69,10 +69,10 @@ typedef enum {
 RW_STATIC_ASSERT((int)RS_E_IO < (int)RW_E_EMPTY && (int)RS_E_ARG > RS_E_BASE - 100, /* RW_E_EMPTY: the lowest rw code */
                  rs_status_disjoint_from_rw_status);
 
-/** One error message (one line, no trailing newline). */
 /** [liner] temperature (rs_config_t.liner_t_model). */
 enum { RS_LINER_T_LINEAR = 0, RS_LINER_T_HEAT = 1 };
 
+/** One error message (one line, no trailing newline). */
 typedef struct {
     char msg[RS_ERR_LEN];
 } rs_err_t;
