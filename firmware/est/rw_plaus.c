@@ -227,7 +227,8 @@ static void plaus_win_add(const rw_plaus_t *pc, rw_plaus_win_t *w, float table_d
 static uint16_t plaus_ooc(rw_plaus_t *p, float speed_rpm)
 {
     const unsigned below = speed_rpm < p->valid_rpm_min ? RW_PLAUS_OOC_BELOW : 0u;
-    const unsigned above = (p->p_max_pa > p->valid_p_max_pa) | (speed_rpm > p->valid_rpm_max) ? RW_PLAUS_OOC_ABOVE : 0u;
+    const unsigned above =
+        ((p->p_max_pa > p->valid_p_max_pa) | (speed_rpm > p->valid_rpm_max)) != 0 ? RW_PLAUS_OOC_ABOVE : 0u;
     p->ooc_dir = (uint8_t)(below | above);
     return p->ooc_dir != 0u ? RW_PLAUS_F_OOC : 0u;
 }

@@ -196,6 +196,7 @@ void rs_cycle_summary_json(FILE *f, const rs_pipeline_t *pl, const rs_cycle_opt_
         rs_json_num(&j, "max_abs_f_asp_mid_stroke_n", "%.4e", fa_nonzero_far);
         rs_json_num(&j, "max_residual_rel", "%.3e", res->max_residual[r]);
         rs_json_int(&j, "failed_steps", res->failed_steps[r]);
+        rs_json_bool(&j, "solved", res->failed_steps[r] == 0);
         rs_json_num(&j, "periodic_change", "%.3e", res->periodic_change[r]);
         rs_json_int(&j, "cycles_run", res->cycles_run[r]);
         rs_json_int(&j, "steps_backward_euler", n_bdf1);
@@ -328,6 +329,23 @@ static int parse(int argc, char **argv, cycle_args_t *a)
     return rs_cycle_check_step(PROG, o->step_deg) == RS_OK ? RS_CLI_GO : RS_EXIT_USAGE;
 }
 
+/* the rings with steps whose force balance failed, each named on stderr: their results are not a
+ * solution (the files are written all the same, for the diagnosis; the exit status is 1) */
+static int unsolved_rings(const rs_cycle_res_t *res)
+{
+    int r, n = 0;
+    for (r = 0; r < res->rings; ++r) {
+        if (res->failed_steps[r] > 0) {
+            fprintf(stderr,
+                    "ringsim: cycle: ring %d: %d step(s) failed (force balance not converged, largest residual "
+                    "%.3g of the load): its results are not a solution (failed_steps, solved false in cycle.json)\n",
+                    r + 1, res->failed_steps[r], res->max_residual[r]);
+            ++n;
+        }
+    }
+    return n;
+}
+
 /* DIR/ring<i>.csv, fields, DIR/cycle.json and the summary on stdout */
 static int emit(const cycle_args_t *a, const rs_pipeline_t *pl, const rs_cycle_res_t *res)
 {
@@ -349,7 +367,10 @@ static int emit(const cycle_args_t *a, const rs_pipeline_t *pl, const rs_cycle_r
         return rs_cli_error("ringsim", st, &err);
     }
     rs_cycle_summary_json(stdout, pl, &a->opt, res, a->out);
-    return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+    if (fflush(stdout) != 0) {
+        return RS_EXIT_IO;
+    }
+    return unsolved_rings(res) > 0 ? RS_EXIT_FAIL : RS_EXIT_OK;
 }
 
 int rs_cycle_main(int argc, char **argv)

@@ -197,6 +197,22 @@ int rs_cycle_log_run(const char *engine, const char *log_path, const rs_cycle_op
         } else {
             summary(stdout, engine, log_path, &pl, &opt, &t, out);
             rc = fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+            if (rc == RS_EXIT_OK) {
+                size_t c;
+                long bad = 0;
+                int r;
+                for (c = 0; c < t.n_cycles; ++c) {
+                    for (r = 0; r < t.rings; ++r) {
+                        bad += t.cyc[c].failed[r];
+                    }
+                }
+                if (bad > 0) {
+                    fprintf(stderr, "ringsim: cycle: %ld ring step(s) failed in the log (force balance not converged; "
+                                    "per cycle and ring: failed_steps in cycle.json): those cycles are not a "
+                                    "solution\n", bad);
+                    rc = RS_EXIT_FAIL;
+                }
+            }
         }
     }
     rs_trans_res_free(&t);

@@ -120,5 +120,16 @@ PY
 then ok "wear --start cold: tau_wall_s from [liner_heat] wall_tau_s, --tau-wall-s over it"
 else bad "wear cold-start wall lag: $(tail -1 "$T/e")"; fi
 
+# a cycle the reference does not solve is not a result: at 20 C coolant and oil and full load (a
+# cold engine at full load) ring 1 loses one step on this coarse elastic mesh; exit 1, the ring
+# named on stderr, solved false in cycle.json (the files written for the diagnosis).  Before, the
+# run exited 0 (on the default mesh its ring 1 reached h_min -5297 m with 6 failed steps)
+expect "cycle: an unsolved ring step exits 1" 1 "ring 1: 1 step\(s\) failed .*not a solution" \
+    "$RS" cycle --engine "$ENGINE" --t-coolant-k 293.15 --t-oil-k 293.15 --nx 20 --step-deg 4 --cycles 2 --quiet \
+    --out "$T/unsolved"
+ok_if "cycle: the unsolved ring marked in cycle.json" \
+    'python3 -c "import json,sys; d=json.load(open(sys.argv[1])); r=d[\"rings\"]; sys.exit(0 if (not r[0][\"solved\"]) and r[0][\"failed_steps\"] > 0 and all(x[\"solved\"] for x in r[1:]) else 1)" "$T/unsolved/cycle.json"' \
+    "$(head -c 300 "$T/unsolved/cycle.json")"
+
 summary
 exit $?
