@@ -224,6 +224,11 @@ $(BUILD)/host/defl_probe: $(call obj,rel,host_sim/tools/defl_probe.c) $(HOST_LIB
 	@mkdir -p $(@D)
 	$(call host_link,rel)
 
+# offline analysis of the estimator's film bias against the reference's rheology (not part of all)
+$(BUILD)/host/visc_probe: $(call obj,rel,host_sim/tools/visc_probe.c) $(HOST_LIBS_rel)
+	@mkdir -p $(@D)
+	$(call host_link,rel)
+
 # the Patir-Cheng factors measured on resolved roughness against the solver's (docs/LUBRICATION.md)
 $(BUILD)/host/micro_pc: $(call obj,rel,host_sim/tools/micro_pc.c) $(HOST_LIBS_rel)
 	@mkdir -p $(@D)

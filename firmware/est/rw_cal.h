@@ -132,6 +132,9 @@ typedef struct {
     float wear_ring_k;      /**< kappa / (3 B L yield_pa): ring wear depth per (N m) of load x travel [1/(N)] */
     float wear_liner_k;     /**< kappa / (3 pi D liner yield): liner worn area per (N m) [m/N] */
     float t_lo, t_hi;       /**< exp(q) at the first and last node (H0 + shift) */
+    float th_sq_pk;         /**< the oil's thermal expansion in the film's storage term (docs/ESTIMATOR.md
+                             *   "Squeeze"): d ln rho / dT / 1.5 (the BDF2 weight of h0 at equal steps), of
+                             *   Dowson-Higginson at p = 0 and the mean of liner_t_top_k and liner_t_bottom_k [1/K] */
     const struct rw_cal_face_s *face; /**< its face's tables (rings with the same face share them) */
 } rw_cal_ring_t;
 

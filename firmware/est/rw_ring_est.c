@@ -17,11 +17,11 @@ void rw_ring_est_init(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring)
     s->h0_2 = s->h0_1;
     s->h0_3 = s->h0_1;
     s->dt_1 = 0.0f;
-    s->dt_2 = 0.0f;
     s->slope = 0.0f;
     s->f_prev_down_n = 0.0f;
     s->mu_prev_pas = cal->roelands.mu0_pas;
     s->p_film_pa = 0.0f;
+    s->t_1 = 0.0f;
     s->levels = 0u;
     s->last_noconv = 0u;
     s->pad_ = 0u;
@@ -81,7 +81,7 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         /* the quadratic only over three equal steps after a small correction (after a change of step
          * or a large correction, the line: the quadratic's weights 3, -3, 1 carry 4.4x the noise of a
          * history disturbed by noisy pressure, the line's 2, -1 2.2x; docs/ESTIMATOR.md "Noisy pressure") */
-        x = (s->levels >= 3u && s->dt_2 == s->dt_1 && !s->last_noconv) ? 3.0f * (s->h0_1 - s->h0_2) + s->h0_3
+        x = (s->levels >= 3u && !s->last_noconv) ? 3.0f * (s->h0_1 - s->h0_2) + s->h0_3
                                                                        : 2.0f * s->h0_1 - s->h0_2;
     } else if (s->levels >= 2u && s->dt_1 > 0.0f) {
         const float om = in->dt_s / s->dt_1, i1 = 1.0f / (1.0f + om);
@@ -95,6 +95,13 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         sq_c0 = 0.0f;
         sq_hist = 0.0f;
     }
+    /* the oil's thermal expansion (docs/ESTIMATOR.md "Squeeze"): the reference's storage term is
+     * d(rho hT)/dt per cell with rho of Dowson-Higginson at the film temperature, which changes along the
+     * stroke; the map's is rho phi_c dh0/dt.  The difference h0 d ln rho/dt in mu dh0/dt, backward Euler
+     * on the film temperature, scaled from the squeeze weight: sq_c0 = 1.5 mu / dt at equal steps, the
+     * calibration's factor d ln rho/dT / 1.5 (exact there; after a change of step or a gap a factor
+     * k0 dt / 1.5 of 2/3 .. 4/3 off, none at the first step) */
+    sq_c0 *= 1.0f + r->th_sq_pk * (t_film - s->t_1);
     if (x < h_lo) {
         x = h_lo;
     }
@@ -227,11 +234,15 @@ unsigned rw_ring_est_step(rw_ring_est_t *s, const rw_cal_t *cal, unsigned ring, 
         s->h0_3 = s->h0_2;
         s->h0_2 = s->h0_1;
         s->h0_1 = xn;
-        s->dt_2 = s->dt_1;
-        s->dt_1 = in->dt_s;
+        /* level 3 (the quadratic predictor) only after two equal steps */
         if (s->levels < 3u) {
             s->levels = (uint8_t)(s->levels + 1u);
         }
+        if (s->levels == 3u && !(in->dt_s == s->dt_1)) {
+            s->levels = 2u;
+        }
+        s->dt_1 = in->dt_s;
+        s->t_1 = t_film;
         s->last_noconv = (uint8_t)(conv == 0); /* the correction was large (the next predictor is the line) */
         s->f_prev_down_n = out->f_hydro_n + out->f_asp_n;
         s->mu_prev_pas = mu0;

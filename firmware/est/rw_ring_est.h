@@ -73,12 +73,13 @@ typedef struct {
 /** Per-ring state. */
 typedef struct {
     float h0_1, h0_2, h0_3; /**< h0 of the previous three steps [m] */
-    float dt_1, dt_2;       /**< the previous two steps [s] */
+    float dt_1;             /**< the previous step [s] */
     float slope;            /**< d residual / d h0 of the last step [N/m] (< 0; fallback slope) */
     float f_prev_down_n;    /**< previous friction (flank rule) */
     float mu_prev_pas;      /**< viscosity at p = 0 and the previous film temperature */
     float p_film_pa;        /**< previous mean film pressure above the cavity [Pa] (effective viscosity) */
-    uint8_t levels;         /**< 0..3 stored time levels */
+    float t_1;              /**< film temperature of the previous step [K] (the oil's thermal expansion) */
+    uint8_t levels;         /**< 0..3 stored time levels (3: and the last two steps equal) */
     int8_t flank;
     uint8_t last_noconv;    /**< the previous step's last correction exceeded RW_RING_DX_ACC sigma (next predictor: the line) */
     uint8_t pad_;

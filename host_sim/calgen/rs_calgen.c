@@ -315,6 +315,10 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
     rt->weight_n = (float)((double)rt->mass_kg * 9.81);
     rt->t_lo = (float)exp(q0);
     rt->t_hi = (float)exp(q1);
+    /* d ln rho / dT of the oil (the estimator's thermal-expansion term, over 1.5) at the liner's mean
+     * temperature: over the film's range at rated, 356..423 K, it varies by +-3 % (docs/ESTIMATOR.md "Squeeze") */
+    rt->th_sq_pk = (float)(cfg->oil_d_t_pk /
+                           (1.0 + cfg->oil_d_t_pk * (0.5 * (cfg->liner_t_top_k + cfg->liner_t_bottom_k) - cfg->oil_t0_k)) / 1.5);
     /* hydrodynamic maps */
     for (iq = 0; iq < RW_FM_NQ; ++iq) {
         const double q = q0 + dq * (double)iq;
@@ -1018,6 +1022,7 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
         wf(f, "wear_liner_k", g->wear_liner_k);
         wf(f, "t_lo", g->t_lo);
         wf(f, "t_hi", g->t_hi);
+        wf(f, "th_sq_pk", g->th_sq_pk);
         fprintf(f, "    .face = &%s_face[%u]\n    }", name, fidx[r]);
 
         fputs(r + 1u < RW_CAL_RINGS ? ",\n" : "\n", f);
