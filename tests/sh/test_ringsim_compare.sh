@@ -52,12 +52,9 @@ for r in d["rings"]:
         okk &= good
         print("   %s ring %d %-17s %.4f (<= %.2f)%s" % (name, r["ring"], k, r[k], v, "" if good else "  MISS"))
 w = d["liner"]["wear_max_rel_err"]
-# A KNOWN MISS, not a target: on the liner temperature model ([liner] temperature = heat, issue 16)
-# the estimator's liner wear at full load 750 rpm against the elastic face is 11.2 % off in the
-# bins at ~10 % of the maximum (z ~ 0.11 m; 8.5 % against the rigid face, 9.x % on the linear
-# profile); held at its measured value plus a margin so that a further regression fails, until it
-# is mended (docs/ESTIMATOR.md "Accuracy").  Every other point and figure keeps its target.
-wlim = 0.12 if name == "full_750" else 0.10
+# (full load 750 rpm against the elastic face was a known miss held at 12 %, 11.2 %, until the oil's
+# thermal expansion entered the estimator's squeeze term: 9.2 %; docs/ESTIMATOR.md "Accuracy")
+wlim = 0.10
 print("   %s liner wear_max_rel_err %.4f (<= %.2f%s) over %d bins%s" % (name, w, wlim, ", known miss" if wlim > 0.10 else "",
       d["liner"]["bins_compared"], "" if w <= 0.10 else ("  KNOWN MISS" if w <= wlim else "  MISS")))
 okk &= w <= wlim and d["liner"]["bins_compared"] > 20
