@@ -317,8 +317,13 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
     rt->t_hi = (float)exp(q1);
     /* d ln rho / dT of the oil (the estimator's thermal-expansion term, over 1.5) at the liner's mean
      * temperature: over the film's range at rated, 356..423 K, it varies by +-3 % (docs/ESTIMATOR.md "Squeeze") */
-    rt->th_sq_pk = (float)(cfg->oil_d_t_pk /
-                           (1.0 + cfg->oil_d_t_pk * (0.5 * (cfg->liner_t_top_k + cfg->liner_t_bottom_k) - cfg->oil_t0_k)) / 1.5);
+    {
+        rw_roelands_f64_t roel;
+        rw_dh_f64_t dh;
+        rs_config_oil(cfg, &roel, &dh);
+        rt->th_sq_pk =
+            (float)(rw_dh_dlnrho_dt_pk_f64(&dh, 0.0, 0.5 * (cfg->liner_t_top_k + cfg->liner_t_bottom_k)) / 1.5);
+    }
     /* hydrodynamic maps */
     for (iq = 0; iq < RW_FM_NQ; ++iq) {
         const double q = q0 + dq * (double)iq;

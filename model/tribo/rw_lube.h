@@ -78,4 +78,9 @@ double rw_roelands_alpha_ppa_f64(const rw_roelands_f64_t *oil, double t_k);
 float rw_dh_rho_kgpm3_f32(const rw_dh_f32_t *oil, float p_pa, float t_k);
 double rw_dh_rho_kgpm3_f64(const rw_dh_f64_t *oil, double p_pa, double t_k);
 
+/** d ln rho / dT [1/K] at gauge pressure p_pa [Pa] and temperature t_k [K] (the thermal expansion:
+ *  D_t / (1 + C_A p / (1 + C_B p) + D_t (T - T0)), p clamped as rw_dh_rho_kgpm3). */
+float rw_dh_dlnrho_dt_pk_f32(const rw_dh_f32_t *oil, float p_pa, float t_k);
+double rw_dh_dlnrho_dt_pk_f64(const rw_dh_f64_t *oil, double p_pa, double t_k);
+
 #endif /* RW_LUBE_H */

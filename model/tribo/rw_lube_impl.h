@@ -66,3 +66,8 @@ RW_REAL RW_FN(rw_dh_rho_kgpm3)(const RW_T(rw_dh) *oil, RW_REAL p_pa, RW_REAL t_k
     return oil->rho0_kgpm3 * (RW_C(1.0) + oil->c_a_ppa * p_pa / (RW_C(1.0) + oil->c_b_ppa * p_pa) +
                               oil->d_t_pk * (t_k - oil->t0_k));
 }
+
+RW_REAL RW_FN(rw_dh_dlnrho_dt_pk)(const RW_T(rw_dh) *oil, RW_REAL p_pa, RW_REAL t_k)
+{
+    return oil->rho0_kgpm3 * oil->d_t_pk / RW_FN(rw_dh_rho_kgpm3)(oil, p_pa, t_k);
+}

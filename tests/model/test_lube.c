@@ -75,6 +75,14 @@ static void test_dowson_higginson(void)
     RW_CHECK_NEAR(rw_dh_rho_kgpm3_f64(&d, 1e15, 313.15) / 925.0, 1.0 + 0.6 / 1.7, 1e-6, 0.0);
     /* thermal term: 100 K hotter is 7 % lighter */
     RW_CHECK_NEAR(rw_dh_rho_kgpm3_f64(&d, 0.0, 413.15), 925.0 * 0.93, 0.0, 1e-14);
+    /* d ln rho / dT: D_t / (1 + D_t (T - T0)) at p = 0 (-7e-4 / 0.93 at 100 K above T0), and against a
+     * central difference of the density at 20 MPa */
+    RW_CHECK_NEAR(rw_dh_dlnrho_dt_pk_f64(&d, 0.0, 413.15), -7e-4 / 0.93, 0.0, 1e-14);
+    RW_CHECK_NEAR((double)rw_dh_dlnrho_dt_pk_f32(&f, 0.0f, 413.15f), -7e-4 / 0.93, 0.0, 1e-6);
+    RW_CHECK_NEAR(rw_dh_dlnrho_dt_pk_f64(&d, 20e6, 380.0),
+                  (rw_dh_rho_kgpm3_f64(&d, 20e6, 380.5) - rw_dh_rho_kgpm3_f64(&d, 20e6, 379.5)) /
+                      rw_dh_rho_kgpm3_f64(&d, 20e6, 380.0),
+                  0.0, 1e-9);
 }
 
 void rw_tests_lube(void)
