@@ -167,7 +167,10 @@ int main(int argc, char **argv)
         return 1;
     }
     if (dump != NULL) {
-        fd = fopen(dump, "w");
+        if ((fd = fopen(dump, "w")) == NULL) {
+            fprintf(stderr, "visc_probe: cannot write '%s'\n", dump);
+            return 3;
+        }
         fprintf(fd, "ring,s,FT,FTi,u,pa,pb,pcav,h0,dh0dt,tfilm,mu_cav,mu_eff_ref,mu_eff_tab,Fref,FA,FB,FC,FBcav,jac,dhA,dhB,dhC\n");
     }
     printf("# per 60 deg bin: mean film error [%% of h_min] predicted from load errors: squeeze(ref-A) visc(B-A) map(C-B) total(C-ref)\n");
@@ -199,23 +202,10 @@ int main(int argc, char **argv)
             rs_film_op_t op;
             rs_film_res_t rt;
             double fA;
-            memset(&op, 0, sizeof op);
+            rs_ringdyn_film_op(&m, o->u_mps, o->p_above_pa, o->p_below_pa, o->t_film_k, dt, &op);
             op.h0_m = o->h0_m;
-            op.u_mps = o->u_mps;
-            op.p_left_pa = o->p_above_pa;
-            op.p_right_pa = o->p_below_pa;
-            op.p_cav_pa = o->p_cav_pa;
-            op.cav = RS_CAV_REYNOLDS;
-            op.fill_in = 1.0;
-            op.roelands = &m.roelands;
-            op.dh = &m.dh;
-            op.t_k = o->t_film_k;
-            op.sigma_m = m.sigma_m;
-            op.gamma = m.gamma;
-            op.vr_diff = m.vr_diff;
             op.relax = 1.0;
             op.max_iter = 400;
-            op.dt_s = dt;
             {
                 static rw_dh_f64_t dh0;
                 dh0 = m.dh;
@@ -253,22 +243,9 @@ int main(int argc, char **argv)
             float mu0f;
             rw_fm_out_t fo;
             rw_fm_asp_t as;
-            memset(&op, 0, sizeof op);
+            rs_ringdyn_film_op(&m, o->u_mps, o->p_above_pa, o->p_below_pa, o->t_film_k, 0.0, &op);
             op.h0_m = h0;
             op.dh0dt_mps = (3.0 * h0 - 4.0 * h1 + h2) / (2.0 * dt);
-            op.u_mps = o->u_mps;
-            op.p_left_pa = o->p_above_pa;
-            op.p_right_pa = o->p_below_pa;
-            op.p_cav_pa = o->p_cav_pa;
-            op.cav = RS_CAV_REYNOLDS;
-            op.fill_in = 1.0;
-            op.isoviscous = 0;
-            op.roelands = &m.roelands;
-            op.dh = &m.dh;
-            op.t_k = o->t_film_k;
-            op.sigma_m = m.sigma_m;
-            op.gamma = m.gamma;
-            op.vr_diff = m.vr_diff;
             op.relax = 1.0;
             op.max_iter = 400;
             (void)rs_film_solve(fa, &op, &ra);

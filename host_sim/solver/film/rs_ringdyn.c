@@ -274,6 +274,30 @@ static double ring_residual(ring_eval_t *e, double h0)
     return e->res.force_n + w - e->f_load;
 }
 
+void rs_ringdyn_film_op(const rs_ringdyn_model_t *m, double u_mps, double p_above_pa, double p_below_pa,
+                        double t_film_k, double dt_s, rs_film_op_t *op)
+{
+    memset(op, 0, sizeof *op);
+    op->u_mps = u_mps;
+    op->p_left_pa = p_above_pa;
+    op->p_right_pa = p_below_pa;
+    /* the cavity fills with gas from the lower-pressure side (study Eq. 17: p = p2 at the
+     * cavitation boundary) */
+    op->p_cav_pa = fmin(p_above_pa, p_below_pa) + m->p_cav_pa;
+    op->cav = m->cav;
+    op->fill_in = m->fill_in;
+    op->isoviscous = 0;
+    op->roelands = &m->roelands;
+    op->dh = &m->dh;
+    op->t_k = t_film_k;
+    op->smooth = m->smooth;
+    op->sigma_m = m->sigma_m;
+    op->gamma = m->gamma;
+    op->vr_diff = m->vr_diff;
+    op->dt_s = dt_s;
+    op->relax = (m->ny > 1) ? 0.7 : 1.0; /* the crown-relative deflection couples weakly in 1D; the 2D gap rows need damping */
+}
+
 int rs_ringdyn_step(rs_ringdyn_t *r, const rs_ringdyn_in_t *in, rs_ringdyn_out_t *out)
 {
     const rs_ringdyn_model_t *m = &r->m;
@@ -295,24 +319,7 @@ int rs_ringdyn_step(rs_ringdyn_t *r, const rs_ringdyn_in_t *in, rs_ringdyn_out_t
     mu_liner = rw_roelands_mu_pas_f64(&m->roelands, 0.0, in->t_liner_k);
     t_film = in->t_liner_k + (r->have_prev ? r->mu_prev : mu_liner) * u * u / (12.0 * RS_RINGDYN_K_OIL_WPMK);
     e.f_load = p_back * m->back_height_m * m->back_circ_m + m->p_elastic_pa * m->width_m * m->circ_m;
-    e.op.u_mps = u;
-    e.op.p_left_pa = in->p_above_pa;
-    e.op.p_right_pa = in->p_below_pa;
-    /* the cavity fills with gas from the lower-pressure side (study Eq. 17: p = p2 at the
-     * cavitation boundary) */
-    e.op.p_cav_pa = fmin(in->p_above_pa, in->p_below_pa) + m->p_cav_pa;
-    e.op.cav = m->cav;
-    e.op.fill_in = m->fill_in;
-    e.op.isoviscous = 0;
-    e.op.roelands = &m->roelands;
-    e.op.dh = &m->dh;
-    e.op.t_k = t_film;
-    e.op.smooth = m->smooth;
-    e.op.sigma_m = m->sigma_m;
-    e.op.gamma = m->gamma;
-    e.op.vr_diff = m->vr_diff;
-    e.op.dt_s = in->dt_s;
-    e.op.relax = (m->ny > 1) ? 0.7 : 1.0; /* the crown-relative deflection couples weakly in 1D; the 2D gap rows need damping */
+    rs_ringdyn_film_op(m, u, in->p_above_pa, in->p_below_pa, t_film, in->dt_s, &e.op);
     if (r->ne > 0) {
         e.op.elastic = ring_elastic;
         e.op.elastic_ctx = r;

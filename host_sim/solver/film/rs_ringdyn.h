@@ -141,6 +141,14 @@ int rs_ringdyn_step(rs_ringdyn_t *r, const rs_ringdyn_in_t *in, rs_ringdyn_out_t
 void rs_ringdyn_set_roughness(rs_ringdyn_t *r, double sigma_ring_m, double sigma_liner_m);
 /** Accept the last step as the previous time level. */
 void rs_ringdyn_commit(rs_ringdyn_t *r);
+/**
+ * The film solve's operating point of a step of m at liner velocity u_mps, the pressures above and
+ * below the ring, film temperature t_film_k and step dt_s (what rs_ringdyn_step solves at each h0;
+ * h0_m, dh0dt_mps, the deformation and the time scheme left 0: the caller's).  For tools that
+ * re-solve a step from its rs_ringdyn_out_t (host_sim/tools/).
+ */
+void rs_ringdyn_film_op(const rs_ringdyn_model_t *m, double u_mps, double p_above_pa, double p_below_pa,
+                        double t_film_k, double dt_s, rs_film_op_t *op);
 /** The film solver (fields of the last step). */
 const rs_film_t *rs_ringdyn_film(const rs_ringdyn_t *r);
 /** Asperity pressure field of the last step [Pa] (nx*ny, x fastest). */
