@@ -583,6 +583,10 @@ static void rx_pcyl(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
     }
     app_count_n(app, RW_DIAG_E2E_LOST, rx->lost);
     app_count(app, RW_DIAG_PCYL_OK);
+    if (app->pcyl_lost && now > app->t_pcyl_us) {
+        /* pressure back after a timeout: the liner wall went on for the time without samples */
+        rw_est_lt_pause(&app->est, (float)(now - app->t_pcyl_us) * 1e-6f);
+    }
     app->t_pcyl_us = now;
     app->have_pcyl = 1u;
     app->pcyl_lost = 0u;

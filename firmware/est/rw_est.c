@@ -255,6 +255,7 @@ static void est_lt_init(rw_est_lt_t *lt, const rw_cal_t *c)
     lt->speed_rpm = c->lt_rated_rpm;
     lt->k = (uint8_t)RW_EST_LT_STEPS;
     lt->have_imep = 0u;
+    lt->pause_s = 0.0f;
     lt->pad_[0] = 0u;
     lt->pad_[1] = 0u;
 }
@@ -293,11 +294,12 @@ static void est_lt_work(rw_est_model_t *m, float speed_rpm)
         if ((m->wear_prev_v & RW_PLAUS_F_NOWEAR) == 0u) { /* plausible (out of calibration too: its pressure is good) */
             lt->imep_pa = lt->imep_k_pm * m->cyc_buf[m->cyc_last].imep_sum;
             /* the first plausible cycle: the profile of its state at once (equilibrium start) */
-            lt->alpha = lt->have_imep ? rw_lt_lag_alpha_f32(120.0f / speed_rpm, c->lt_tau_s) : 1.0f;
+            lt->alpha = lt->have_imep ? rw_lt_lag_alpha_f32(120.0f / speed_rpm + lt->pause_s, c->lt_tau_s) : 1.0f;
             lt->have_imep = 1u;
         } else {
-            lt->alpha = rw_lt_lag_alpha_f32(120.0f / speed_rpm, c->lt_tau_s);
+            lt->alpha = rw_lt_lag_alpha_f32(120.0f / speed_rpm + lt->pause_s, c->lt_tau_s);
         }
+        lt->pause_s = 0.0f;
         if (!lt->have_imep) {
             lt->k = (uint8_t)RW_EST_LT_STEPS; /* no plausible cycle yet: the rated profile stays */
             return;
@@ -346,6 +348,14 @@ void rw_est_set_temps(rw_est_t *est, float t_coolant_k, float t_oil_k)
             lt->sum_oil_k += t_oil_k - c->lt_t_oil0_k;
             lt->n_oil++;
         }
+    }
+}
+
+void rw_est_lt_pause(rw_est_t *est, float pause_s)
+{
+    if (est != NULL && est->model != NULL && pause_s > 0.0f && pause_s < 3.0e7f) {
+        rw_est_lt_t *lt = &est->model->lt;
+        lt->pause_s = lt->pause_s + pause_s < 3.0e7f ? lt->pause_s + pause_s : 3.0e7f; /* a year: the new profile */
     }
 }
 

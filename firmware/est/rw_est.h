@@ -173,6 +173,7 @@ typedef struct {
     uint16_t n_coolant, n_oil;   /**< their counts (at 65535 sum and count halve) */
     float dtc_k, dto_k;          /**< the update's T_c - T_c0, T_o - T_o0 after the fallback [K] */
     float alpha;                 /**< the update's lag weight */
+    float pause_s;               /**< time without samples since the last update (rw_est_lt_pause) [s] */
     float speed_rpm;             /**< the update's speed */
     uint8_t k;                   /**< next step of the update window (RW_EST_LT_STEPS: none in progress) */
     uint8_t have_imep;           /**< 1 once a plausible cycle gave an IMEP */
@@ -328,6 +329,14 @@ void rw_est_set_charge(rw_est_t *est, float p_charge_pa);
  * both are unknown.
  */
 void rw_est_set_temps(rw_est_t *est, float t_coolant_k, float t_oil_k);
+
+/**
+ * The engine went on without samples for pause_s [s] (a pressure timeout, a stop with the ECU on):
+ * the next liner temperature update lags over its cycle plus the pause, as the reference's over its
+ * log's time (rs_transient; a long pause: the new quasi-steady profile).  Accumulates; a value that
+ * is not finite or not positive is ignored.  O(1); no effect without a model.
+ */
+void rw_est_lt_pause(rw_est_t *est, float pause_s);
 
 /** The calibration's liner temperature tables as the shared evaluation's view (model/engine/rw_lt;
  *  t borrows c's arrays: valid while c is). */

@@ -740,6 +740,17 @@ static void test_app_et1_stale_dtcs(void)
         rig_run(r, 1500u);
         RW_CHECK((a->faults_active & oil_bit) == 0u && rw_isfinite_f32(g_app_model.lt.t_oil_in_k));
     }
+    /* the pressure stops for 2 s and comes back: the time without samples goes to the liner wall's
+     * next update (rw_est_lt_pause; consumed there) */
+    r->send_pcyl = 0u;
+    rig_run(r, 2000u);
+    RW_CHECK(a->pcyl_lost && g_app_model.lt.pause_s == 0.0f);
+    r->send_pcyl = 1u;
+    rig_run(r, 2u);
+    RW_CHECK(!a->pcyl_lost);
+    RW_CHECK_NEAR(g_app_model.lt.pause_s, 2.0, 0.02, 0.0);
+    rig_run(r, 600u); /* the first update after the restart (the cycles after a resync: ~0.45 s) */
+    RW_CHECK(g_app_model.lt.pause_s == 0.0f);
 }
 
 void rw_tests_app(void)

@@ -184,6 +184,44 @@ static void test_est_lt_et1_fallback_counted(void)
     rw_est_set_temps(NULL, 1.0f, 1.0f);
 }
 
+/* the profile at ring 1's TDC depth after: 6 cycles at rated ET1, then cold ET1 (300 K) and a pause
+ * of pause_s before one more update */
+static float lt_after_pause(float pause_s)
+{
+    lt_start();
+    rw_est_set_temps(&g_e, 358.15f, 353.15f);
+    lt_cycles(6u, 0);
+    rw_est_set_temps(&g_e, 300.0f, 300.0f);
+    rw_est_lt_pause(&g_e, pause_s);
+    lt_cycles(0u, 0);
+    return rw_est_liner_t_k(&g_m, rw_cal_study.ring[0].position_m);
+}
+
+/* A time without samples (a pressure timeout, a stop with the ECU on) is time for the wall too: the
+ * update after it lags over its cycle plus the pause (alpha = dt / (tau + dt)), as the reference over
+ * its log's time; a long pause gives the new quasi-steady profile. */
+static void test_est_lt_pause_lags_the_wall(void)
+{
+    const float t0 = lt_after_pause(-1.0f); /* ignored: no pause */
+    const float t_long = lt_after_pause(1.0e6f), t_600 = lt_after_pause(600.0f);
+    const float t_bad = lt_after_pause(rw_nan_f32());
+    const double dt = 120.0 / (double)rw_cal_study_TRACE_RPM, tau = (double)rw_cal_study.lt_tau_s;
+    double t_start, f0, f600;
+    /* the state before the last update: 6 cycles at rated ET1, the profile at rest there */
+    lt_start();
+    rw_est_set_temps(&g_e, 358.15f, 353.15f);
+    lt_cycles(6u, 0);
+    t_start = (double)rw_est_liner_t_k(&g_m, rw_cal_study.ring[0].position_m);
+    f0 = ((double)t0 - t_start) / ((double)t_long - t_start);
+    f600 = ((double)t_600 - t_start) / ((double)t_long - t_start);
+    rw_test_note("pause: share of the step in one update, no pause", f0);
+    rw_test_note("pause: share of the step in one update after 600 s", f600);
+    RW_CHECK((double)t_long < t_start - 10.0); /* the cold ET1 cools the liner */
+    RW_CHECK_NEAR(f0, dt / (tau + dt), 2e-4, 0.02);
+    RW_CHECK_NEAR(f600, (600.0 + dt) / (tau + 600.0 + dt), 2e-4, 0.01);
+    RW_CHECK(t_bad == t0);
+}
+
 /* A sender's garbage is unknown, not a temperature: ET1's oil raw 0 decodes as 0.15 K, a coolant of
  * 500 K is no engine's; each takes the fallback (counted) as a stale value does, and does not enter
  * the means.  An engine stopped with the ECU on keeps giving temperatures with no update: past 65535
@@ -255,5 +293,6 @@ void rw_tests_est_lt(void)
     RW_RUN(test_est_lt_imep_and_flagged_cycles);
     RW_RUN(test_est_lt_et1_fallback_counted);
     RW_RUN(test_est_lt_et1_implausible_and_long_pauses);
+    RW_RUN(test_est_lt_pause_lags_the_wall);
     RW_RUN(test_est_lt_viscosity_cold_start);
 }
