@@ -330,8 +330,8 @@ void rw_est_set_temps(rw_est_t *est, float t_coolant_k, float t_oil_k)
         lt->t_coolant_in_k = t_coolant_k;
         lt->t_oil_in_k = t_oil_k;
         /* the known ones (finite, within RW_LT_T_MIN_K .. RW_LT_T_MAX_K) as deviations from the rated
-         * values (float keeps them exact); a full count halves sum and count (a mean weighted to
-         * the recent values: an engine stopped with the ECU on keeps giving them) */
+         * values (small sums: float keeps their resolution); a full count halves sum and count (a mean
+         * weighted to the recent values: an engine stopped with the ECU on keeps giving them) */
         if (rw_lt_temp_known_f32(t_coolant_k)) {
             if (lt->n_coolant == 0xFFFFu) {
                 lt->sum_coolant_k *= 0.5f;
