@@ -25,6 +25,9 @@ if [ "$profile" = all ]; then
     { [ -x /bin/busybox ] && ! ldd /bin/busybox >/dev/null 2>&1; } || need+=(busybox-static)
     have cpio || need+=(cpio)
     have ip || need+=(iproute2)
+    # the DBC's independent parser (npm's candied, tests/sh/test_dbc.sh)
+    have node || need+=(nodejs)
+    have npm || need+=(npm)
 fi
 if [ ${#need[@]} -eq 0 ]; then
     exit 0

@@ -1,0 +1,106 @@
+#!/usr/bin/env bash
+# ringwear.dbc read by an implementation the project did not write: npm's candied (2.2.0,
+# installed into $BUILD/npm from the npm registry on first use).  Every message and every signal
+# of the file must come through with the factor, offset, range and unit the file states (as read
+# by tests/hil/dbc_check.py, the HIL's decoder); numbers in plain decimals (candied, like several
+# other tools, drops a signal whose factor, offset or range is in exponent notation: it lost 81 of
+# 194 signals, among them every pressure sample, RING_MinFilm, WEAR_Depth and the DIAG counters;
+# issue 17).
+# Usage: BUILD=build bash tests/sh/test_dbc.sh
+set -u
+BUILD=${BUILD:-build}
+DBC=ringwear.dbc
+. tests/sh/lib.sh
+lib_tmp
+
+# 1. no exponent notation in any number of a signal line
+n_exp=$(grep -E '^ SG_ ' "$DBC" | grep -cE '[0-9.][eE][-+]?[0-9]')
+ok_if "DBC: numbers in plain decimals" '[ "$n_exp" -eq 0 ]' "$n_exp signal lines in exponent notation"
+
+# 2. candied
+NPM_DIR="$BUILD/npm"
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+    bad "candied parses the DBC" "node / npm missing (tests/tools/ensure_deps.sh installs nodejs, npm)"
+    summary
+    exit $?
+fi
+if [ ! -d "$NPM_DIR/node_modules/candied" ]; then
+    mkdir -p "$NPM_DIR"
+    if ! npm install --prefix "$NPM_DIR" --no-audit --no-fund --silent candied@2.2.0 >"$T/npm.log" 2>&1; then
+        bad "candied installed from the npm registry" "$(tail -3 "$T/npm.log")"
+        summary
+        exit $?
+    fi
+fi
+NODE_PATH="$NPM_DIR/node_modules" node - "$DBC" >"$T/candied.json" 2>"$T/candied.err" <<'JS'
+const fs = require('fs');
+const { Dbc } = require('candied');
+const data = new Dbc().load(fs.readFileSync(process.argv[2], 'utf8'));
+const out = {};
+for (const [name, msg] of data.messages) {
+    const sigs = {};
+    for (const [sn, s] of msg.signals) {
+        sigs[sn] = { start: s.startBit, length: s.length, factor: s.factor, offset: s.offset, min: s.min,
+                     max: s.max, unit: s.unit, multiplex: s.multiplex, multiplexer: s.multiplexer };
+    }
+    out[name] = { id: msg.id, dlc: msg.dlc, signals: sigs };
+}
+console.log(JSON.stringify(out));
+JS
+if [ -s "$T/candied.json" ]; then
+    ok "candied parses the DBC"
+else
+    bad "candied parses the DBC" "$(head -3 "$T/candied.err")"
+fi
+if out=$(python3 - "$DBC" "$T/candied.json" <<'PY'
+import json, re, sys
+dbc, cj = sys.argv[1], json.load(open(sys.argv[2]))
+bo = re.compile(r'^BO_ (\d+) (\w+): (\d+) (\w+)')
+sg = re.compile(r'^ SG_ (\w+)(?: (M|m\d+))? : (\d+)\|(\d+)@([01])([+-]) \(([^,]+),([^)]+)\) \[([^|]+)\|([^\]]+)\] "([^"]*)"')
+want, cur, n_sig = {}, None, 0
+for line in open(dbc, encoding="ascii"):
+    m = bo.match(line)
+    if m:
+        cur = m.group(2)
+        want[cur] = {"id": int(m.group(1)), "dlc": int(m.group(3)), "signals": {}}
+        continue
+    m = sg.match(line)
+    if m and cur is not None:
+        n_sig += 1
+        want[cur]["signals"][m.group(1)] = dict(start=int(m.group(3)), length=int(m.group(4)), factor=float(m.group(7)),
+                                              offset=float(m.group(8)), min=float(m.group(9)), max=float(m.group(10)),
+                                              unit=m.group(11))
+errs = []
+if set(cj) != set(want):
+    errs.append("messages: candied %d, the file %d: %s" % (len(cj), len(want), sorted(set(want) ^ set(cj))))
+n_got = 0
+for name, w in want.items():
+    c = cj.get(name)
+    if c is None:
+        continue
+    # candied 2.2.0 reads a CAN FD length (BO_ ... : 64) by its first digit: the classic lengths only
+    if c["dlc"] != w["dlc"] and w["dlc"] <= 8:
+        errs.append("%s: dlc %s, want %s" % (name, c["dlc"], w["dlc"]))
+    for sn, ws in w["signals"].items():
+        cs = c["signals"].get(sn)
+        if cs is None:
+            errs.append("%s.%s: dropped" % (name, sn))
+            continue
+        n_got += 1
+        for k in ("start", "length", "factor", "offset", "min", "max", "unit"):
+            a, b = cs[k], ws[k]
+            same = a == b if k in ("start", "length", "unit") else abs(float(a) - b) <= 1e-12 * max(1.0, abs(b))
+            if not same:
+                errs.append("%s.%s %s: candied %r, the file %r" % (name, sn, k, a, b))
+if errs:
+    print("; ".join(errs[:8]) + (" ... (%d)" % len(errs) if len(errs) > 8 else ""))
+    sys.exit(1)
+print("%d messages, %d of %d signals, factor / offset / range / unit as written" % (len(cj), n_got, n_sig))
+PY
+); then
+    ok "candied: every message and signal of the DBC, as written: $out"
+else
+    bad "candied: every message and signal of the DBC" "$out"
+fi
+summary
+exit $?
