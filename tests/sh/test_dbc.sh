@@ -41,7 +41,8 @@ for (const [name, msg] of data.messages) {
     const sigs = {};
     for (const [sn, s] of msg.signals) {
         sigs[sn] = { start: s.startBit, length: s.length, factor: s.factor, offset: s.offset, min: s.min,
-                     max: s.max, unit: s.unit, multiplex: s.multiplex, multiplexer: s.multiplexer };
+                     max: s.max, unit: s.unit, multiplex: s.multiplex, multiplexer: s.multiplexer,
+                     values: s.valueTable ? Object.fromEntries(s.valueTable) : {} };
     }
     out[name] = { id: msg.id, dlc: msg.dlc, signals: sigs };
 }
@@ -92,10 +93,28 @@ for name, w in want.items():
             same = a == b if k in ("start", "length", "unit") else abs(float(a) - b) <= 1e-12 * max(1.0, abs(b))
             if not same:
                 errs.append("%s.%s %s: candied %r, the file %r" % (name, sn, k, a, b))
+# the not-available raw values of docs/PROTOCOL.md, as the tools see them (VAL_ tables): a value
+# table a tool shows instead of 0xFFFF x factor (STATUS_Crank 0xFFFF is not 1310.7 deg)
+na = {"PCYL": ["PCYL_Crank0", "PCYL_P0", "PCYL_P1"], "PCYL_FD": ["PCYLFD_Crank0"] + ["PCYLFD_P%d" % k for k in range(30)],
+      "RING": ["RING_MinFilm", "RING_PeakAsperityLoad", "RING_MeanFrictionPower"], "STATUS": ["STATUS_Crank"]}
+n_na = 0
+for msg, names in na.items():
+    for sn in names:
+        v = cj.get(msg, {}).get("signals", {}).get(sn, {}).get("values", {})
+        if "65535" not in v:
+            errs.append("%s.%s: no value table entry for 0xFFFF (not available)" % (msg, sn))
+        else:
+            n_na += 1
+# the active-fault count reaches every fault kind of the application
+nf = [int(m.group(1)) for m in re.finditer(r"RW_FAULT_N = (\d+)", open("firmware/app/rw_app.h").read())]
+af = cj.get("STATUS", {}).get("signals", {}).get("STATUS_ActiveFaults", {})
+if not nf or af.get("max") != nf[0]:
+    errs.append("STATUS_ActiveFaults max %s, the application has %s fault kinds" % (af.get("max"), nf))
 if errs:
     print("; ".join(errs[:8]) + (" ... (%d)" % len(errs) if len(errs) > 8 else ""))
     sys.exit(1)
-print("%d messages, %d of %d signals, factor / offset / range / unit as written" % (len(cj), n_got, n_sig))
+print("%d messages, %d of %d signals, factor / offset / range / unit as written; 0xFFFF not available on %d; "
+      "active faults to %d" % (len(cj), n_got, n_sig, n_na, nf[0]))
 PY
 ); then
     ok "candied: every message and signal of the DBC, as written: $out"
