@@ -28,11 +28,15 @@ def crc8_j1850(data):
     return c ^ 0xFF
 
 
+# the DBC's units in SI (decoded values are SI: Pa, m)
+SI_PER_UNIT = {'kPa': 1e3, 'um': 1e-6}
+
+
 def read_dbc(path):
     msgs = {}
     cur = None
     bo = re.compile(r'^BO_ (\d+) (\w+): (\d+) (\w+)')
-    sg = re.compile(r'^ SG_ (\w+)(?: (M|m\d+))? : (\d+)\|(\d+)@([01])([+-]) \(([^,]+),([^)]+)\)')
+    sg = re.compile(r'^ SG_ (\w+)(?: (M|m\d+))? : (\d+)\|(\d+)@([01])([+-]) \(([^,]+),([^)]+)\) \[[^\]]*\] "([^"]*)"')
     for line in open(path, encoding='ascii'):
         m = bo.match(line)
         if m:
@@ -43,9 +47,11 @@ def read_dbc(path):
         if m and cur is not None:
             if m.group(5) != '1' or m.group(6) != '+':
                 raise SystemExit('dbc_check: only little-endian unsigned signals are supported: ' + line)
+            # the tools' units (kPa, um) back to SI for the checks
+            si = SI_PER_UNIT.get(m.group(9), 1.0)
             cur['signals'].append({'name': m.group(1), 'mux': m.group(2), 'start': int(m.group(3)),
-                                   'size': int(m.group(4)), 'scale': float(m.group(7)),
-                                   'offset': float(m.group(8))})
+                                   'size': int(m.group(4)), 'scale': float(m.group(7)) * si,
+                                   'offset': float(m.group(8)) * si})
     return msgs
 
 

@@ -105,6 +105,14 @@ for msg, names in na.items():
             errs.append("%s.%s: no value table entry for 0xFFFF (not available)" % (msg, sn))
         else:
             n_na += 1
+# the units tools show: pressures kPa, films and wear depths um (the codec's SI scaled)
+for msg, sn, unit in (("PCYL", "PCYL_P0", "kPa"), ("CYCLE", "CYCLE_PeakPressure", "kPa"), ("RING", "RING_MinFilm", "um"),
+                      ("WEAR", "WEAR_Depth", "um")):
+    got = cj.get(msg, {}).get("signals", {}).get(sn, {}).get("unit")
+    if got != unit:
+        errs.append("%s.%s unit %r, want %r" % (msg, sn, got, unit))
+if abs(cj.get("RING", {}).get("signals", {}).get("RING_MinFilm", {}).get("factor", 0) - 0.01) > 1e-15:
+    errs.append("RING_MinFilm: not 0.01 um/bit")
 # the active-fault count reaches every fault kind of the application
 nf = [int(m.group(1)) for m in re.finditer(r"RW_FAULT_N = (\d+)", open("firmware/app/rw_app.h").read())]
 af = cj.get("STATUS", {}).get("signals", {}).get("STATUS_ActiveFaults", {})
