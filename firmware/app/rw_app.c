@@ -626,8 +626,13 @@ static void rx_request(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
     } else if (pgn == RW_PGN_WEAR) {
         app->wear_idx = 0u;
         app->wear_burst = app->out.valid;
-    } else {
-        /* not supported: J1939 would NACK (PGN 59392); documented as ignored */
+    } else if (da == app->cfg->sa) {
+        /* not supported, asked of us: a NACK (PGN 59392 to global, the requester's address in it;
+         * J1939-21 5.4.4); a global request for it is not answered (J1939-21 5.4.2) */
+        rw_can_frame_t ack;
+        if (rw_proto_enc_ack(RW_ACK_NEGATIVE, pgn, (uint8_t)(f->id & 0xFFu), app->cfg->sa, &ack) == RW_OK) {
+            txq_push(app, &ack);
+        }
     }
 }
 

@@ -416,6 +416,43 @@ rw_status_t rw_proto_dec_request(const rw_can_frame_t *f, uint32_t *pgn, uint8_t
     return RW_OK;
 }
 
+rw_status_t rw_proto_enc_ack(uint8_t control, uint32_t pgn, uint8_t addr, uint8_t sa, rw_can_frame_t *f)
+{
+    if (f == NULL || pgn > 0x3FFFFu || control > RW_ACK_CANNOT_RESPOND) {
+        return RW_E_ARG;
+    }
+    frame_init(f, RW_PRIO_OUT, RW_PGN_ACKM | 0xFFu, sa, 8u, 0u);
+    f->data[0] = control;
+    f->data[1] = 0xFFu; /* group function value: not applicable */
+    f->data[4] = addr;
+    f->data[5] = (uint8_t)(pgn & 0xFFu);
+    f->data[6] = (uint8_t)((pgn >> 8) & 0xFFu);
+    f->data[7] = (uint8_t)((pgn >> 16) & 0x03u);
+    return RW_OK;
+}
+
+rw_status_t rw_proto_dec_ack(const rw_can_frame_t *f, uint8_t *control, uint32_t *pgn, uint8_t *addr)
+{
+    rw_status_t st;
+    if (f == NULL || control == NULL || pgn == NULL || addr == NULL) {
+        return RW_E_ARG;
+    }
+    *control = 0u;
+    *pgn = 0u;
+    *addr = 0u;
+    st = frame_check(f, RW_PGN_ACKM, 8u, 0);
+    if (st != RW_OK) {
+        return st;
+    }
+    if (f->data[7] > 0x03u) {
+        return RW_E_CORRUPT;
+    }
+    *control = f->data[0];
+    *addr = f->data[4];
+    *pgn = (uint32_t)f->data[5] | ((uint32_t)f->data[6] << 8) | ((uint32_t)f->data[7] << 16);
+    return RW_OK;
+}
+
 /* ------------------------------------------------------------ outputs */
 
 /* decoder prologue of the protected 8-byte outputs */

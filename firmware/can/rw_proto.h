@@ -41,6 +41,7 @@
 #define RW_SA_RINGWEAR 0xA0u /**< this monitor (configurable in rw_app_cfg_t) */
 
 #define RW_PGN_REQUEST 59904u /**< 0xEA00, PDU1, 3-byte payload = requested PGN */
+#define RW_PGN_ACKM 59392u    /**< 0xE800, PDU1, acknowledgment (J1939-21 5.4.4), sent to global */
 #define RW_PGN_EEC1 61444u    /**< 0xF004 electronic engine controller 1 */
 #define RW_PGN_ET1 65262u     /**< 0xFEEE engine temperature 1 */
 #define RW_PGN_IC1 65270u     /**< 0xFEF6 inlet / exhaust conditions 1 (SPN 102 boost pressure) */
@@ -197,6 +198,17 @@ rw_status_t rw_proto_dec_ic1(const rw_can_frame_t *f, rw_msg_ic1_t *m);
 rw_status_t rw_proto_enc_request(uint32_t pgn, uint8_t da, uint8_t sa, rw_can_frame_t *f);
 /** Decode a request; *da_out is its destination (0xFF = global). */
 rw_status_t rw_proto_dec_request(const rw_can_frame_t *f, uint32_t *pgn, uint8_t *da_out);
+
+/** Acknowledgment control byte (J1939-21 5.4.4, byte 0). */
+#define RW_ACK_POSITIVE 0u
+#define RW_ACK_NEGATIVE 1u
+#define RW_ACK_ACCESS_DENIED 2u
+#define RW_ACK_CANNOT_RESPOND 3u
+/** An acknowledgment (PGN 59392, to global) of pgn for the requester at address addr: byte 0
+ *  control, 1 group function 0xFF (not applicable), 2-3 0xFF, 4 addr, 5-7 the PGN (LSB first). */
+rw_status_t rw_proto_enc_ack(uint8_t control, uint32_t pgn, uint8_t addr, uint8_t sa, rw_can_frame_t *f);
+/** Decode one: RW_OK, RW_E_RANGE (length / format), RW_E_CORRUPT (a PGN above 18 bits). */
+rw_status_t rw_proto_dec_ack(const rw_can_frame_t *f, uint8_t *control, uint32_t *pgn, uint8_t *addr);
 
 /** Per-ring outputs of one completed cycle (estimator). */
 typedef struct {

@@ -46,6 +46,9 @@ typedef struct {
     uint32_t n_cycle_ooc;      /* CYCLE frames flagged out of calibration */
     uint32_t dm1_ooc_fmis;     /* FMIs seen in DM1 frames with SPN 520201 (bit per FMI) */
     uint8_t dm1_ooc_lamps;     /* lamp bytes of those frames, OR-ed */
+    uint32_t n_ack;            /* acknowledgments (PGN 59392) seen */
+    uint8_t ack_ctl, ack_addr; /* the last one's control byte and address */
+    uint32_t ack_pgn, ack_da;  /* its PGN and the frame's destination */
     uint8_t et1_mask;          /* ET1 carries: bit 0 the coolant, bit 1 the oil temperature (0: no ET1) */
     float et1_oil_k;           /* the oil temperature it carries [K] */
     uint32_t et1_period_ms;    /* ET1 period */
@@ -95,6 +98,9 @@ static void rig_init(rig_t *r, int fd)
     r->n_cycle_ooc = 0u;
     r->dm1_ooc_fmis = 0u;
     r->dm1_ooc_lamps = 0u;
+    r->n_ack = 0u;
+    r->ack_ctl = r->ack_addr = 0u;
+    r->ack_pgn = r->ack_da = 0u;
     r->et1_mask = 3u;
     r->et1_oil_k = 368.15f;
     r->et1_period_ms = 1000u;
@@ -145,6 +151,9 @@ static void drain_engine_rx(rig_t *r)
         }
         if (pgn == RW_PGN_STATUS && rw_proto_dec_status(&f, &r->status) == RW_OK) {
             r->n_status++;
+        } else if (pgn == RW_PGN_ACKM && rw_proto_dec_ack(&f, &r->ack_ctl, &r->ack_pgn, &r->ack_addr) == RW_OK) {
+            r->n_ack++;
+            r->ack_da = (f.id >> 8) & 0xFFu;
         } else if (pgn == RW_PGN_CYCLE && rw_proto_dec_cycle(&f, &r->cycle) == RW_OK) {
             r->n_cycle++;
             r->n_cycle_implausible += (r->cycle.flags & RW_CYCLE_F_IMPLAUSIBLE) != 0u;
@@ -415,6 +424,18 @@ static void test_app_requests(void)
     (void)r->eng.send(r->eng.ctx, &f);
     rig_run(r, 1u);
     RW_CHECK(r->app.diag[RW_DIAG_REQUESTS] == 2u);
+    RW_CHECK(r->n_ack == 0u); /* every request so far was answered */
+    /* a PGN we do not have (engine hours, 65253), asked of us: a NACK to global with the requester's
+     * address and the PGN (J1939-21 5.4.4); asked of everyone: no answer (5.4.2) */
+    (void)rw_proto_enc_request(65253u, RW_SA_RINGWEAR, 0xF9u, &f);
+    (void)r->eng.send(r->eng.ctx, &f);
+    rig_run(r, 1u);
+    RW_CHECK(r->n_ack == 1u && r->ack_ctl == RW_ACK_NEGATIVE && r->ack_pgn == 65253u && r->ack_addr == 0xF9u &&
+             r->ack_da == 0xFFu);
+    (void)rw_proto_enc_request(65253u, 0xFFu, 0xF9u, &f);
+    (void)r->eng.send(r->eng.ctx, &f);
+    rig_run(r, 1u);
+    RW_CHECK(r->n_ack == 1u && r->app.diag[RW_DIAG_REQUESTS] == 4u);
 }
 
 static void test_app_outputs_hook(void)

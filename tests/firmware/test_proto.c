@@ -315,6 +315,21 @@ static void test_outputs_round_trip(void)
     RW_CHECK(rw_proto_enc_request(RW_PGN_DIAG, RW_SA_RINGWEAR, 0xF9u, &f) == RW_OK);
     RW_CHECK(f.id == 0x18EAA0F9u && f.len == 3u && f.data[0] == 0x24u && f.data[1] == 0xFFu && f.data[2] == 0u);
     RW_CHECK(rw_proto_dec_request(&f, &pgn, &da) == RW_OK && pgn == RW_PGN_DIAG && da == RW_SA_RINGWEAR);
+    /* acknowledgment, J1939-21 5.4.4: 18E8FFA0, NACK of PGN 65253 (0x00FEE5) for address 0xF9:
+     * 01 FF FF FF F9 E5 FE 00 */
+    {
+        uint8_t ctl, addr;
+        RW_CHECK(rw_proto_enc_ack(RW_ACK_NEGATIVE, 65253u, 0xF9u, RW_SA_RINGWEAR, &f) == RW_OK);
+        RW_CHECK(f.id == 0x18E8FFA0u && f.len == 8u && f.data[0] == 0x01u && f.data[1] == 0xFFu &&
+                 f.data[2] == 0xFFu && f.data[3] == 0xFFu && f.data[4] == 0xF9u && f.data[5] == 0xE5u &&
+                 f.data[6] == 0xFEu && f.data[7] == 0x00u);
+        RW_CHECK(rw_proto_dec_ack(&f, &ctl, &pgn, &addr) == RW_OK && ctl == 1u && pgn == 65253u && addr == 0xF9u);
+        f.data[7] = 0x04u;
+        RW_CHECK(rw_proto_dec_ack(&f, &ctl, &pgn, &addr) == RW_E_CORRUPT);
+        RW_CHECK(rw_proto_enc_ack(4u, 65253u, 0xF9u, RW_SA_RINGWEAR, &f) == RW_E_ARG);
+        f.len = 7u;
+        RW_CHECK(rw_proto_dec_ack(&f, &ctl, &pgn, &addr) == RW_E_RANGE);
+    }
 }
 
 static void test_scalings(void)
