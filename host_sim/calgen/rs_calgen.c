@@ -241,12 +241,132 @@ static int cg_defl_node(cg_ring_t *g, const double *amat, double h0,
     return 0;
 }
 
+/* Least-squares fit of the film maps along q (docs/ESTIMATOR.md "Film maps").  The estimator interpolates
+ * the node values linearly in q between slices, at the direction its interpolated (geometric) axis
+ * weights give; node-exact values read the flat faces' load 1..6 % high between nodes 11 and 12.  Here,
+ * for every direction node and q interval, the reference is solved at cg_qfit_samples() points between
+ * the nodes with the forcing the estimator builds there, and each direction node's values along q (load
+ * G, and friction G_f as the estimator weights it) are the least-squares solution (tridiagonal normal
+ * equations) over the node solves (weight RS_CALGEN_QFIT_WNODE, default 1) and those samples (weight 1).
+ * RS_CALGEN_QFIT=0: node-exact (the former generator, byte-identical); 1..3 samples per interval. */
+#define CG_QFIT_DEFAULT 2
+static int cg_env_int(const char *name, int def, int lo, int hi)
+{
+    const char *v = getenv(name);
+    long n;
+    char *end;
+    if (v == NULL || *v == '\0') {
+        return def;
+    }
+    n = strtol(v, &end, 10);
+    return (*end == '\0' && n >= lo && n <= hi) ? (int)n : def;
+}
+static int cg_qfit_samples(void) { return cg_env_int("RS_CALGEN_QFIT", CG_QFIT_DEFAULT, 0, 3); }
+
+/* the symmetric tridiagonal system d x_i + e_(i-1) x_(i-1) + e_i x_(i+1) = b_i (Thomas; SPD) */
+static void cg_tridiag(unsigned n, double *d, double *e, double *b)
+{
+    unsigned i;
+    for (i = 1; i < n; ++i) {
+        const double m = e[i - 1] / d[i - 1];
+        d[i] -= m * e[i - 1];
+        b[i] -= m * b[i - 1];
+    }
+    b[n - 1] /= d[n - 1];
+    for (i = n - 1; i-- > 0;) {
+        b[i] = (b[i] - e[i] * b[i + 1]) / d[i];
+    }
+}
+
+static rs_status_t cg_qfit(cg_ring_t *g, const rw_cal_face_t *fc, double q0, double dq,
+                           double gl[RW_FM_NQ][RW_FM_NS][RW_FM_NS], double gf[RW_FM_NQ][RW_FM_NS][RW_FM_NS])
+{
+    enum { NQ = RW_FM_NQ, NS = RW_FM_NS };
+    const int ns = cg_qfit_samples();
+    const double wn = (double)cg_env_int("RS_CALGEN_QFIT_WNODE", 1, 1, 100);
+    static double ld[NS][NS][NQ], le[NS][NS][NQ], lb[NS][NS][NQ];
+    static double fd[NS][NS][NQ], fe[NS][NS][NQ], fb[NS][NS][NQ];
+    unsigned iq, ix, iy;
+    int j;
+    for (iy = 0; iy < NS; ++iy) {
+        for (ix = 0; ix < NS; ++ix) {
+            for (iq = 0; iq < NQ; ++iq) {
+                /* the node rows */
+                ld[iy][ix][iq] = wn;
+                lb[iy][ix][iq] = wn * gl[iq][iy][ix];
+                le[iy][ix][iq] = 0.0;
+                fd[iy][ix][iq] = wn;
+                fb[iy][ix][iq] = wn * gf[iq][iy][ix];
+                fe[iy][ix][iq] = 0.0;
+            }
+        }
+    }
+    for (iq = 0; iq + 1u < NQ; ++iq) {
+        for (j = 1; j <= ns; ++j) {
+            /* the estimator's state there: weights geometric in q, from the stored (float) node weights */
+            const double w = (double)j / (double)(ns + 1);
+            const double q = q0 + dq * ((double)iq + w);
+            const double hs = g->sigma_m * exp(q);
+            const double h0 = hs - (double)RW_FM_H_SHIFT * g->sigma_m;
+            const double ku = (double)fc->k_u[iq] * exp(w * ((double)fc->lk_u[iq + 1u] - (double)fc->lk_u[iq]));
+            const double ks = (double)fc->k_s[iq] * exp(w * ((double)fc->lk_s[iq + 1u] - (double)fc->lk_s[iq]));
+            const double kg = (double)fc->k_g[iq] * exp(w * ((double)fc->lk_g[iq + 1u] - (double)fc->lk_g[iq]));
+            for (iy = 0; iy < NS; ++iy) {
+                for (ix = 0; ix < NS; ++ix) {
+                    const double x = -1.0 + 2.0 * (double)ix / (double)(NS - 1u);
+                    const double y = -1.0 + 2.0 * (double)iy / (double)(NS - 1u);
+                    double a, b, c, l, fr, c0, c1, yv;
+                    cg_oct_inv(x, y, &a, &b, &c);
+                    if (cg_solve(g, h0, a / ku * CG_RG_PA * hs * hs / (6.0 * g->width_m),
+                                 b / ks * CG_RG_PA * hs * hs * hs / (12.0 * g->width_m * g->width_m), c / kg * CG_RG_PA,
+                                 &l, &fr) != 0) {
+                        return RS_E_SOLVER;
+                    }
+                    /* load: G = (1 - w) G_i + w G_i+1 at R1 = CG_RG_PA */
+                    c0 = 1.0 - w;
+                    c1 = w;
+                    yv = l / (CG_RG_PA * g->width_m);
+                    ld[iy][ix][iq] += c0 * c0;
+                    ld[iy][ix][iq + 1u] += c1 * c1;
+                    le[iy][ix][iq] += c0 * c1;
+                    lb[iy][ix][iq] += c0 * yv;
+                    lb[iy][ix][iq + 1u] += c1 * yv;
+                    /* friction: F / (hs R) = (1 - w) rho_i G_f,i + w rho_i+1 G_f,i+1, rho = the R1 of the
+                     * node's weights over the estimator's (rw_film_map: each slice scaled by its node's R1) */
+                    c0 = (1.0 - w) * (fabs(a) * (double)fc->k_u[iq] / ku + fabs(b) * (double)fc->k_s[iq] / ks +
+                                      fabs(c) * (double)fc->k_g[iq] / kg);
+                    c1 = w * (fabs(a) * (double)fc->k_u[iq + 1u] / ku + fabs(b) * (double)fc->k_s[iq + 1u] / ks +
+                              fabs(c) * (double)fc->k_g[iq + 1u] / kg);
+                    yv = fr / (CG_RG_PA * hs);
+                    fd[iy][ix][iq] += c0 * c0;
+                    fd[iy][ix][iq + 1u] += c1 * c1;
+                    fe[iy][ix][iq] += c0 * c1;
+                    fb[iy][ix][iq] += c0 * yv;
+                    fb[iy][ix][iq + 1u] += c1 * yv;
+                }
+            }
+        }
+    }
+    for (iy = 0; iy < NS; ++iy) {
+        for (ix = 0; ix < NS; ++ix) {
+            cg_tridiag(NQ, ld[iy][ix], le[iy][ix], lb[iy][ix]);
+            cg_tridiag(NQ, fd[iy][ix], fe[iy][ix], fb[iy][ix]);
+            for (iq = 0; iq < NQ; ++iq) {
+                gl[iq][iy][ix] = lb[iy][ix][iq];
+                gf[iq][iy][ix] = fb[iy][ix][iq];
+            }
+        }
+    }
+    return RS_OK;
+}
+
 static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_shapes_t *sh, int elastic,
                                   rw_cal_ring_t *rt, rw_cal_face_t *fc, rs_err_t *err)
 {
     const rs_ring_t *rc = &cfg->ring[ring];
     static double load[RW_FM_NS][RW_FM_NS], fric[RW_FM_NS][RW_FM_NS];
     static double dload[RW_FM_NS][RW_FM_NS], dwasp[RW_FM_NS][RW_FM_NS];
+    static double gl_node[RW_FM_NQ][RW_FM_NS][RW_FM_NS], gf_node[RW_FM_NQ][RW_FM_NS][RW_FM_NS];
     rs_ringdyn_t *rd;
     const double *amat;
     cg_ring_t g;
@@ -329,7 +449,7 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
         const double q = q0 + dq * (double)iq;
         const double hs = g.sigma_m * exp(q);
         const double h0 = hs - (double)RW_FM_H_SHIFT * g.sigma_m;
-        double lmax = 0.0, fmaxv = 0.0, dlmax = 0.0, dwmax = 0.0, ku, ks, kg, l0, f0;
+        double dlmax = 0.0, dwmax = 0.0, ku, ks, kg, l0, f0;
         const int defl_l = elastic && iq >= RW_FM_DQ0 && iq < RW_FM_DQ0 + RW_FM_NQD;
         const int defl_w = elastic && iq >= RW_FM_WQ0 && iq < RW_FM_WQ0 + RW_FM_NQW;
         const int defl = defl_l || defl_w;
@@ -397,23 +517,39 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
                 }
                 load[iy][ix] = l / (CG_RG_PA * g.width_m);
                 fric[iy][ix] = fr / (CG_RG_PA * hs);
-                lmax = fmax(lmax, fabs(load[iy][ix]));
-                fmaxv = fmax(fmaxv, fabs(fric[iy][ix]));
+            }
+        }
+        memcpy(gl_node[iq], load, sizeof load);
+        memcpy(gf_node[iq], fric, sizeof fric);
+        if (defl_l) {
+            cg_q8_slice(dload, dlmax, fc->dload[iq - RW_FM_DQ0], &fc->dload_scale[iq - RW_FM_DQ0]);
+        }
+        if (defl_w) {
+            cg_q8_slice(dwasp, dwmax, fc->dwasp[iq - RW_FM_WQ0], &fc->dwasp_scale[iq - RW_FM_WQ0]);
+        }
+    }
+    /* the node values along q: exact at the nodes, or least squares over the nodes and samples between them */
+    if (cg_qfit_samples() > 0 &&
+        (st = cg_qfit(&g, fc, q0, dq, gl_node, gf_node)) != RS_OK) {
+        rs_film_free(g.film);
+        rs_ringdyn_free(rd);
+        return rs_fail(err, st, "calgen: ring %d: a film solve between the map's nodes did not converge", ring + 1);
+    }
+    for (iq = 0; iq < RW_FM_NQ; ++iq) {
+        double lmax = 0.0, fmaxv = 0.0;
+        for (iy = 0; iy < RW_FM_NS; ++iy) {
+            for (ix = 0; ix < RW_FM_NS; ++ix) {
+                lmax = fmax(lmax, fabs(gl_node[iq][iy][ix]));
+                fmaxv = fmax(fmaxv, fabs(gf_node[iq][iy][ix]));
             }
         }
         fc->load_scale[iq] = (float)(lmax / 32767.0);
         fc->fric_scale[iq] = (float)(fmaxv / 32767.0);
         for (iy = 0; iy < RW_FM_NS; ++iy) {
             for (ix = 0; ix < RW_FM_NS; ++ix) {
-                fc->load[iq][iy][ix] = cg_q16(load[iy][ix], (double)fc->load_scale[iq]);
-                fc->fric[iq][iy][ix] = cg_q16(fric[iy][ix], (double)fc->fric_scale[iq]);
+                fc->load[iq][iy][ix] = cg_q16(gl_node[iq][iy][ix], (double)fc->load_scale[iq]);
+                fc->fric[iq][iy][ix] = cg_q16(gf_node[iq][iy][ix], (double)fc->fric_scale[iq]);
             }
-        }
-        if (defl_l) {
-            cg_q8_slice(dload, dlmax, fc->dload[iq - RW_FM_DQ0], &fc->dload_scale[iq - RW_FM_DQ0]);
-        }
-        if (defl_w) {
-            cg_q8_slice(dwasp, dwmax, fc->dwasp[iq - RW_FM_WQ0], &fc->dwasp_scale[iq - RW_FM_WQ0]);
         }
     }
     /* asperity tables: Simpson per cell on the rigid face (as rs_ringdyn) */

@@ -347,8 +347,11 @@ static void test_est_model_film_map_at_nodes(void)
     RW_CHECK(iq >= RW_FM_DQ0 + RW_FM_NQD && iq >= RW_FM_WQ0 + RW_FM_NQW);
     (void)rw_fm_film(r, h0, mu_u, 0.0f, 0.0f, 0.0f, &o);
     RW_CHECK_NEAR(o.load_n, want, 0.0, 2e-3);
-    /* on an axis the weighted map is 1 by construction */
-    RW_CHECK_NEAR((float)fc->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] * fc->load_scale[iq], 1.0, 0.0, 2e-3);
+    /* on an axis the weighted map is 1 at the node solves (the weights are the axis loads); the node
+     * values are the least-squares fit along q over the nodes and the solves between them (rs_calgen,
+     * docs/ESTIMATOR.md "Film maps"), which moves them by the interpolation's error: here -0.23 %
+     * (-9..+10 % next to the kink at H0 = 0.5, where the sliding weight falls 9x in one interval) */
+    RW_CHECK_NEAR((float)fc->load[iq][(RW_FM_NS - 1u) / 2u][RW_FM_NS - 1u] * fc->load_scale[iq], 1.0, 0.0, 5e-3);
     /* there the map is homogeneous of degree 1 in the forcing, and has no asperity correction */
     (void)rw_fm_film(r, h0, 2.0f * mu_u, -2.0f * 1e-6f, 0.0f, 2.0f * 3e4f, &o2);
     (void)rw_fm_film(r, h0, mu_u, -1e-6f, 0.0f, 3e4f, &o);

@@ -89,9 +89,10 @@ static void test_map_vs_direct_solves(void)
             snprintf(key, sizeof key, "ring %d map friction max err", ring + 1);
             rw_test_note(key, max_fric);
         }
-        /* measured (docs/ESTIMATOR.md): mean 2.5..5 %, worst ~20 % of the forcing's load scale at
-         * thin films (H0 < 1) with squeeze and gas mixed, a region the cycle does not visit;
-         * friction within 5 % (each slice weighted by its own node's R1, rw_cal.h) */
+        /* measured (docs/ESTIMATOR.md "Film maps"): mean 1.4..3.1 %, worst 11..15 % of the forcing's
+         * load scale at thin films (H0 < 1) with squeeze and gas mixed, a region the cycle does not
+         * visit; friction within 2.5 % (each slice weighted by its own node's R1, rw_cal.h); the
+         * node-exact maps (RS_CALGEN_QFIT=0): mean 2.5..5.1 %, worst 16..20 %, friction 4.1 % */
         RW_CHECK(max_load < 0.5);
         RW_CHECK(sum_load / n < 0.06);
         RW_CHECK(max_fric < 0.2);
