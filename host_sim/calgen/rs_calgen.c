@@ -264,7 +264,7 @@ static int cg_env_int(const char *name, int def, int lo, int hi)
 static int cg_qfit_samples(void) { return cg_env_int("RS_CALGEN_QFIT", CG_QFIT_DEFAULT, 0, 3); }
 
 /* the symmetric tridiagonal system d x_i + e_(i-1) x_(i-1) + e_i x_(i+1) = b_i (Thomas; SPD) */
-static void cg_tridiag(unsigned n, double *d, double *e, double *b)
+static void cg_tridiag(unsigned n, double *d, const double *e, double *b)
 {
     unsigned i;
     for (i = 1; i < n; ++i) {
