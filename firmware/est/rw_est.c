@@ -322,6 +322,21 @@ static void est_lt_work(rw_est_model_t *m, float speed_rpm)
     }
 }
 
+/* one known temperature into its mean since the last update (rw_est_set_temps): as a deviation from
+ * the rated value t0_k (small sums: float keeps their resolution); a full count halves sum and count
+ * (a mean weighted to the recent values: an engine stopped with the ECU on keeps giving them) */
+static void est_lt_mean_add(float *sum_k, uint16_t *n, float t_k, float t0_k)
+{
+    if (rw_lt_temp_known_f32(t_k)) {
+        if (*n == 0xFFFFu) {
+            *sum_k *= 0.5f;
+            *n = 0x7FFFu;
+        }
+        *sum_k += t_k - t0_k;
+        (*n)++;
+    }
+}
+
 void rw_est_set_temps(rw_est_t *est, float t_coolant_k, float t_oil_k)
 {
     if (est != NULL && est->model != NULL) {
@@ -329,25 +344,9 @@ void rw_est_set_temps(rw_est_t *est, float t_coolant_k, float t_oil_k)
         const rw_cal_t *c = est->model->cal;
         lt->t_coolant_in_k = t_coolant_k;
         lt->t_oil_in_k = t_oil_k;
-        /* the known ones (finite, within RW_LT_T_MIN_K .. RW_LT_T_MAX_K) as deviations from the rated
-         * values (small sums: float keeps their resolution); a full count halves sum and count (a mean
-         * weighted to the recent values: an engine stopped with the ECU on keeps giving them) */
-        if (rw_lt_temp_known_f32(t_coolant_k)) {
-            if (lt->n_coolant == 0xFFFFu) {
-                lt->sum_coolant_k *= 0.5f;
-                lt->n_coolant = 0x7FFFu;
-            }
-            lt->sum_coolant_k += t_coolant_k - c->lt_t_coolant0_k;
-            lt->n_coolant++;
-        }
-        if (rw_lt_temp_known_f32(t_oil_k)) {
-            if (lt->n_oil == 0xFFFFu) {
-                lt->sum_oil_k *= 0.5f;
-                lt->n_oil = 0x7FFFu;
-            }
-            lt->sum_oil_k += t_oil_k - c->lt_t_oil0_k;
-            lt->n_oil++;
-        }
+        /* the known ones (finite, within RW_LT_T_MIN_K .. RW_LT_T_MAX_K) */
+        est_lt_mean_add(&lt->sum_coolant_k, &lt->n_coolant, t_coolant_k, c->lt_t_coolant0_k);
+        est_lt_mean_add(&lt->sum_oil_k, &lt->n_oil, t_oil_k, c->lt_t_oil0_k);
     }
 }
 
