@@ -55,11 +55,13 @@
 #define RW_MU_NP 9u           /**< viscosity table: pressure nodes */
 #define RW_ASP_N 81u          /**< asperity-table nodes */
 /* deformation correction maps (docs/ESTIMATOR.md "Face deformation") on a run of film nodes:
- * dload on nodes RW_FM_DQ0 .. RW_FM_DQ0 + RW_FM_NQD - 1 (H0 -0.48 .. 4.15), dwasp on
- * RW_FM_WQ0 .. RW_FM_WQ0 + RW_FM_NQW - 1 (H0 -0.85 .. 1.16); below its first node a map
- * holds that node's value, above its last node it tapers to zero over one film interval */
+ * dload on nodes RW_FM_DQ0 .. RW_FM_DQ0 + RW_FM_NQD - 1 (H0 -0.48 .. 15.5: the thickest films of
+ * the flat rings at the coldest start, ~11 sigma at 20 C, where the correction scales with the
+ * viscosity and still moves the film 1..2.5 %), dwasp on RW_FM_WQ0 .. RW_FM_WQ0 + RW_FM_NQW - 1
+ * (H0 -0.85 .. 1.16); below its first node a map holds that node's value, above its last node it
+ * tapers to zero over one film interval */
 #define RW_FM_DQ0 7u
-#define RW_FM_NQD 7u
+#define RW_FM_NQD 12u
 #define RW_FM_WQ0 6u
 #define RW_FM_NQW 5u
 #define RW_ASP_H0_MIN (-2.0f) /**< first node H0 = h0 / sigma */
@@ -204,9 +206,9 @@ typedef struct {
     float lt_s_oil[RW_LT_NS][RW_LT_NL][RW_LT_NZ];  /**< dT_w / dT_o [-] */
 } rw_cal_t;
 
-/* one face ~22.7 KiB of maps (film 15.8, asperity 4.0, deformation correction 2.0); the study's
- * pack has three faces (barrel, rectangular x 3, rail): the calibration takes ~70 KiB of flash */
-RW_STATIC_ASSERT(sizeof(rw_cal_face_t) <= (size_t)23u * 1024u, rw_cal_face_fits);
+/* one face ~23.5 KiB of maps (film 15.8, asperity 4.0, deformation correction 2.8); the study's
+ * pack has three faces (barrel, rectangular x 3, rail): the calibration takes ~72 KiB of flash */
+RW_STATIC_ASSERT(sizeof(rw_cal_face_t) <= (size_t)24u * 1024u, rw_cal_face_fits);
 /* 4.2 KiB of it the kinematics, 12 KiB the liner temperature tables (4 speeds x 8 loads x 32 depths x 3) */
 RW_STATIC_ASSERT(sizeof(rw_cal_t) <= (size_t)21u * 1024u, rw_cal_fits);
 RW_STATIC_ASSERT(sizeof(((rw_cal_t *)0)->lt_dt0_k) == (size_t)4u * RW_LT_NS * RW_LT_NL * RW_LT_NZ, rw_cal_lt_dense);

@@ -332,10 +332,11 @@ static void test_est_model_step_budget_is_shared(void)
 static void test_est_model_film_map_at_nodes(void)
 {
     /* at a q node and a direction node the map returns the tabulated value exactly (to rounding):
-     * node 16 (H0 ~ 3.6), above the deformation correction's nodes (rw_cal.h), so the rigid map */
+     * the first node above the deformation correction's nodes (rw_cal.h: node 19, H0 ~ 19.5), so the
+     * rigid map */
     const rw_cal_ring_t *r = &rw_cal_study.ring[2];
     const rw_cal_face_t *fc = r->face;
-    unsigned iq = 16u;
+    unsigned iq = RW_FM_DQ0 + RW_FM_NQD;
     float t = rw_exp_f32(r->q0 + r->dq * (float)iq);
     float h0 = (t - RW_FM_H_SHIFT) * r->sigma_m, hs = r->sigma_m * t;
     rw_fm_out_t o, o2, o3;
