@@ -137,7 +137,11 @@ typedef struct {
     float th_sq_pk;         /**< the oil's thermal expansion in the film's storage term (docs/ESTIMATOR.md
                              *   "Squeeze"): d ln rho / dT / 1.5 (the BDF2 weight of h0 at equal steps), of
                              *   Dowson-Higginson at p = 0 and the mean of liner_t_top_k and liner_t_bottom_k [1/K] */
-    const struct rw_cal_face_s *face; /**< its face's tables (rings with the same face share them) */
+    /** its face's tables (rings with the same face share them): the face starts face_rel bytes after
+     *  this struct (self-relative, so that the calibration is position independent: the same bytes
+     *  work in the generated header, in a calibration image file loaded anywhere and in the target's
+     *  calibration flash section; rw_cal_face(), docs/CALIBRATION.md) */
+    int32_t face_rel;
 } rw_cal_ring_t;
 
 /** The whole estimator calibration. */
@@ -213,5 +217,11 @@ RW_STATIC_ASSERT(sizeof(rw_cal_face_t) <= (size_t)24u * 1024u, rw_cal_face_fits)
 RW_STATIC_ASSERT(sizeof(rw_cal_t) <= (size_t)21u * 1024u, rw_cal_fits);
 RW_STATIC_ASSERT(sizeof(((rw_cal_t *)0)->lt_dt0_k) == (size_t)4u * RW_LT_NS * RW_LT_NL * RW_LT_NZ, rw_cal_lt_dense);
 RW_STATIC_ASSERT(sizeof(rw_cal_ring_t) <= 128u, rw_cal_ring_t_size);
+
+/** The face of ring r (r->face_rel bytes after r; the generator keeps it 4-byte aligned). */
+static inline const rw_cal_face_t *rw_cal_face(const rw_cal_ring_t *r)
+{
+    return (const rw_cal_face_t *)(const void *)((const uint8_t *)r + r->face_rel);
+}
 
 #endif /* RW_CAL_H */

@@ -643,9 +643,10 @@ static int est_wear_begin(rw_est_model_t *m, unsigned e)
         /* the liner bins hold the bore's circumferential mean (the gap arc is not worn) */
         {
             const unsigned row = m->wacc[r].row[j] < RW_DIST_N ? m->wacc[r].row[j] : RW_DIST_N - 1u;
+            const rw_cal_face_t *const fc = rw_cal_face(cr);
             rw_wear_dist_t d;
-            d.cum = cr->face->sub_cum[row];
-            d.qint = cr->face->sub_int[row];
+            d.cum = fc->sub_cum[row];
+            d.qint = fc->sub_int[row];
             d.width_m = cr->width_m;
             return rw_wear_sweep_begin(&m->sweep, &m->wear, c, &d, z0, z1, sw * cr->wear_liner_k);
         }

@@ -159,7 +159,7 @@ static void fm_defl_d(const int8_t (*m)[RW_FM_NS][RW_FM_NS], const float *scale,
 unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq, float dmu_sq, float dp_pa,
                     rw_fm_out_t *out)
 {
-    const rw_cal_face_t *const fc = r->face;
+    const rw_cal_face_t *const fc = rw_cal_face(r);
     unsigned flags = 0u, iq, ix, iy;
     float t = h0_m * r->inv_sigma_pm + RW_FM_H_SHIFT;
     float hs, ih, ih2, dlh, gq, wq, du, ds, dg, ks, cs, pu, ps, pg, r1, r10, r11, ir1, x, y, s, u;
@@ -325,7 +325,7 @@ unsigned rw_fm_film(const rw_cal_ring_t *r, float h0_m, float mu_u, float mu_sq,
 
 unsigned rw_fm_asp(const rw_cal_ring_t *r, float h0_m, rw_fm_asp_t *o)
 {
-    const rw_cal_face_t *const fc = r->face;
+    const rw_cal_face_t *const fc = rw_cal_face(r);
     const float isig = r->inv_sigma_pm;
     const float gh = (h0_m * isig - RW_ASP_H0_MIN) * (1.0f / RW_ASP_DH);
     unsigned k, flags = 0u;

@@ -610,11 +610,13 @@ static rs_status_t cg_ring_tables(const rs_config_t *cfg, int ring, rs_cycle_sha
 
 void rs_calgen_copy(rs_cal_t *dst, const rs_cal_t *src)
 {
-    unsigned r;
+    /* the rings' faces are self-relative (rw_cal_ring_t.face_rel): a byte copy keeps them */
     memcpy(dst, src, sizeof *dst);
-    for (r = 0; r < RW_CAL_RINGS; ++r) {
-        dst->cal.ring[r].face = &dst->face[src->cal.ring[r].face - src->face];
-    }
+}
+
+void rs_calgen_set_face(rs_cal_t *c, unsigned ring, unsigned face)
+{
+    c->cal.ring[ring].face_rel = (int32_t)((const char *)&c->face[face] - (const char *)&c->cal.ring[ring]);
 }
 
 /* the deepest point a ring face reaches below the liner top: the last ring's lower face at BDC */
@@ -861,7 +863,7 @@ rs_status_t rs_calgen_build_face(const rs_config_t *cfg, int elastic, rs_cal_t *
         return st;
     }
     for (r = 0; r < cfg->rings; ++r) {
-        cal->ring[r].face = &out->face[r];
+        rs_calgen_set_face(out, r, r);
         if ((st = cg_ring_tables(cfg, r, &sh, elastic, &cal->ring[r], &out->face[r], err)) != RS_OK) {
             rs_cycle_shapes_free(&sh);
             return st;
@@ -1019,7 +1021,7 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
             bad = 1;
             break;
         }
-        w_face(m, c->ring[r].face);
+        w_face(m, rw_cal_face(&c->ring[r]));
         if (fclose(m) != 0 || txt[r] == NULL) {
             bad = 1;
             break;
@@ -1031,21 +1033,18 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
         }
         fidx[r] = k;
     }
-    if (!bad) {
-        fprintf(f, "/* %u distinct ring faces */\nstatic const rw_cal_face_t %s_face[%u] = {\n", nf, name, nf);
-        for (k = 0; k < nf; ++k) {
-            fputs(txt[first[k]], f);
-            fputs(k + 1u < nf ? ",\n" : "\n", f);
-        }
-        fputs("};\n\n", f);
-    }
-    for (r = 0; r < RW_CAL_RINGS; ++r) {
-        free(txt[r]);
-    }
     if (bad) {
+        for (r = 0; r < RW_CAL_RINGS; ++r) {
+            free(txt[r]);
+        }
         return -1;
     }
-    fprintf(f, "static const rw_cal_t %s = {\n", name);
+    /* one object: the calibration and its distinct faces, each ring's face self-relative
+     * (rw_cal_ring_t.face_rel, an offsetof difference: a constant expression) */
+    fprintf(f, "#include <stddef.h>\n\n/* the calibration and its %u distinct ring faces */\n"
+               "typedef struct {\n    rw_cal_t cal;\n    rw_cal_face_t face[%u];\n} %s_img_t;\n\n",
+            nf, nf, name);
+    fprintf(f, "static const %s_img_t %s_img = {\n.cal = {\n", name, name);
     wf(f, "stroke_m", c->stroke_m);
     wf(f, "rod_m", c->rod_m);
     wf(f, "bore_m", c->bore_m);
@@ -1164,11 +1163,21 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
         wf(f, "t_lo", g->t_lo);
         wf(f, "t_hi", g->t_hi);
         wf(f, "th_sq_pk", g->th_sq_pk);
-        fprintf(f, "    .face = &%s_face[%u]\n    }", name, fidx[r]);
+        fprintf(f, "    .face_rel = (int32_t)(offsetof(%s_img_t, face[%u]) - offsetof(%s_img_t, cal.ring[%u]))\n    }",
+                name, fidx[r], name, r);
 
         fputs(r + 1u < RW_CAL_RINGS ? ",\n" : "\n", f);
     }
-    fputs("    }\n};\n\n", f);
+    fputs("    }\n},\n.face = {\n", f);
+    for (k = 0; k < nf; ++k) {
+        fputs(txt[first[k]], f);
+        fputs(k + 1u < nf ? ",\n" : "\n", f);
+    }
+    fputs("}\n};\n\n", f);
+    for (r = 0; r < RW_CAL_RINGS; ++r) {
+        free(txt[r]);
+    }
+    fprintf(f, "#define %s (%s_img.cal)\n\n", name, name);
     fprintf(f, "RW_STATIC_ASSERT(sizeof(%s) == sizeof(rw_cal_t), rw_cal_gen_size);\n\n#endif\n", name);
     return ferror(f) ? -1 : 0;
 }

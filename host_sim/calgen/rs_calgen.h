@@ -24,7 +24,7 @@
 #define RS_CALGEN_NX 80
 
 /** A calibration built on the host: the struct and the storage of its faces (each ring's face
- * points into face[]; copying an rs_cal_t needs rs_calgen_copy to re-point them). */
+ * is self-relative into face[], rw_cal_ring_t.face_rel: a byte copy is a valid copy). */
 typedef struct {
     rw_cal_t cal;
     rw_cal_face_t face[RW_CAL_RINGS];
@@ -33,8 +33,10 @@ typedef struct {
 /** Build out from cfg (cfg->rings must be RW_CAL_RINGS).  RS_OK or an error with one line in err. */
 rs_status_t rs_calgen_build(const rs_config_t *cfg, rs_cal_t *out, rs_err_t *err);
 
-/** Copy src to dst, dst's rings pointing to dst's faces. */
+/** Copy src to dst, dst's rings pointing to dst's faces (a byte copy: the faces are self-relative). */
 void rs_calgen_copy(rs_cal_t *dst, const rs_cal_t *src);
+/** Point ring `ring` of c at c->face[face] (rw_cal_ring_t.face_rel). */
+void rs_calgen_set_face(rs_cal_t *c, unsigned ring, unsigned face);
 
 /**
  * The same for a chosen face model: elastic = 1 (what rs_calgen_build does, the reference
@@ -62,8 +64,9 @@ rs_status_t rs_calgen_direct(const rs_config_t *cfg, int ring, double h0_m, doub
  */
 rs_status_t rs_calgen_liner_temp(const rs_config_t *cfg, rw_cal_t *cal, rs_err_t *err);
 
-/** Write cal as a C header defining `static const rw_cal_t name` and its faces
- * `static const rw_cal_face_t name_face[]`, identical faces merged (with RW_STATIC_ASSERTs). */
+/** Write cal as a C header defining one object `static const name_img_t name_img` (the calibration
+ * and its faces, identical faces merged, each ring's face self-relative) and `#define name
+ * (name_img.cal)`, with RW_STATIC_ASSERTs. */
 int rs_calgen_write_header(FILE *f, const rw_cal_t *cal, const char *name, const char *source);
 
 #endif

@@ -88,7 +88,7 @@ static double g_fn(double x, double y, void *c)
 }
 static void diag_state(int ring, const rw_cal_ring_t *cr, double h0, double mu_u, double mu_sq, double dp, double fmap)
 {
-    const rw_cal_face_t *fc = cr->face;
+    const rw_cal_face_t *fc = rw_cal_face(cr);
     const double sig = cr->sigma_m, B = cr->width_m, t = h0 / sig + 2.5, hs = sig * t;
     double gq = (log(t) - cr->q0) / cr->dq, wq, ku, ks, kg, pu, ps, pg, r1, x, y, gt, gd, gqi[2], gb[2];
     unsigned iq = (unsigned)gq, j;

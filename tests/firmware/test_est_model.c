@@ -335,7 +335,7 @@ static void test_est_model_film_map_at_nodes(void)
      * the first node above the deformation correction's nodes (rw_cal.h: node 19, H0 ~ 19.5), so the
      * rigid map */
     const rw_cal_ring_t *r = &rw_cal_study.ring[2];
-    const rw_cal_face_t *fc = r->face;
+    const rw_cal_face_t *fc = rw_cal_face(r);
     unsigned iq = RW_FM_DQ0 + RW_FM_NQD;
     float t = rw_exp_f32(r->q0 + r->dq * (float)iq);
     float h0 = (t - RW_FM_H_SHIFT) * r->sigma_m, hs = r->sigma_m * t;
@@ -436,11 +436,12 @@ static void test_est_model_asperity_and_viscosity_tables(void)
     }
     /* every distribution row: C rises from 0 to 1, Q is its integral (to the rounding of C) */
     for (i = 0u; i < RW_DIST_N; ++i) {
-        RW_CHECK(r->face->sub_cum[i][0] == 0u && r->face->sub_cum[i][RW_FM_NSUB] == 65535u && r->face->sub_int[i][0] == 0u);
+        const rw_cal_face_t *fc = rw_cal_face(r);
+        RW_CHECK(fc->sub_cum[i][0] == 0u && fc->sub_cum[i][RW_FM_NSUB] == 65535u && fc->sub_int[i][0] == 0u);
         for (k = 0u; k < RW_FM_NSUB; ++k) {
-            const double dq = ((double)r->face->sub_int[i][k + 1u] - (double)r->face->sub_int[i][k]) / (double)RW_DIST_Q_ONE;
-            const double cm = 0.5 * ((double)r->face->sub_cum[i][k] + (double)r->face->sub_cum[i][k + 1u]) / 65535.0;
-            RW_CHECK(r->face->sub_cum[i][k] <= r->face->sub_cum[i][k + 1u]);
+            const double dq = ((double)fc->sub_int[i][k + 1u] - (double)fc->sub_int[i][k]) / (double)RW_DIST_Q_ONE;
+            const double cm = 0.5 * ((double)fc->sub_cum[i][k] + (double)fc->sub_cum[i][k + 1u]) / 65535.0;
+            RW_CHECK(fc->sub_cum[i][k] <= fc->sub_cum[i][k + 1u]);
             RW_CHECK(rw_fabs_f64(dq - cm) <= 1.5 / (double)RW_DIST_Q_ONE);
         }
     }

@@ -99,13 +99,13 @@ static void test_map_vs_direct_solves(void)
     }
 }
 
-/* the calibration with its face pointers cleared (the rest compared bytewise) */
+/* the calibration with its face offsets cleared (the rest compared bytewise) */
 static void cal_without_faces(const rw_cal_t *c, rw_cal_t *out)
 {
     unsigned r;
     memcpy(out, c, sizeof *out);
     for (r = 0; r < RW_CAL_RINGS; ++r) {
-        out->ring[r].face = NULL;
+        out->ring[r].face_rel = 0;
     }
 }
 
@@ -117,11 +117,13 @@ static void test_flash_calibration_is_generated(void)
     cal_without_faces(&g_cal.cal, &b);
     RW_CHECK(memcmp(&a, &b, sizeof a) == 0);
     for (r = 0; r < RW_CAL_RINGS; ++r) {
-        RW_CHECK(memcmp(rw_cal_study.ring[r].face, g_cal.cal.ring[r].face, sizeof(rw_cal_face_t)) == 0);
+        RW_CHECK(memcmp(rw_cal_face(&rw_cal_study.ring[r]), rw_cal_face(&g_cal.cal.ring[r]), sizeof(rw_cal_face_t)) == 0);
     }
     /* rings of the same face share one copy in flash: rings 2-4 (Table 1 column 2) */
-    RW_CHECK(rw_cal_study.ring[1].face == rw_cal_study.ring[2].face && rw_cal_study.ring[2].face == rw_cal_study.ring[3].face);
-    RW_CHECK(rw_cal_study.ring[0].face != rw_cal_study.ring[1].face && rw_cal_study.ring[4].face != rw_cal_study.ring[1].face);
+    RW_CHECK(rw_cal_face(&rw_cal_study.ring[1]) == rw_cal_face(&rw_cal_study.ring[2]) &&
+             rw_cal_face(&rw_cal_study.ring[2]) == rw_cal_face(&rw_cal_study.ring[3]));
+    RW_CHECK(rw_cal_face(&rw_cal_study.ring[0]) != rw_cal_face(&rw_cal_study.ring[1]) &&
+             rw_cal_face(&rw_cal_study.ring[4]) != rw_cal_face(&rw_cal_study.ring[1]));
     /* and it depends on the configuration: another face height changes that ring's tables only */
     {
         rs_config_t c2 = g_cfg;
@@ -129,8 +131,8 @@ static void test_flash_calibration_is_generated(void)
         rs_err_t err;
         c2.ring[2].axial_height_m *= 1.1;
         RW_CHECK(rs_calgen_build(&c2, &cal2, &err) == RS_OK);
-        RW_CHECK(memcmp(cal2.cal.ring[2].face, g_cal.cal.ring[2].face, sizeof(rw_cal_face_t)) != 0);
-        RW_CHECK(memcmp(cal2.cal.ring[1].face, g_cal.cal.ring[1].face, sizeof(rw_cal_face_t)) == 0);
+        RW_CHECK(memcmp(rw_cal_face(&cal2.cal.ring[2]), rw_cal_face(&g_cal.cal.ring[2]), sizeof(rw_cal_face_t)) != 0);
+        RW_CHECK(memcmp(rw_cal_face(&cal2.cal.ring[1]), rw_cal_face(&g_cal.cal.ring[1]), sizeof(rw_cal_face_t)) == 0);
     }
 }
 
