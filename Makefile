@@ -21,6 +21,7 @@ ARM_PREFIX ?= arm-none-eabi-
 ARM_CC   := $(ARM_PREFIX)gcc
 ARM_AR   := $(ARM_PREFIX)ar
 ARM_SIZE := $(ARM_PREFIX)size
+ARM_OBJCOPY := $(ARM_PREFIX)objcopy
 QEMU_ARM ?= qemu-system-arm
 PYTHON   ?= python3
 
@@ -86,6 +87,7 @@ REFS_H    := $(BUILD)/gen/rw_refs.h
 GEN_CAL   := $(BUILD)/host/gen_cal
 STUDY_INI := host_sim/engines/study_5ring.ini
 CAL_H     := $(BUILD)/gen/rw_cal_study.h
+CAL_IMG   := $(BUILD)/gen/rw_cal_study.cal
 TRACE_H   := $(BUILD)/gen/rw_trace_study.h
 GEN_H     := $(REFS_H) $(CAL_H) $(TRACE_H)
 
@@ -188,9 +190,9 @@ $(GEN_CAL): $(call obj,rel,host_sim/calgen/gen_cal.c) $(LIB_SOLVER_rel) $(LIB_HA
 	@mkdir -p $(@D)
 	$(CC) $(OMP) $(HOST_OPT) $(filter %.o,$^) -Wl,--start-group $(filter %.a,$^) -Wl,--end-group -lm -o $@
 
-$(CAL_H) $(TRACE_H) &: $(GEN_CAL) $(STUDY_INI)
+$(CAL_H) $(TRACE_H) $(CAL_IMG) &: $(GEN_CAL) $(STUDY_INI)
 	@mkdir -p $(@D)
-	$(GEN_CAL) $(STUDY_INI) $(CAL_H) rw_cal_study $(TRACE_H)
+	$(GEN_CAL) $(STUDY_INI) $(CAL_H) rw_cal_study $(CAL_IMG) $(TRACE_H)
 
 # ---------------------------------------------------------------- host programs
 $(RINGSIM): $(call obj,rel,$(RINGSIM_MAIN)) $(HOST_LIBS_rel)
@@ -289,7 +291,13 @@ $(LIB_FW_arm) $(LIB_HALSIM_arm):
 	@mkdir -p $(@D)
 	rm -f $@ && $(ARM_AR) rcs $@ $^
 
-arm: $(ARM_ELF)
+# the calibration, flashed apart from the code into its section (linker/: sector 11 at 0x080E0000)
+ARM_CAL_HEX := $(BUILD)/arm/ringwear_cal.hex
+$(ARM_CAL_HEX): $(CAL_IMG)
+	@mkdir -p $(@D)
+	$(ARM_OBJCOPY) -I binary -O ihex --change-addresses 0x080E0000 $< $@
+
+arm: $(ARM_ELF) $(ARM_CAL_HEX)
 ARM_IMG_OBJ := $(call obj,arm,$(FW_ARM_SRC)) $(ARM_FW_OBJ)
 $(ARM_ELF): $(ARM_IMG_OBJ) $(ARM_LD)
 	@mkdir -p $(@D)

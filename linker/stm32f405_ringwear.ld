@@ -1,7 +1,7 @@
 /*
  * ringwear linker script for an STM32F405-class Cortex-M4F
- * (1 MiB flash at 0x08000000, 128 KiB SRAM at 0x20000000; the 64 KiB CCM
- * RAM is not used).
+ * (1 MiB flash at 0x08000000: code in sectors 0..10, the calibration in
+ * sector 11; 128 KiB SRAM at 0x20000000; the 64 KiB CCM RAM is not used).
  *
  * Budgets (overridable with --defsym, e.g. for test images):
  *   RW_FLASH_BUDGET  flash used by vectors + code + rodata + .data image
@@ -16,9 +16,17 @@ RW_STACK_SIZE   = DEFINED(RW_STACK_SIZE)   ? RW_STACK_SIZE   : 4K;
 
 MEMORY
 {
-    FLASH (rx)  : ORIGIN = 0x08000000, LENGTH = 1024K
+    FLASH (rx)  : ORIGIN = 0x08000000, LENGTH = 896K
+    CAL   (r)   : ORIGIN = 0x080E0000, LENGTH = 128K
     RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 128K
 }
+
+/* The calibration section: flash sector 11 (128 KiB at 0x080E0000, RM0090 Table 5), its own erase
+ * unit, written separately from the code (a calibration image of `ringsim calgen`, flashed as
+ * build/arm/ringwear_cal.hex; docs/CALIBRATION.md).  The code links nothing into it: it reads the
+ * image there at power-on through rw_cal_img_check (rw_ld_cal_start, rw_ld_cal_size). */
+rw_ld_cal_start = ORIGIN(CAL);
+rw_ld_cal_size = LENGTH(CAL);
 
 ENTRY(rw_reset_handler)
 

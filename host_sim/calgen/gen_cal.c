@@ -1,8 +1,9 @@
 /*
- * gen_cal ENGINE.ini OUT.h NAME [TRACE_OUT.h]: build the ECU estimator's
+ * gen_cal ENGINE.ini OUT.h NAME OUT.cal [TRACE_OUT.h]: build the ECU estimator's
  * calibration (engine constants and film maps, host_sim/calgen/rs_calgen) from an
- * engine configuration and write it as a C header with `static const
- * rw_cal_t NAME` (flash).  With TRACE_OUT.h, also the engine's synthetic
+ * engine configuration, write it as a calibration image OUT.cal (rw_cal_img.h, what
+ * `ringsim calgen --out` writes) and as a C header holding the same bytes
+ * (`static const NAME_img_t NAME_img`, NAME its calibration).  With TRACE_OUT.h, also the engine's synthetic
  * full-load trace at 1-deg samples (`static const float NAME_trace_pa[720]`)
  * for the target's recorded-trace run.  Run by the Makefile: never edit the
  * output.  Exit 0, 1 (input or solver error), 2 (usage).
@@ -12,6 +13,7 @@
 #include <string.h>
 
 #include "rs_calgen.h"
+#include "rs_calimg.h"
 #include "rs_trace.h"
 #include "rs_util.h"
 
@@ -22,30 +24,41 @@ int main(int argc, char **argv)
     rs_config_t cfg;
     rs_err_t err;
     rs_atomic_t a;
-    if (argc != 4 && argc != 5) {
-        fprintf(stderr, "usage: gen_cal ENGINE.ini OUT.h NAME [TRACE_OUT.h]\n");
+    rs_calimg_t img;
+    const char *base;
+    if (argc != 5 && argc != 6) {
+        fprintf(stderr, "usage: gen_cal ENGINE.ini OUT.h NAME OUT.cal [TRACE_OUT.h]\n");
         return 2;
     }
     if (rs_config_load(argv[1], &cfg, &err) != RS_OK || rs_calgen_build(&cfg, &g_cal, &err) != RS_OK) {
         fprintf(stderr, "gen_cal: %s\n", err.msg);
         return 1;
     }
-    if (rs_atomic_open(&a, argv[2], &err) != RS_OK) {
+    base = strrchr(argv[1], '/') != NULL ? strrchr(argv[1], '/') + 1 : argv[1];
+    if (rs_calimg_write(argv[4], &g_cal, rs_config_id(&cfg), cfg.cylinders, base, 0u, NULL, &err) != RS_OK ||
+        rs_calimg_read(argv[4], &img, &err) != RS_OK) {
         fprintf(stderr, "gen_cal: %s\n", err.msg);
         return 1;
     }
-    if (rs_calgen_write_header(a.f, &g_cal.cal, argv[3], argv[1]) != 0 || rs_atomic_commit(&a, &err) != RS_OK) {
-        fprintf(stderr, "gen_cal: cannot write '%s'\n", argv[2]);
+    if (rs_atomic_open(&a, argv[2], &err) != RS_OK) {
+        fprintf(stderr, "gen_cal: %s\n", err.msg);
+        rs_calimg_free(&img);
         return 1;
     }
-    if (argc == 5) {
+    if (rs_calgen_write_header(a.f, &g_cal.cal, img.hdr, argv[3], argv[1]) != 0 || rs_atomic_commit(&a, &err) != RS_OK) {
+        fprintf(stderr, "gen_cal: cannot write '%s'\n", argv[2]);
+        rs_calimg_free(&img);
+        return 1;
+    }
+    rs_calimg_free(&img);
+    if (argc == 6) {
         rs_trace_t tr;
         int k;
         if (rs_trace_synth(&cfg, 1.0, cfg.speed_rpm, 0.5, &tr, NULL, &err) != RS_OK) {
             fprintf(stderr, "gen_cal: %s\n", err.msg);
             return 1;
         }
-        if (rs_atomic_open(&a, argv[4], &err) != RS_OK) {
+        if (rs_atomic_open(&a, argv[5], &err) != RS_OK) {
             fprintf(stderr, "gen_cal: %s\n", err.msg);
             rs_trace_free(&tr);
             return 1;

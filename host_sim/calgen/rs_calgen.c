@@ -2,6 +2,7 @@
 #include "rs_calgen.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -616,7 +617,8 @@ void rs_calgen_copy(rs_cal_t *dst, const rs_cal_t *src)
 
 void rs_calgen_set_face(rs_cal_t *c, unsigned ring, unsigned face)
 {
-    c->cal.ring[ring].face_rel = (int32_t)((const char *)&c->face[face] - (const char *)&c->cal.ring[ring]);
+    c->cal.ring[ring].face_rel = (int32_t)(offsetof(rs_cal_t, face) + face * sizeof(rw_cal_face_t)) -
+                                 (int32_t)(offsetof(rs_cal_t, cal) + offsetof(rw_cal_t, ring) + ring * sizeof(rw_cal_ring_t));
 }
 
 /* the deepest point a ring face reaches below the liner top: the last ring's lower face at BDC */
@@ -1005,7 +1007,8 @@ static void w_face(FILE *f, const rw_cal_face_t *g)
     fputs("}\n}", f);
 }
 
-int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const char *source)
+int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const rw_cal_img_hdr_t *hdr, const char *name,
+                           const char *source)
 {
     unsigned r, k, nf = 0u, fidx[RW_CAL_RINGS], first[RW_CAL_RINGS];
     char *txt[RW_CAL_RINGS] = {NULL};
@@ -1041,10 +1044,26 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
     }
     /* one object: the calibration and its distinct faces, each ring's face self-relative
      * (rw_cal_ring_t.face_rel, an offsetof difference: a constant expression) */
-    fprintf(f, "#include <stddef.h>\n\n/* the calibration and its %u distinct ring faces */\n"
-               "typedef struct {\n    rw_cal_t cal;\n    rw_cal_face_t face[%u];\n} %s_img_t;\n\n",
+    if (hdr->n_faces != nf) {
+        for (r = 0; r < RW_CAL_RINGS; ++r) {
+            free(txt[r]);
+        }
+        return -1; /* not the image's faces */
+    }
+    fprintf(f, "#include <stddef.h>\n\n#include \"rw_cal_img.h\"\n\n"
+               "/* the calibration image (rw_cal_img.h): header, calibration and its %u distinct ring faces,\n"
+               " * byte for byte the image file gen_cal wrote beside this header */\n"
+               "typedef struct {\n    rw_cal_img_hdr_t hdr;\n    rw_cal_t cal;\n    rw_cal_face_t face[%u];\n} %s_img_t;\n\n",
             nf, nf, name);
-    fprintf(f, "static const %s_img_t %s_img = {\n.cal = {\n", name, name);
+    fprintf(f, "static const %s_img_t %s_img = {\n.hdr = {", name, name);
+    fprintf(f, "0x%08xu, %uu, %uu, 0x%08xu, %uu, 0x%08xu, %uu, %uu, %uu, %uu, {", (unsigned)hdr->magic,
+            (unsigned)hdr->version, (unsigned)hdr->hdr_bytes, (unsigned)hdr->layout, (unsigned)hdr->payload_bytes,
+            (unsigned)hdr->engine_id, (unsigned)hdr->n_rings, (unsigned)hdr->n_faces, (unsigned)hdr->n_cylinders,
+            (unsigned)hdr->flags);
+    for (k = 0; k < RW_CAL_IMG_NAME_LEN; ++k) {
+        fprintf(f, "%d%s", (int)hdr->engine_name[k], k + 1u < RW_CAL_IMG_NAME_LEN ? ", " : "");
+    }
+    fprintf(f, "}, %uu, 0x%08xu},\n.cal = {\n", (unsigned)hdr->reserved1, (unsigned)hdr->crc32);
     wf(f, "stroke_m", c->stroke_m);
     wf(f, "rod_m", c->rod_m);
     wf(f, "bore_m", c->bore_m);
@@ -1178,6 +1197,8 @@ int rs_calgen_write_header(FILE *f, const rw_cal_t *c, const char *name, const c
         free(txt[r]);
     }
     fprintf(f, "#define %s (%s_img.cal)\n\n", name, name);
-    fprintf(f, "RW_STATIC_ASSERT(sizeof(%s) == sizeof(rw_cal_t), rw_cal_gen_size);\n\n#endif\n", name);
+    fprintf(f, "RW_STATIC_ASSERT(sizeof(%s) == sizeof(rw_cal_t), rw_cal_gen_size);\n", name);
+    fprintf(f, "RW_STATIC_ASSERT(sizeof(%s_img) == %uu, rw_cal_gen_img_size);\n\n#endif\n", name,
+            (unsigned)(sizeof(rw_cal_img_hdr_t) + hdr->payload_bytes));
     return ferror(f) ? -1 : 0;
 }

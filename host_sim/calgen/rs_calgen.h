@@ -19,6 +19,7 @@
 
 #include "rs_config.h"
 #include "rw_cal.h"
+#include "rw_cal_img.h"
 
 /** Film mesh the maps are solved on (the cycle's default, nx 80). */
 #define RS_CALGEN_NX 80
@@ -64,9 +65,12 @@ rs_status_t rs_calgen_direct(const rs_config_t *cfg, int ring, double h0_m, doub
  */
 rs_status_t rs_calgen_liner_temp(const rs_config_t *cfg, rw_cal_t *cal, rs_err_t *err);
 
-/** Write cal as a C header defining one object `static const name_img_t name_img` (the calibration
- * and its faces, identical faces merged, each ring's face self-relative) and `#define name
- * (name_img.cal)`, with RW_STATIC_ASSERTs. */
-int rs_calgen_write_header(FILE *f, const rw_cal_t *cal, const char *name, const char *source);
+/** Write cal as a C header defining one object `static const name_img_t name_img`: the calibration
+ * image (firmware/est/rw_cal_img.h) with header hdr (that of the image rs_calimg_write made of
+ * the same cal: the object is byte for byte that file), the calibration and its faces (identical
+ * faces merged, each ring's face self-relative); `#define name (name_img.cal)`, with
+ * RW_STATIC_ASSERTs.  0, or -1 (a write error, or hdr's face count is not cal's). */
+int rs_calgen_write_header(FILE *f, const rw_cal_t *cal, const rw_cal_img_hdr_t *hdr, const char *name,
+                           const char *source);
 
 #endif

@@ -39,6 +39,8 @@ static const verb_t g_verbs[] = {
     {"service", "read / clear / write the ECU's wear table (authenticated, docs/NVM.md)", rs_service_main},
     {"log", "a synthetic multi-cycle engine log of a scenario or sensor fault (CSV, candump -L)", rs_log_main},
     {"soak", "the ECU program over H engine hours with power cuts: the wear record's checks (JSON)", rs_soak_main},
+    {"calgen", "build an engine's estimator calibration image for the ECU (--out), or check one (--info)",
+     rs_calgen_main},
 };
 #define N_VERBS (sizeof g_verbs / sizeof g_verbs[0])
 

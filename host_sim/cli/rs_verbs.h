@@ -20,4 +20,7 @@ int rs_soak_main(int argc, char **argv);
 /** `ringsim log`: a synthetic multi-cycle engine log of a named scenario (CSV or candump -L, rs_scenario.h). */
 int rs_log_main(int argc, char **argv);
 
+/** `ringsim calgen`: write (--out) or inspect (--info) an estimator calibration image (rs_calimg.h). */
+int rs_calgen_main(int argc, char **argv);
+
 #endif /* RS_VERBS_H */

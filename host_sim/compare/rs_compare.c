@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "rs_calgen.h"
+#include "rs_calimg.h"
 #include "rs_cli.h"
 #include "rs_cli_progress.h"
 #include "rs_compare_metric.h"
@@ -52,6 +53,8 @@ static const char *const g_help =
     "  --rigid         reference without elastic deformation\n"
     "  --out DIR       also write DIR/compare_ring<i>.csv and DIR/compare_liner.csv (one cycle)\n"
     "                  or DIR/compare_log_ring<i>.csv (a log)\n"
+    "  --cal CAL       the estimator on this calibration image (`ringsim calgen`) instead of one built\n"
+    "                  from --engine; refused when it was made for another engine file or face model\n"
     "  --ref-from DIR  the reference from DIR/compare_ring<i>.csv and compare_liner.csv of an earlier\n"
     "                  --out run on the same trace and face model (the estimator alone, seconds)\n"
     "  --noise-rel-sd F, --noise-abs-sd-peak F, --noise-offset-pa P, --noise-drift-pa P, --noise-seed N\n"
@@ -95,7 +98,7 @@ typedef struct {
 
 /* The command line. */
 typedef struct {
-    const char *engine, *trace, *out, *ref_from;
+    const char *engine, *trace, *out, *ref_from, *cal;
     double load, rpm;
     double t_coolant_k, t_oil_k; /* the reference's liner model (NAN: rated) */
     double noise_rel, noise_abs_peak, noise_off_pa, noise_drift_pa; /* the estimator's input noise */
@@ -120,6 +123,7 @@ static int parse(int argc, char **argv, cmp_args_t *a)
                            RS_OPT_STR("--trace", &a->trace),
                            RS_OPT_STR("--out", &a->out),
                            RS_OPT_STR("--ref-from", &a->ref_from),
+                           RS_OPT_STR("--cal", &a->cal),
                            RS_OPT_DBL("--load", &a->load, 1e-3, 1.2),
                            RS_OPT_DBL("--rpm", &a->rpm, 100.0, 2000.0),
                            RS_OPT_DBLB("--t-coolant-k", &a->t_coolant_k, 200.0, 450.0, RS_CLI_LO_OPEN | RS_CLI_HI_OPEN),
@@ -492,7 +496,7 @@ int rs_compare_main(int argc, char **argv)
                                 "carries its own noise: ringsim log --scenario noise)\n");
                 return RS_EXIT_USAGE;
             }
-            return rs_compare_log(a.engine, a.trace, a.cycles, a.rigid, a.quiet, a.out);
+            return rs_compare_log(a.engine, a.trace, a.cal, a.cycles, a.rigid, a.quiet, a.out);
         }
     }
     rs_cli_progress_init(&prog, PROG, a.quiet, 1);
@@ -511,7 +515,8 @@ int rs_compare_main(int argc, char **argv)
     /* of the engine as its file describes it (the rated speed: the liner temperature tables' speed
      * nodes are fractions of it), not of this run's operating point */
     rs_pipeline_engine_cfg(&pl, &ecfg);
-    if ((st = rs_calgen_build_face(&ecfg, !a.rigid, &e.calb, &err)) != RS_OK) {
+    if ((st = a.cal != NULL ? rs_calimg_load_for(a.cal, &ecfg, a.engine, a.rigid, "compare", &e.calb, &err)
+                            : rs_calgen_build_face(&ecfg, !a.rigid, &e.calb, &err)) != RS_OK) {
         rs_cli_progress_done(&prog);
         rs_pipeline_free(&pl);
         return rs_cli_error("ringsim", st, &err);

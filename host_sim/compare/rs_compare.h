@@ -47,9 +47,12 @@ rs_status_t rs_compare_ref_liner(const rs_config_t *cfg, const rw_cal_t *cal, co
  * solved it; the worst of each key over the compared cycles (complete, solved, not flagged);
  * every counter of the estimator.  A cycle the reference could not solve is never a
  * comparison: its figures are null and the exit status is RS_EXIT_FAIL; so it is when no
- * cycle could be compared.  out != NULL: DIR/compare_log_ring<i>.csv.
+ * cycle could be compared.  out != NULL: DIR/compare_log_ring<i>.csv.  cal != NULL: the estimator
+ * on that calibration image (rs_calimg_load_for: refused for another engine file or face model)
+ * instead of one built from the engine file.
  */
-int rs_compare_log(const char *engine, const char *log_path, int spinup, int rigid, int quiet, const char *out);
+int rs_compare_log(const char *engine, const char *log_path, const char *cal, int spinup, int rigid, int quiet,
+                   const char *out);
 
 /** Verb entry; argv[0] = "compare".  Exit codes of rs_cli.h. */
 int rs_compare_main(int argc, char **argv);

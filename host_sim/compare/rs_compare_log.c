@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "rs_calgen.h"
+#include "rs_calimg.h"
 #include "rs_cli.h"
 #include "rs_cli_progress.h"
 #include "rs_compare.h"
@@ -333,7 +334,8 @@ static int emit_csv(const char *dir, const rs_log_t *log, const rs_trans_res_t *
     return RS_EXIT_OK;
 }
 
-int rs_compare_log(const char *engine, const char *log_path, int spinup, int rigid, int quiet, const char *out)
+int rs_compare_log(const char *engine, const char *log_path, const char *cal, int spinup, int rigid, int quiet,
+                   const char *out)
 {
     static rs_pipeline_t pl; /* large; one per process */
     static rs_config_t ecfg; /* the engine file's (rated speed): the calibration's */
@@ -359,7 +361,8 @@ int rs_compare_log(const char *engine, const char *log_path, int spinup, int rig
     /* of the engine as its file describes it (the rated speed: the liner temperature tables' speed
      * nodes are fractions of it), not of this run's operating point */
     rs_pipeline_engine_cfg(&pl, &ecfg);
-    if ((st = rs_calgen_build_face(&ecfg, !rigid, &e.calb, &err)) != RS_OK) {
+    if ((st = cal != NULL ? rs_calimg_load_for(cal, &ecfg, engine, rigid, "compare", &e.calb, &err)
+                          : rs_calgen_build_face(&ecfg, !rigid, &e.calb, &err)) != RS_OK) {
         rs_cli_progress_done(&prog);
         rs_pipeline_free(&pl);
         return rs_cli_error("ringsim", st, &err);

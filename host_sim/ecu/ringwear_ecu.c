@@ -37,6 +37,7 @@
 #include "rs_cli.h"
 #include "rs_keyfile.h"
 #include "rw_app.h"
+#include "rs_calimg.h"
 #include "rw_cal_study.h"
 #include "rw_selftest.h"
 #include "rw_svc.h"
@@ -83,10 +84,13 @@ static void dump(const rw_app_t *app)
 #define PROG "ringwear-ecu"
 
 static const char *const g_help =
-    "usage: ringwear-ecu --can IFACE [--nvm FILE [--nvm-init] [--key-file F] [--commit-cycles N]\n"
-    "                    [--svc-times D,L,G]] [--fd] [--quiet] [--timeouts P,S,E]\n"
+    "usage: ringwear-ecu --can IFACE [--cal CAL] [--nvm FILE [--nvm-init] [--key-file F]\n"
+    "                    [--commit-cycles N] [--svc-times D,L,G]] [--fd] [--quiet] [--timeouts P,S,E]\n"
     "Run the ringwear ECU loop on a SocketCAN interface (see docs/PROTOCOL.md).\n"
     "  --can IFACE  interface, e.g. vcan0 or can0\n"
+    "  --cal CAL    the estimator's calibration image (`ringsim calgen --engine FILE --out CAL`,\n"
+    "               docs/CALIBRATION.md); refused when its format, layout, CRC or ring count does\n"
+    "               not match this build.  Default: the study engine's, built in\n"
     "  --nvm FILE   the wear record's flash image (2 x 16 KiB; docs/NVM.md); it must hold a\n"
     "               record: a missing, empty or erased FILE is refused\n"
     "  --nvm-init   start a new, empty record in FILE (created when missing); refused when\n"
@@ -107,22 +111,27 @@ static const char *const g_help =
     "               test may play faster than real time; the product has no such option\n"
 #endif
     "\n"
-    "exit status: 0 ended by a signal, 1 the self-test, the configuration, the key file's\n"
-    "contents or the record were refused (blank without --nvm-init, not blank with it),\n"
-    "2 usage error, 3 I/O error (the CAN interface, the --nvm or --key-file file cannot be\n"
-    "opened or read, or does not exist without --nvm-init); docs/CLI.md\n";
+    "exit status: 0 ended by a signal, 1 the self-test, the configuration, the calibration\n"
+    "image, the key file's contents or the record were refused (blank without --nvm-init, not\n"
+    "blank with it), 2 usage error, 3 I/O error (the CAN interface, the --cal, --nvm or --key-file\n"
+    "file cannot be opened or read, or does not exist without --nvm-init); docs/CLI.md\n";
 
 /* the command line */
 typedef struct {
-    const char *iface, *nvm, *keyf, *svc_times, *timeouts;
+    const char *iface, *nvm, *keyf, *svc_times, *timeouts, *cal;
     int commit_cycles, want_fd, quiet, nvm_init, bench_s;
 } ecu_args_t;
+
+/* the calibration in use: the built-in one, or the --cal image (owned here for the process) */
+static rs_calimg_t g_cal_img;
+static const rw_cal_t *g_cal = &rw_cal_study;
 
 static int parse(int argc, char **argv, ecu_args_t *a, rw_app_cfg_t *cfg, rw_svc_cfg_t *svc_cfg)
 {
     static const unsigned long t_lo[3] = {0ul, 0ul, 0ul}, t_hi[3] = {60000ul, 60000ul, 60000ul};
     static const unsigned long s_lo[3] = {0ul, 1ul, 0ul}, s_hi[3] = {60000ul, 3600000ul, 60000ul};
     rs_cli_opt_t opts[] = {RS_OPT_STR("--can", &a->iface),
+                           RS_OPT_STR("--cal", &a->cal),
                            RS_OPT_STR("--nvm", &a->nvm),
                            RS_OPT_FLAG("--nvm-init", &a->nvm_init),
                            RS_OPT_STR("--key-file", &a->keyf),
@@ -139,11 +148,19 @@ static int parse(int argc, char **argv, ecu_args_t *a, rw_app_cfg_t *cfg, rw_svc
     unsigned long v[3];
     int r;
     memset(a, 0, sizeof *a);
-    rw_app_cfg_default(cfg, &rw_cal_study);
     rw_svc_cfg_default(svc_cfg);
     if ((r = rs_cli_parse(&cli, opts, argc, argv)) != RS_CLI_GO) {
         return r;
     }
+    if (a->cal != NULL) {
+        rs_err_t err;
+        rs_status_t st = rs_calimg_read(a->cal, &g_cal_img, &err);
+        if (st != RS_OK) {
+            return rs_cli_error(PROG, st, &err);
+        }
+        g_cal = g_cal_img.cal;
+    }
+    rw_app_cfg_default(cfg, g_cal);
     if (a->iface == NULL) {
         return rs_cli_usage(PROG, "missing --can IFACE");
     }
@@ -297,7 +314,7 @@ int main(int argc, char **argv)
         return RS_EXIT_FAIL;
     }
     /* the estimator model with the calibration generated from the engine file at build time */
-    if (rw_est_model_init(&model, &rw_cal_study) != RW_OK || rw_est_attach(&app.est, &model) != RW_OK) {
+    if (rw_est_model_init(&model, g_cal) != RW_OK || rw_est_attach(&app.est, &model) != RW_OK) {
         fprintf(stderr, "ringwear-ecu: estimator calibration refused (rw_est_model_init)\n");
         rw_socketcan_close(&sc);
         return RS_EXIT_FAIL;
@@ -320,8 +337,9 @@ int main(int argc, char **argv)
     (void)sigaction(SIGTERM, &sa, NULL);
     (void)sigaction(SIGUSR1, &sa, NULL);
     if (!quiet) {
-        fprintf(stderr, "ringwear-ecu: on %s (CAN FD %s), source address 0x%02X\n", iface,
-                sc.fd_frames ? "on" : "off", (unsigned)cfg.sa);
+        fprintf(stderr, "ringwear-ecu: on %s (CAN FD %s), source address 0x%02X, calibration %s\n", iface,
+                sc.fd_frames ? "on" : "off", (unsigned)cfg.sa,
+                a.cal != NULL ? g_cal_img.hdr->engine_name : "built-in (study_5ring.ini)");
     }
     while (!g_stop) {
         uint32_t idle;

@@ -7,7 +7,7 @@
 #include "rw_test.h"
 
 /* X-macro list of suites; suite s is void rw_tests_s(void) in test_s.c */
-#define RW_MODEL_SUITES(X) X(port) X(math) X(gt) X(ep) X(pc) X(lube) X(kin) X(lt) X(gas) X(est_input) X(est_model) X(est_lt) X(selftest) X(proto) X(app) X(nvm) X(sha) X(svc) X(plaus)
+#define RW_MODEL_SUITES(X) X(port) X(math) X(gt) X(ep) X(pc) X(lube) X(kin) X(lt) X(gas) X(est_input) X(est_model) X(est_lt) X(selftest) X(proto) X(app) X(nvm) X(sha) X(svc) X(plaus) X(cal_img)
 
 #define RW_DECLARE_SUITE(s) void rw_tests_##s(void);
 RW_MODEL_SUITES(RW_DECLARE_SUITE)

@@ -23,10 +23,25 @@ if ! make --no-print-directory BUILD="$BUILD" est-run > "$T/build.log" 2>&1; the
     summary
     exit 1
 fi
+# the calibration image flashed into its own section (linker/: sector 11, 0x080E0000) apart from the
+# code, as `ringsim calgen --out` writes one (build/gen/rw_cal_study.cal: the build's)
 run_target() {
     timeout 600 "$QEMU" -M netduinoplus2 -icount shift=5 -nographic -monitor none -serial null \
-        -semihosting-config enable=on,target=native -kernel "$BUILD/arm/est_run.elf" > "$1" 2>&1
+        -semihosting-config enable=on,target=native -kernel "$BUILD/arm/est_run.elf" \
+        -device loader,file="${2:-$BUILD/gen/rw_cal_study.cal}",addr=0x080E0000 > "$1" 2>&1
 }
+# a foreign file in the calibration section, or a corrupt image: refused at start
+printf 'not a calibration' > "$T/bogus.cal"
+run_target "$T/nocal.txt" "$T/bogus.cal"; rc=$?
+[ $rc -ne 0 ] && grep -q '^C calibration refused: not a calibration image' "$T/nocal.txt" && ! grep -q '^done' "$T/nocal.txt" &&
+    ok "target: no calibration in its section -> refused at start (exit $rc)" || bad "target: bogus calibration (rc $rc)" "$(head -3 "$T/nocal.txt")"
+python3 -c "
+import sys; b = bytearray(open(sys.argv[1], 'rb').read()); b[70000] ^= 1; open(sys.argv[2], 'wb').write(b)" \
+    "$BUILD/gen/rw_cal_study.cal" "$T/flip.cal"
+run_target "$T/flip.txt" "$T/flip.cal"; rc=$?
+[ $rc -ne 0 ] && grep -q '^C calibration refused: CRC-32 mismatch' "$T/flip.txt" &&
+    ok "target: a flipped calibration byte -> CRC refusal (exit $rc)" || bad "target: flipped calibration (rc $rc)" "$(head -3 "$T/flip.txt")"
+# (accepted at all: the host generator's layout hash is the target build's, rw_cal_layout)
 run_target "$T/t1.txt" && grep -q '^done' "$T/t1.txt" && ok "target run completes" || bad "target run"
 run_target "$T/t2.txt"
 # two completed runs (two failed runs would compare equal too)

@@ -18,12 +18,18 @@
  *   W bin lsb_hi lsb_lo                 liner wear table after the run
  *   T ring lsb_hi lsb_lo                ring wear totals
  *   D steps noconv clamp collapse gas_clamp
+ *   K insn                              the calibration image's power-on check (target only)
  *   S insn_per_tick_x1e6 insn_max insn_mean insn_max_step ticks_max insn_max_after_cycle_1 (target only)
  *   P step insn                         measurement builds with -DEST_RUN_PROFILE_MIN_TICKS=T (target
  *                                       only): every step that took more than T SysTick ticks
  * tests/sh/test_target_estimator.sh compares the two builds and checks the
  * determinism of the counts; tests/tools/bench.sh writes build/bench/target.json.
+ * The calibration: on the target the image in the calibration flash section (linker/, loaded
+ * there by QEMU's loader device from build/gen/rw_cal_study.cal, as a calibration is flashed
+ * without the code), checked by rw_cal_img_check at start ("C status" and exit 2 when refused);
+ * on the host the compiled-in one (the same bytes, tests/host/test_calimg.c).
  */
+#include "rw_cal_img.h"
 #include "rw_cal_study.h"
 #include "rw_est.h"
 #include "rw_trace_study.h"
@@ -39,6 +45,21 @@ static void out_end(int status) { rw_semihost_exit(status); }
 #endif
 
 int main(void);
+
+static const rw_cal_t *g_cal;
+#ifdef EST_RUN_HOST
+static rw_cal_img_status_t est_run_cal(const rw_cal_t **c)
+{
+    return rw_cal_img_check(&rw_cal_study_img, (uint32_t)sizeof rw_cal_study_img, c, NULL);
+}
+#else
+extern const uint32_t rw_ld_cal_start[]; /* linker/: the calibration flash section */
+extern const uint8_t rw_ld_cal_size[];   /* its size, as the symbol's address */
+static rw_cal_img_status_t est_run_cal(const rw_cal_t **c)
+{
+    return rw_cal_img_check(rw_ld_cal_start, (uint32_t)(uintptr_t)rw_ld_cal_size, c, NULL);
+}
+#endif
 
 #define EST_RUN_CYCLES 12
 
@@ -162,8 +183,30 @@ int main(void)
         insn_per_tick_x1e6 = (uint32_t)((2ull * n_loop * 1000000ull + t / 2u) / (uint64_t)t);
     }
 #endif
-    rw_est_cal_from(&rw_cal_study, &g_in);
-    if (rw_est_init(&g_est, &g_in) != RW_OK || rw_est_model_init(&g_model, &rw_cal_study) != RW_OK ||
+    {
+#ifndef EST_RUN_HOST
+        const uint32_t tc0 = ticks();
+#endif
+        rw_cal_img_status_t cs = est_run_cal(&g_cal);
+#ifndef EST_RUN_HOST
+        {
+            /* the power-on check of the flashed image (CRC-32 over all of it): K instructions */
+            const uint32_t dtc = elapsed(tc0, ticks());
+            put_c('K');
+            put_u((uint32_t)(((uint64_t)dtc * insn_per_tick_x1e6 + 500000u) / 1000000u));
+            flush_line();
+        }
+#endif
+        if (cs != RW_CAL_IMG_OK) {
+            out_s("C calibration refused: ");
+            out_s(rw_cal_img_status_str(cs));
+            out_s("\n");
+            out_end(2);
+            return 2;
+        }
+    }
+    rw_est_cal_from(g_cal, &g_in);
+    if (rw_est_init(&g_est, &g_in) != RW_OK || rw_est_model_init(&g_model, g_cal) != RW_OK ||
         rw_est_attach(&g_est, &g_model) != RW_OK) {
         out_s("init failed\n");
         out_end(1);
@@ -173,9 +216,9 @@ int main(void)
     /* measurement builds only (docs/ESTIMATOR.md "Limits"): validated to 1000 rpm only, so that every
      * cycle after the start-up (the recorded trace is at 1050 rpm) is out of calibration and its wear
      * takes the scaled merge */
-    rw_plaus_set_valid(&g_model.plaus, rw_cal_study.valid_p_max_pa, rw_cal_study.valid_rpm_min, 1000.0f);
+    rw_plaus_set_valid(&g_model.plaus, g_cal->valid_p_max_pa, g_cal->valid_rpm_min, 1000.0f);
 #endif
-    rw_est_set_temps(&g_est, rw_cal_study.lt_t_coolant0_k, rw_cal_study.lt_t_oil0_k); /* ET1 at the rated state */
+    rw_est_set_temps(&g_est, g_cal->lt_t_coolant0_k, g_cal->lt_t_oil0_k); /* ET1 at the rated state */
     for (k = 0u; k <= n; ++k) {
         const uint32_t deg = k % 720u;
         const float p_pa = noise_p_pa(rw_cal_study_trace_pa[deg]);

@@ -5,8 +5,9 @@
 #    crank degree, under `qemu-system-arm -M netduinoplus2 -icount shift=5` (SysTick before and
 #    after each step, 5.376 ticks per instruction: exact counts; the image measures its
 #    instructions per tick on a loop of known length);
-#  ram_bytes / flash_bytes: the ECU image build/arm/ringwear.elf (estimator, calibration,
+#  ram_bytes / flash_bytes: the ECU image build/arm/ringwear.elf (estimator code and tables,
 #    wear table, buffers, stack reserve) as linked against linker/stm32f405_ringwear.ld;
+#  cal_section_bytes: the calibration image in its own flash section (sector 11), not in flash_bytes;
 #  stack_bytes_worst: deepest call chain from -fstack-usage / -fcallgraph-info (stack_report.py).
 # Budget: 25 % of a 168 MHz core at 1050 rpm, 360 samples per revolution, one instruction per
 # cycle assumed: 168e6 * 0.25 / (1050 / 60 * 360) = 6667 instructions per sample.
@@ -15,15 +16,17 @@ BUILD=${1:-build}
 QEMU=${QEMU_ARM:-qemu-system-arm}
 mkdir -p "$BUILD/bench"
 out=$(timeout 600 "$QEMU" -M netduinoplus2 -icount shift=5 -nographic -monitor none -serial null \
-      -semihosting-config enable=on,target=native -kernel "$BUILD/arm/est_run.elf" 2>&1 | grep -E '^S ')
+      -semihosting-config enable=on,target=native -kernel "$BUILD/arm/est_run.elf" \
+      -device loader,file="$BUILD/gen/rw_cal_study.cal",addr=0x080E0000 2>&1 | grep -E '^S ')
 set -- $out
 ipt=$2; imax=$3; imean=$4; istep=$5; iwarm=$7
 read -r text data bss < <(arm-none-eabi-size "$BUILD/arm/ringwear.elf" | awk 'NR==2 {print $1, $2, $3}')
 stack=$(sed -n 's/^worst-case stack from [^:]*: \([0-9]*\) bytes.*/\1/p' "$BUILD/arm/ringwear.stack")
 reserve=$(awk '$1==".stack" {print $2}' "$BUILD/arm/ringwear.size")
-python3 - "$BUILD/bench/target.json" "$ipt" "$imax" "$imean" "$istep" "$text" "$data" "$bss" "$stack" "$reserve" "$iwarm" <<'PY'
+cal=$(stat -c %s "$BUILD/gen/rw_cal_study.cal")
+python3 - "$BUILD/bench/target.json" "$ipt" "$imax" "$imean" "$istep" "$text" "$data" "$bss" "$stack" "$reserve" "$iwarm" "$cal" <<'PY'
 import json, sys
-p, ipt, imax, imean, istep, text, data, bss, stack, reserve, iwarm = sys.argv[1:]
+p, ipt, imax, imean, istep, text, data, bss, stack, reserve, iwarm, cal = sys.argv[1:]
 budget = 168e6 * 0.25 / (1050 / 60 * 360)
 d = {
     "insn_per_step_max": int(imax),
@@ -41,6 +44,9 @@ d = {
     "stack_reserve_bytes": int(reserve),
     "stack_bytes_worst": int(stack),
     "flash_budget_bytes": 128 * 1024,
+    "cal_section_bytes": int(cal),
+    "cal_section_budget_bytes": 128 * 1024,
+    "cal_section": "flash sector 11 at 0x080E0000, the calibration image (ringsim calgen), flashed apart from the code",
     "ram_budget_bytes": 32 * 1024,
 }
 json.dump(d, open(p, "w"), indent=1)

@@ -11,6 +11,7 @@
 
 #include "rw_ep.h"
 #include "rw_gt.h"
+#include "rw_nvm.h"
 
 typedef enum { K_NUM, K_INT, K_ENUM, K_STR } kind_t;
 typedef enum { S_GLOBAL, S_RING, S_CHAMBER } scope_t;
@@ -50,6 +51,7 @@ static const key_t_ g_keys[] = {
     G("engine", p_ambient_pa, 1e4, 2e5, 0, 0),
     G("engine", total_cycles, 0.0, 1e12, 0, 0),
     {"engine", "rings", K_INT, offsetof(rs_config_t, rings), 1.0, (double)RS_MAX_RINGS, 0, 0, NULL},
+    {"engine", "cylinders", K_INT, offsetof(rs_config_t, cylinders), 1.0, 255.0, 0, 0, NULL},
     /* [combustion] */
     G("combustion", p_intake_pa, 1e4, 2e6, 0, 0),
     G("combustion", p_exhaust_pa, 1e4, 2e6, 0, 0),
@@ -523,6 +525,52 @@ static rs_status_t check_invariants(ctx_t *c)
         }
     }
     return RS_OK;
+}
+
+/* one key's value as text (rs_config_id) */
+static void id_value(const key_t_ *k, const void *base, char *buf, size_t n)
+{
+    const char *p = (const char *)base + k->off;
+    switch (k->kind) {
+    case K_NUM:
+        (void)snprintf(buf, n, "%.17g", *(const double *)(const void *)p);
+        break;
+    case K_STR:
+        (void)snprintf(buf, n, "%s", p);
+        break;
+    default:
+        (void)snprintf(buf, n, "%d", *(const int *)(const void *)p);
+        break;
+    }
+}
+
+uint32_t rs_config_id(const rs_config_t *cfg)
+{
+    uint32_t reg = 0xFFFFFFFFu;
+    size_t i;
+    char line[RS_PATH_LEN + 96];
+    char val[RS_PATH_LEN + 8];
+    for (i = 0; i < N_KEYS; ++i) {
+        const key_t_ *k = &g_keys[i];
+        int n, j, len;
+        if (strcmp(k->section, "solver") == 0) {
+            continue;
+        }
+        n = strcmp(k->section, "ring") == 0 ? cfg->rings : (strcmp(k->section, "chamber") == 0 ? cfg->rings - 1 : 1);
+        for (j = 0; j < n; ++j) {
+            const void *base = strcmp(k->section, "ring") == 0      ? (const void *)&cfg->ring[j]
+                               : strcmp(k->section, "chamber") == 0 ? (const void *)&cfg->chamber[j]
+                                                                : (const void *)cfg;
+            id_value(k, base, val, sizeof val);
+            len = strcmp(k->section, "ring") == 0 || strcmp(k->section, "chamber") == 0
+                      ? snprintf(line, sizeof line, "%s.%d.%s=%s\n", k->section, j + 1, k->key, val)
+                      : snprintf(line, sizeof line, "%s.%s=%s\n", k->section, k->key, val);
+            if (len > 0) {
+                reg = rw_crc32_update(reg, (const uint8_t *)line, (uint32_t)strlen(line));
+            }
+        }
+    }
+    return reg ^ 0xFFFFFFFFu;
 }
 
 rs_status_t rs_config_parse(const char *name, const char *text, rs_config_t *cfg, rs_err_t *err)

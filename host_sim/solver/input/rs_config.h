@@ -127,6 +127,7 @@ typedef struct {
     /* [engine] */
     double bore_m, stroke_m, rod_m, speed_rpm, compression_ratio, p_ambient_pa, total_cycles;
     int rings;
+    int cylinders; /**< cylinders of the engine, 1..255 (the ECU estimates each; one calibration) */
     /* [combustion] */
     double p_intake_pa, p_exhaust_pa, ivc_deg, evo_deg, evc_deg, ivo_deg, soc_deg,
         burn_duration_deg, wiebe_a, wiebe_m, poly_n, blowdown_deg, p_peak_pa;
@@ -187,6 +188,16 @@ rs_status_t rs_config_load(const char *path, rs_config_t *cfg, rs_err_t *err);
 
 /** Same, from a NUL-terminated text; name is used in error messages. */
 rs_status_t rs_config_parse(const char *name, const char *text, rs_config_t *cfg, rs_err_t *err);
+
+/**
+ * The engine id: CRC-32 of the configuration's values, each key as "section[.n].key=value" in the
+ * parser's key order (numbers as %.17g, so formatting, comments and key order in the file do not
+ * matter), every section but [solver] (the reference's numerical settings).  A calibration image
+ * records it; `play`, `compare` and the ECU refuse an engine file whose id differs from their
+ * calibration's (docs/CALIBRATION.md).  A measured face is identified by its profile_file path, not
+ * its contents.
+ */
+uint32_t rs_config_id(const rs_config_t *cfg);
 
 /** Roelands and Dowson-Higginson parameters of the [oil] section (model/tribo/rw_lube.h). */
 /** Hardness [Pa] and Poisson ratio of the softer of ring `ring` and the liner: the surface whose
