@@ -27,7 +27,10 @@ static void out(const char *s)
 }
 
 static rs_config_t g_cfg; /* the study engine with temperature = heat */
-static rw_cal_t g_cal;    /* the study calibration with the heat model's liner tables */
+/* the study calibration with the heat model's liner tables: a copy of the whole image object (the
+ * rings' faces are self-relative, rw_cal_ring_t.face_rel: a copy of the rw_cal_t alone has none) */
+static rw_cal_study_img_t g_img;
+#define g_cal (g_img.cal)
 static int g_ok;
 
 static int setup(void)
@@ -42,7 +45,7 @@ static int setup(void)
         return 0;
     }
     g_cfg.liner_t_model = RS_LINER_T_HEAT;
-    g_cal = rw_cal_study; /* the faces stay the header's */
+    g_img = rw_cal_study_img;
     if (rs_calgen_liner_temp(&g_cfg, &g_cal, &err) != RS_OK) {
         rw_test_puts(err.msg);
         rw_test_puts("\n");
@@ -221,11 +224,11 @@ static void test_estimator_follows_et1(void)
  * exactly with zero sensitivities, so ET1 (here a 20 C cold start) has no effect on it */
 static void test_linear_mode_ignores_et1(void)
 {
-    static rw_cal_t save;
+    static rw_cal_study_img_t save;
     rs_config_t lin = g_cfg;
     rs_err_t err;
     double worst = 0.0, z;
-    save = g_cal;
+    save = g_img;
     lin.liner_t_model = RS_LINER_T_LINEAR;
     RW_CHECK(rs_calgen_liner_temp(&lin, &g_cal, &err) == RS_OK);
     est_start(293.15f, 293.15f);
@@ -236,19 +239,20 @@ static void test_linear_mode_ignores_et1(void)
     }
     rw_test_note("linear mode, 20 C ET1: max |profile - linear| over the rings' depths [K]", worst);
     RW_CHECK(worst < 1e-3);
-    g_cal = save;
+    g_img = save;
 }
 
 /* rw_est_model_init refuses a calibration that breaks one invariant of the liner temperature grid
  * or of the limits: one mutation per invariant, each on an otherwise good calibration */
 static void test_model_init_checks_grid(void)
 {
-    static rw_cal_t bad;
+    static rw_cal_study_img_t bad_img;
+#define bad (bad_img.cal)
     enum { N_MUT = 14 };
     int k;
     RW_CHECK(rw_est_model_init(&g_m, &g_cal) == RW_OK);
     for (k = 0; k < N_MUT; ++k) {
-        bad = g_cal;
+        bad_img = g_img;
         switch (k) {
         case 0: bad.lt_dz_m = 0.0f; break;
         case 1: bad.lt_inv_dz_pm *= 1.01f; break;                      /* the inverse alone inconsistent */
