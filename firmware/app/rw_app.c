@@ -33,8 +33,25 @@ void rw_app_cfg_default(rw_app_cfg_t *cfg, const rw_cal_t *cal)
     if (cal != NULL) {
         rw_est_cal_from(cal, &cfg->est); /* kinematics and the accepted input range ([limits]) */
     }
+    {
+        /* the NAME (J1939-81): arbitrary address capable, industry group 4 (marine), function 255
+         * (not assigned: an installer sets the maker's SAE manufacturer code and a unique identity
+         * number per unit, docs/INSTALL.md) */
+        rw_j1939_name_t n;
+        n.identity = 0u;
+        n.manufacturer = 0u;
+        n.ecu_instance = 0u;
+        n.function_instance = 0u;
+        n.function = 255u;
+        n.vehicle_system = 0u;
+        n.vehicle_system_instance = 0u;
+        n.industry_group = 4u;
+        n.arbitrary_address = 1u;
+        cfg->name = rw_j1939_name_pack(&n);
+    }
     cfg->sa = RW_SA_RINGWEAR;
     cfg->engine_sa = RW_SA_ENGINE;
+    cfg->pcyl_sa = RW_SA_ENGINE;
     cfg->e2e_max_delta = 3u;
     cfg->use_fd = 0u;
     cfg->rx_budget = 256u;
@@ -64,7 +81,8 @@ static int cfg_ok(const rw_app_cfg_t *c)
            c->status_period_us >= 1000u && c->diag_period_us >= 1000u && c->dm1_period_us >= 1000u &&
            c->wear_period_us >= 1000u && c->status_period_us <= 10000000u && c->diag_period_us <= 10000000u &&
            c->dm1_period_us <= 10000000u && c->wear_period_us <= 10000000u && c->sa != c->engine_sa &&
-           c->sa < 0xFEu && c->time_tol_pct >= 1u && c->time_tol_pct <= 50u && c->time_slack_us >= 1000u &&
+           c->sa != c->pcyl_sa && c->sa < RW_SA_NULL && c->engine_sa < RW_SA_NULL && c->pcyl_sa < RW_SA_NULL &&
+           c->time_tol_pct >= 1u && c->time_tol_pct <= 50u && c->time_slack_us >= 1000u &&
            c->time_slack_us <= 1000000u;
 }
 
@@ -91,6 +109,8 @@ static void app_reset(rw_app_t *app)
         app->t_fault_us[i] = RW_APP_NEVER;
     }
 }
+
+static void ac_send_claim(rw_app_t *app, uint64_t now, int restart);
 
 rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can_t *can,
                         const rw_hal_time_t *time)
@@ -131,17 +151,24 @@ rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can
         filt[i].ext = 1u;
         filt[i].pad_[0] = filt[i].pad_[1] = filt[i].pad_[2] = 0u;
     }
+    /* requests and address claims to any destination (our address may change, J1939-81) */
     filt[4] = filt[0];
-    filt[4].id = RW_J1939_ID(0u, RW_PGN_REQUEST | (uint32_t)cfg->sa, 0u);
-    filt[5] = filt[0];
-    filt[5].id = RW_J1939_ID(0u, RW_PGN_REQUEST | 0xFFu, 0u);
+    filt[4].id = RW_J1939_ID(0u, RW_PGN_REQUEST, 0u);
+    filt[4].mask = 0x03FF0000u;
+    filt[5] = filt[4];
+    filt[5].id = RW_J1939_ID(0u, RW_PGN_ADDR_CLAIMED, 0u);
     filt[6] = filt[0];
     filt[6].id = RW_J1939_ID(0u, RW_PGN_SVC_CMD, 0u); /* service commands, any source */
     filt[7] = filt[0];
     filt[7].id = RW_J1939_ID(0u, RW_PGN_IC1, 0u); /* boost pressure for the plausibility's gain check */
+    /* the address claim at power-on: nothing else for RW_APP_CLAIM_WAIT_US */
+    app->sa = cfg->sa;
+    app->ac_state = (uint8_t)RW_AC_CLAIMING;
     if (app->can.set_filters(app->can.ctx, filt, 8u) < 0) {
+        ac_send_claim(app, app->t_start_us, 1);
         return RW_E_IO;
     }
+    ac_send_claim(app, app->t_start_us, 1);
     return RW_OK;
 }
 
@@ -150,6 +177,9 @@ rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can
 static void txq_push(rw_app_t *app, const rw_can_frame_t *f)
 {
     uint32_t tail;
+    if (app->ac_state != (uint8_t)RW_AC_CLAIMED && RW_J1939_PGN(f->id) != RW_PGN_ADDR_CLAIMED) {
+        return; /* J1939-81: without an address (claiming, lost) nothing but the address claim */
+    }
     if (app->txq_count >= RW_APP_TXQ) {
         app_count(app, RW_DIAG_TX_DROPPED);
         return;
@@ -181,6 +211,104 @@ static void txq_flush(rw_app_t *app)
             txq_pop(app);
             break;
         }
+    }
+}
+
+/* ------------------------------------------------------------ address claim (J1939-81)
+ * At power-on the ECU claims its preferred address (cfg->sa) and sends nothing else for
+ * RW_APP_CLAIM_WAIT_US.  A claim of our address by another NAME is a contention: the lower NAME
+ * wins (J1939-81 4.4.3); the winner repeats its claim, the loser, if arbitrary-address capable
+ * (NAME bit 63), claims the next address of 128..247 not known to be taken, else it has no
+ * address: it sends "cannot claim" (source RW_SA_NULL) after a pseudo-random delay of 0..153 ms
+ * and then only that, on a request for the address claimed.  A request for PGN 60928 (global or to
+ * us) is answered with our claim. */
+
+static void ac_send_claim(rw_app_t *app, uint64_t now, int restart)
+{
+    rw_can_frame_t f;
+    if (rw_proto_enc_addr_claim(app->cfg->name, app->sa, &f) == RW_OK) {
+        txq_push(app, &f);
+        rw_sat_inc_u16(&app->ac_claims);
+    }
+    if (restart) {
+        app->ac_t_us = now;
+    }
+}
+
+static int ac_is_taken(const rw_app_t *app, uint32_t a)
+{
+    return (app->ac_taken[a >> 5] >> (a & 31u) & 1u) != 0u;
+}
+
+/* the next self-configurable address after the current one not taken by another NAME nor one of
+ * our input sources (RW_SA_NULL: none) */
+static uint8_t ac_next_free(const rw_app_t *app)
+{
+    const uint32_t n = RW_APP_AAC_LAST - RW_APP_AAC_FIRST + 1u;
+    uint32_t k, start = (app->sa >= RW_APP_AAC_FIRST && app->sa <= RW_APP_AAC_LAST) ? app->sa - RW_APP_AAC_FIRST + 1u : 0u;
+    for (k = 0u; k < n; ++k) {
+        const uint32_t a = RW_APP_AAC_FIRST + (start + k) % n;
+        if (a != app->sa && !ac_is_taken(app, a) && a != app->cfg->engine_sa && a != app->cfg->pcyl_sa) {
+            return (uint8_t)a;
+        }
+    }
+    return RW_SA_NULL;
+}
+
+static void ac_lose(rw_app_t *app, uint64_t now)
+{
+    rw_sat_inc_u16(&app->ac_lost);
+    app->txq_count = 0u; /* what was queued under the lost address must not go out */
+    if ((app->cfg->name >> 63) != 0u) {
+        const uint8_t a = ac_next_free(app);
+        if (a != RW_SA_NULL) {
+            app->sa = a;
+            app->ac_state = (uint8_t)RW_AC_CLAIMING;
+            ac_send_claim(app, now, 1);
+            return;
+        }
+    }
+    app->sa = RW_SA_NULL;
+    app->ac_state = (uint8_t)RW_AC_LOST;
+    /* J1939-81 4.4.3: the cannot-claim after a pseudo-random delay of 0..153 ms (0.6 ms steps),
+     * so that several such nodes do not collide: from the NAME's identity number */
+    app->ac_cannot_due = 1u;
+    app->ac_t_us = now + 600u * (uint64_t)((uint32_t)(app->cfg->name & 0xFFu));
+}
+
+static void rx_addr_claim(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
+{
+    uint64_t name;
+    uint8_t sa;
+    if (rw_proto_dec_addr_claim(f, &name, &sa) != RW_OK) {
+        app_count(app, RW_DIAG_DLC_ERROR);
+        return;
+    }
+    if (sa >= RW_SA_NULL || name == app->cfg->name) {
+        return; /* another node's cannot-claim, or our own NAME (a duplicate: nothing to arbitrate) */
+    }
+    app->ac_taken[sa >> 5] |= 1u << (sa & 31u);
+    if (sa != app->sa || app->ac_state == (uint8_t)RW_AC_LOST) {
+        return;
+    }
+    if (app->cfg->name < name) {
+        ac_send_claim(app, now, 0); /* we win: repeat our claim, the other moves */
+    } else {
+        ac_lose(app, now);
+    }
+}
+
+static void ac_poll(rw_app_t *app, uint64_t now)
+{
+    if (app->ac_state == (uint8_t)RW_AC_CLAIMING && now - app->ac_t_us >= RW_APP_CLAIM_WAIT_US) {
+        app->ac_state = (uint8_t)RW_AC_CLAIMED;
+        /* the schedule starts with the address, at the end of the claim window */
+        app->next_status_us = app->next_diag_us = app->next_dm1_us = app->next_wear_us =
+            app->ac_t_us + RW_APP_CLAIM_WAIT_US;
+    }
+    if (app->ac_cannot_due != 0u && now >= app->ac_t_us) {
+        app->ac_cannot_due = 0u;
+        ac_send_claim(app, now, 0); /* app->sa is RW_SA_NULL: the cannot-claim */
     }
 }
 
@@ -298,7 +426,7 @@ static void queue_ring_outputs(rw_app_t *app)
         rw_msg_ring_t m = app->out.ring[i];
         m.ring = (uint8_t)i;
         m.counter = next_ctr(&app->ctr_ring);
-        if (rw_proto_enc_ring(&m, app->cfg->sa, &f) == RW_OK) {
+        if (rw_proto_enc_ring(&m, app->sa, &f) == RW_OK) {
             txq_push(app, &f);
         }
     }
@@ -354,7 +482,7 @@ static void finish_cycle(rw_app_t *app, uint8_t incomplete, uint64_t now)
             app->out.ring[r].p_fric_mean_w = rw_nan_f32();
         }
     }
-    if (rw_proto_enc_cycle(&m, app->cfg->sa, &f) == RW_OK) {
+    if (rw_proto_enc_cycle(&m, app->sa, &f) == RW_OK) {
         txq_push(app, &f);
     }
     if (app->out.valid) {
@@ -611,7 +739,13 @@ static void rx_request(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         app_count(app, RW_DIAG_FIELD_ERROR);
         return;
     }
-    if (da != app->cfg->sa && da != 0xFFu) {
+    if (pgn == RW_PGN_ADDR_CLAIMED && (da == RW_SA_GLOBAL || (da == app->sa && app->sa != RW_SA_NULL))) {
+        /* J1939-81: our claim (or, without an address, the cannot-claim) */
+        app_count(app, RW_DIAG_REQUESTS);
+        ac_send_claim(app, now, 0);
+        return;
+    }
+    if (da != app->sa && da != 0xFFu) {
         app_count(app, RW_DIAG_UNKNOWN);
         return;
     }
@@ -626,11 +760,11 @@ static void rx_request(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
     } else if (pgn == RW_PGN_WEAR) {
         app->wear_idx = 0u;
         app->wear_burst = app->out.valid;
-    } else if (da == app->cfg->sa) {
+    } else if (da == app->sa) {
         /* not supported, asked of us: a NACK (PGN 59392 to global, the requester's address in it;
          * J1939-21 5.4.4); a global request for it is not answered (J1939-21 5.4.2) */
         rw_can_frame_t ack;
-        if (rw_proto_enc_ack(RW_ACK_NEGATIVE, pgn, (uint8_t)(f->id & 0xFFu), app->cfg->sa, &ack) == RW_OK) {
+        if (rw_proto_enc_ack(RW_ACK_NEGATIVE, pgn, (uint8_t)(f->id & 0xFFu), app->sa, &ack) == RW_OK) {
             txq_push(app, &ack);
         }
     }
@@ -675,6 +809,10 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         rx_request(app, f, now);
         return;
     }
+    if (pgn == RW_PGN_ADDR_CLAIMED) {
+        rx_addr_claim(app, f, now);
+        return;
+    }
     if (pgn == RW_PGN_SVC_CMD && app->svc != NULL) { /* authenticated service (rw_svc) */
         rw_svc_rx(app->svc, f, now);
         return;
@@ -683,7 +821,7 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         app_count(app, RW_DIAG_UNKNOWN);
         return;
     }
-    if (RW_J1939_SA(f->id) != app->cfg->engine_sa) {
+    if (RW_J1939_SA(f->id) != ((pgn == RW_PGN_PCYL || pgn == RW_PGN_PCYL_FD) ? app->cfg->pcyl_sa : app->cfg->engine_sa)) {
         app_count(app, RW_DIAG_FOREIGN_SA);
         return;
     }
@@ -908,7 +1046,7 @@ static void queue_status(rw_app_t *app, uint64_t now)
     m.flags = fl;
     m.n_faults = n_faults(app->faults_active);
     m.counter = next_ctr(&app->ctr_status);
-    if (rw_proto_enc_status(&m, c->sa, &f) == RW_OK) {
+    if (rw_proto_enc_status(&m, app->sa, &f) == RW_OK) {
         txq_push(app, &f);
     }
 }
@@ -936,7 +1074,7 @@ static void queue_dm1(rw_app_t *app)
             }
         }
     }
-    if (rw_proto_enc_dm1(&m, app->cfg->sa, &f) == RW_OK) {
+    if (rw_proto_enc_dm1(&m, app->sa, &f) == RW_OK) {
         txq_push(app, &f);
     }
 }
@@ -960,7 +1098,7 @@ static void queue_diag(rw_app_t *app)
     } else {
         app->diag_idx++;
     }
-    if (rw_proto_enc_diag(&m, app->cfg->sa, &f) == RW_OK) {
+    if (rw_proto_enc_diag(&m, app->sa, &f) == RW_OK) {
         txq_push(app, &f);
     }
 }
@@ -995,7 +1133,7 @@ static void queue_wear(rw_app_t *app)
     if (app->wear_idx == 0u) {
         app->wear_burst = 0u;
     }
-    if (rw_proto_enc_wear(&m, app->cfg->sa, &f) == RW_OK) {
+    if (rw_proto_enc_wear(&m, app->sa, &f) == RW_OK) {
         txq_push(app, &f);
     }
 }
@@ -1057,10 +1195,13 @@ rw_status_t rw_app_poll(rw_app_t *app)
         app_count(app, RW_DIAG_POLL_BUDGET);
     }
     supervise(app, now);
-    schedule(app, now);
+    ac_poll(app, now);
+    if (app->ac_state == (uint8_t)RW_AC_CLAIMED) {
+        schedule(app, now);
+    }
     if (app->svc != NULL) { /* periodic commit, timeouts, service answers */
         rw_svc_poll(app->svc, now, app->est.cycles_total);
-        for (i = 0u; i < RW_SVC_TXQ && app->txq_count < RW_APP_TXQ && rw_svc_next_tx(app->svc, app->cfg->sa, &f); ++i) {
+        for (i = 0u; i < RW_SVC_TXQ && app->txq_count < RW_APP_TXQ && rw_svc_next_tx(app->svc, app->sa, &f); ++i) {
             txq_push(app, &f);
         }
     }

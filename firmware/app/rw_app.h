@@ -141,11 +141,28 @@ typedef enum {
  *  transient, a short overload, start and run-down below the validated speed). */
 #define RW_FAULTS_AWL (((1u << RW_FAULT_N) - 1u) & ~((1u << RW_FAULT_OOC_HIGH) | (1u << RW_FAULT_OOC_LOW)))
 
+/** Address claim (J1939-81): the claim window before other traffic [us] */
+#define RW_APP_CLAIM_WAIT_US 250000u
+/** the range an arbitrary-address-capable ECU moves into when it loses its preferred address
+ *  (J1939-81: 128..247 are the self-configurable addresses) */
+#define RW_APP_AAC_FIRST 128u
+#define RW_APP_AAC_LAST 247u
+/** Address-claim state (rw_app_t.ac_state). */
+typedef enum {
+    RW_AC_CLAIMING = 0, /**< claim sent, waiting RW_APP_CLAIM_WAIT_US for a contender: nothing else sent */
+    RW_AC_CLAIMED = 1,  /**< the address is ours: normal traffic */
+    RW_AC_LOST = 2      /**< no address (lost, not arbitrary-address capable or none free): only
+                             "cannot claim" (source RW_SA_NULL) on a request for the address claimed */
+} rw_ac_state_t;
+
 /** Configuration (const, normally in flash); rw_app_init checks every field. */
 typedef struct {
     rw_est_cal_t est;           /**< estimator calibration */
-    uint8_t sa;                 /**< our source address */
-    uint8_t engine_sa;          /**< the only source accepted for inputs */
+    uint64_t name;              /**< our J1939 NAME (rw_j1939_name_pack; unique per unit: its identity number) */
+    uint8_t sa;                 /**< our preferred source address (claimed at power-on, J1939-81) */
+    uint8_t engine_sa;          /**< the only source accepted for EEC1, ET1 and IC1 */
+    uint8_t pcyl_sa;            /**< the only source accepted for the cylinder pressure (the engine
+                                     controller or a separate pressure-indicating unit) */
     uint8_t e2e_max_delta;      /**< counter advance still OK (frames lost), 1..14 */
     uint8_t use_fd;             /**< reserved: outputs are classic frames in both cases */
     uint16_t rx_budget;         /**< most frames handled per poll, 1..1024 */
@@ -241,6 +258,15 @@ typedef struct {
     uint8_t pad_ic1_[3];
     float p_boost_pa;      /**< last IC1 SPN 102 boost pressure, gauge [Pa] */
     uint64_t t_ic1_us;     /**< its receive time */
+    /* address claim (J1939-81; rw_app.c "address claim") */
+    uint64_t ac_t_us;      /**< when the current claim was sent / the cannot-claim is due */
+    uint32_t ac_taken[8];  /**< addresses other NAMEs have claimed (bit per address) */
+    uint16_t ac_claims;    /**< claims sent (saturating) */
+    uint16_t ac_lost;      /**< contentions lost (saturating) */
+    uint8_t sa;            /**< our address now (RW_SA_NULL: none) */
+    uint8_t ac_state;      /**< rw_ac_state_t */
+    uint8_t ac_cannot_due; /**< a cannot-claim to send at ac_t_us */
+    uint8_t pad_ac_;
 } rw_app_t;
 /* 3 KiB of loop state + 2.2 KiB for carrying the estimator wear into the record */
 RW_STATIC_ASSERT(sizeof(rw_app_t) <= 6144, rw_app_t_fits_budget);

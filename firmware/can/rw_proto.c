@@ -416,6 +416,61 @@ rw_status_t rw_proto_dec_request(const rw_can_frame_t *f, uint32_t *pgn, uint8_t
     return RW_OK;
 }
 
+uint64_t rw_j1939_name_pack(const rw_j1939_name_t *n)
+{
+    return ((uint64_t)(n->identity & 0x1FFFFFu)) | ((uint64_t)(n->manufacturer & 0x7FFu) << 21) |
+           ((uint64_t)(n->ecu_instance & 0x7u) << 32) | ((uint64_t)(n->function_instance & 0x1Fu) << 35) |
+           ((uint64_t)n->function << 40) | ((uint64_t)(n->vehicle_system & 0x7Fu) << 49) |
+           ((uint64_t)(n->vehicle_system_instance & 0xFu) << 56) | ((uint64_t)(n->industry_group & 0x7u) << 60) |
+           ((uint64_t)(n->arbitrary_address != 0u ? 1u : 0u) << 63);
+}
+
+void rw_j1939_name_unpack(uint64_t v, rw_j1939_name_t *n)
+{
+    n->identity = (uint32_t)(v & 0x1FFFFFu);
+    n->manufacturer = (uint16_t)((v >> 21) & 0x7FFu);
+    n->ecu_instance = (uint8_t)((v >> 32) & 0x7u);
+    n->function_instance = (uint8_t)((v >> 35) & 0x1Fu);
+    n->function = (uint8_t)((v >> 40) & 0xFFu);
+    n->vehicle_system = (uint8_t)((v >> 49) & 0x7Fu);
+    n->vehicle_system_instance = (uint8_t)((v >> 56) & 0xFu);
+    n->industry_group = (uint8_t)((v >> 60) & 0x7u);
+    n->arbitrary_address = (uint8_t)(v >> 63);
+}
+
+rw_status_t rw_proto_enc_addr_claim(uint64_t name, uint8_t sa, rw_can_frame_t *f)
+{
+    uint32_t i;
+    if (f == NULL) {
+        return RW_E_ARG;
+    }
+    /* priority 6 (J1939-81 4.2.1), to global; the NAME LSB first */
+    frame_init(f, 6u, RW_PGN_ADDR_CLAIMED | RW_SA_GLOBAL, sa, 8u, 0u);
+    for (i = 0u; i < 8u; ++i) {
+        f->data[i] = (uint8_t)(name >> (8u * i));
+    }
+    return RW_OK;
+}
+
+rw_status_t rw_proto_dec_addr_claim(const rw_can_frame_t *f, uint64_t *name, uint8_t *sa)
+{
+    rw_status_t st;
+    uint32_t i;
+    if (f == NULL || name == NULL || sa == NULL) {
+        return RW_E_ARG;
+    }
+    *name = 0u;
+    *sa = 0u;
+    if ((st = frame_check(f, RW_PGN_ADDR_CLAIMED, 8u, 0)) != RW_OK) {
+        return st;
+    }
+    for (i = 0u; i < 8u; ++i) {
+        *name |= (uint64_t)f->data[i] << (8u * i);
+    }
+    *sa = RW_J1939_SA(f->id);
+    return RW_OK;
+}
+
 rw_status_t rw_proto_enc_ack(uint8_t control, uint32_t pgn, uint8_t addr, uint8_t sa, rw_can_frame_t *f)
 {
     if (f == NULL || pgn > 0x3FFFFu || control > RW_ACK_CANNOT_RESPOND) {

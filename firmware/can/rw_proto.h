@@ -41,6 +41,9 @@
 #define RW_SA_RINGWEAR 0xA0u /**< this monitor (configurable in rw_app_cfg_t) */
 
 #define RW_PGN_REQUEST 59904u /**< 0xEA00, PDU1, 3-byte payload = requested PGN */
+#define RW_PGN_ADDR_CLAIMED 60928u /**< 0xEE00, PDU1 to global: the sender's NAME (J1939-81 4.2) */
+#define RW_SA_NULL 0xFEu      /**< the null address: "cannot claim an address" (J1939-81 4.2.2) */
+#define RW_SA_GLOBAL 0xFFu    /**< the global destination */
 #define RW_PGN_ACKM 59392u    /**< 0xE800, PDU1, acknowledgment (J1939-21 5.4.4), sent to global */
 #define RW_PGN_EEC1 61444u    /**< 0xF004 electronic engine controller 1 */
 #define RW_PGN_ET1 65262u     /**< 0xFEEE engine temperature 1 */
@@ -209,6 +212,31 @@ rw_status_t rw_proto_dec_request(const rw_can_frame_t *f, uint32_t *pgn, uint8_t
 rw_status_t rw_proto_enc_ack(uint8_t control, uint32_t pgn, uint8_t addr, uint8_t sa, rw_can_frame_t *f);
 /** Decode one: RW_OK, RW_E_RANGE (length / format), RW_E_CORRUPT (a PGN above 18 bits). */
 rw_status_t rw_proto_dec_ack(const rw_can_frame_t *f, uint8_t *control, uint32_t *pgn, uint8_t *addr);
+
+/**
+ * J1939 NAME (J1939-81 4.1.1; bit layout as linux/can/j1939.h): bits 0-20 identity number,
+ * 21-31 manufacturer code, 32-34 ECU instance, 35-39 function instance, 40-47 function, 48
+ * reserved, 49-55 vehicle system, 56-59 vehicle system instance, 60-62 industry group, 63
+ * arbitrary address capable.  The NAME with the lower value has the higher priority.
+ */
+typedef struct {
+    uint32_t identity;    /**< 0 .. 2^21 - 1: unique per unit (serial number) */
+    uint16_t manufacturer; /**< 0 .. 2047, assigned by SAE */
+    uint8_t ecu_instance;  /**< 0 .. 7 */
+    uint8_t function_instance; /**< 0 .. 31 */
+    uint8_t function;      /**< 0 .. 255 */
+    uint8_t vehicle_system; /**< 0 .. 127 */
+    uint8_t vehicle_system_instance; /**< 0 .. 15 */
+    uint8_t industry_group; /**< 0 .. 7 (4: marine) */
+    uint8_t arbitrary_address; /**< 1: may claim another address when it loses its preferred one */
+} rw_j1939_name_t;
+/** Pack (fields masked to their widths) / unpack a NAME. */
+uint64_t rw_j1939_name_pack(const rw_j1939_name_t *n);
+void rw_j1939_name_unpack(uint64_t v, rw_j1939_name_t *n);
+/** Address Claimed (PGN 60928 to global, priority 6) of name from sa (RW_SA_NULL: cannot claim). */
+rw_status_t rw_proto_enc_addr_claim(uint64_t name, uint8_t sa, rw_can_frame_t *f);
+/** Decode one: RW_OK (*name, *sa the sender's address), RW_E_RANGE (length / format). */
+rw_status_t rw_proto_dec_addr_claim(const rw_can_frame_t *f, uint64_t *name, uint8_t *sa);
 
 /** Per-ring outputs of one completed cycle (estimator). */
 typedef struct {

@@ -482,7 +482,21 @@ static int lb_open(play_t *p, const unsigned long *timeouts_ms, int bench)
         free(e);
         return -2; /* the product's rw_app has no bench mode */
     }
-    e->t0_us = now_us();
+    /* the ECU's address claim (J1939-81): nothing but its claim for RW_APP_CLAIM_WAIT_US; the bus
+     * clock is run through that window before the engine starts (a real engine does not wait, but a
+     * player that waits for answers, --rate ecu, would otherwise see the window as a stall) */
+    {
+        uint64_t t;
+        rw_can_frame_t f;
+        for (t = 0u; t <= RW_APP_CLAIM_WAIT_US; t += 1000u) {
+            (void)rw_app_poll(&e->ecu.app);
+            while (e->port_play.recv(e->port_play.ctx, &f) == 1) {
+            }
+            rw_loopback_advance_us(&e->bus, 1000u);
+        }
+        e->t_bus_us = RW_APP_CLAIM_WAIT_US + 1000u;
+    }
+    e->t0_us = now_us() - e->t_bus_us;
     p->lb = e;
     p->can.ctx = e;
     p->can.send = lb_send;

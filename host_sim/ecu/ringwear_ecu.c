@@ -71,6 +71,8 @@ static void dump(const rw_app_t *app)
         }
     }
     printf("state %u faults 0x%02x\n", (unsigned)app->state, (unsigned)app->faults_active);
+    printf("address sa 0x%02X claim_state %u claims %u lost %u\n", (unsigned)app->sa, (unsigned)app->ac_state,
+           (unsigned)app->ac_claims, (unsigned)app->ac_lost);
     if (app->svc != NULL) {
         const rw_svc_t *s = app->svc;
         printf("nvm record_seq %lu commits %lu commit_errors %lu valid %lu corrupt %lu torn %lu fault %d\n",
@@ -84,13 +86,23 @@ static void dump(const rw_app_t *app)
 #define PROG "ringwear-ecu"
 
 static const char *const g_help =
-    "usage: ringwear-ecu --can IFACE [--cal CAL] [--nvm FILE [--nvm-init] [--key-file F]\n"
-    "                    [--commit-cycles N] [--svc-times D,L,G]] [--fd] [--quiet] [--timeouts P,S,E]\n"
+    "usage: ringwear-ecu --can IFACE [--cal CAL] [--sa ADDR] [--identity N | --name HEX] [--engine-sa ADDR]\n"
+    "                    [--pcyl-sa ADDR] [--nvm FILE [--nvm-init] [--key-file F] [--commit-cycles N]\n"
+    "                    [--svc-times D,L,G]] [--fd] [--quiet] [--timeouts P,S,E]\n"
     "Run the ringwear ECU loop on a SocketCAN interface (see docs/PROTOCOL.md).\n"
     "  --can IFACE  interface, e.g. vcan0 or can0\n"
     "  --cal CAL    the estimator's calibration image (`ringsim calgen --engine FILE --out CAL`,\n"
     "               docs/CALIBRATION.md); refused when its format, layout, CRC or ring count does\n"
     "               not match this build.  Default: the study engine's, built in\n"
+    "  --sa ADDR    preferred source address, 0..253 (default 160 = 0xA0), claimed at start (J1939-81\n"
+    "               address claim, PGN 60928; nothing else is sent in the 250 ms after a claim); lost to\n"
+    "               a lower NAME, the ECU moves to a free address of 128..247 (arbitrary address capable)\n"
+    "  --identity N the NAME's identity number, 0..2097151: unique per unit (its serial number) so that\n"
+    "               two monitors on one bus have different NAMEs (docs/INSTALL.md)\n"
+    "  --name HEX   the whole 64-bit NAME (J1939-81; hex, e.g. 0xC40FF00000000007), instead of --identity\n"
+    "  --engine-sa ADDR  the only source of EEC1, ET1 and IC1 (default 0, engine #1)\n"
+    "  --pcyl-sa ADDR    the only source of the cylinder pressure (default 0; a separate\n"
+    "               pressure-indicating unit has its own address)\n"
     "  --nvm FILE   the wear record's flash image (2 x 16 KiB; docs/NVM.md); it must hold a\n"
     "               record: a missing, empty or erased FILE is refused\n"
     "  --nvm-init   start a new, empty record in FILE (created when missing); refused when\n"
@@ -118,8 +130,8 @@ static const char *const g_help =
 
 /* the command line */
 typedef struct {
-    const char *iface, *nvm, *keyf, *svc_times, *timeouts, *cal;
-    int commit_cycles, want_fd, quiet, nvm_init, bench_s;
+    const char *iface, *nvm, *keyf, *svc_times, *timeouts, *cal, *name;
+    int commit_cycles, want_fd, quiet, nvm_init, bench_s, sa, identity, engine_sa, pcyl_sa;
 } ecu_args_t;
 
 /* the calibration in use: the built-in one, or the --cal image (owned here for the process) */
@@ -132,6 +144,11 @@ static int parse(int argc, char **argv, ecu_args_t *a, rw_app_cfg_t *cfg, rw_svc
     static const unsigned long s_lo[3] = {0ul, 1ul, 0ul}, s_hi[3] = {60000ul, 3600000ul, 60000ul};
     rs_cli_opt_t opts[] = {RS_OPT_STR("--can", &a->iface),
                            RS_OPT_STR("--cal", &a->cal),
+                           RS_OPT_INT("--sa", &a->sa, 0, 253),
+                           RS_OPT_INT("--identity", &a->identity, 0, 2097151L),
+                           RS_OPT_STR("--name", &a->name),
+                           RS_OPT_INT("--engine-sa", &a->engine_sa, 0, 253),
+                           RS_OPT_INT("--pcyl-sa", &a->pcyl_sa, 0, 253),
                            RS_OPT_STR("--nvm", &a->nvm),
                            RS_OPT_FLAG("--nvm-init", &a->nvm_init),
                            RS_OPT_STR("--key-file", &a->keyf),
@@ -161,6 +178,36 @@ static int parse(int argc, char **argv, ecu_args_t *a, rw_app_cfg_t *cfg, rw_svc
         g_cal = g_cal_img.cal;
     }
     rw_app_cfg_default(cfg, g_cal);
+    if (rs_cli_given(opts, "--sa")) {
+        cfg->sa = (uint8_t)a->sa;
+    }
+    if (rs_cli_given(opts, "--engine-sa")) {
+        cfg->engine_sa = (uint8_t)a->engine_sa;
+    }
+    if (rs_cli_given(opts, "--pcyl-sa")) {
+        cfg->pcyl_sa = (uint8_t)a->pcyl_sa;
+    }
+    if (a->name != NULL && rs_cli_given(opts, "--identity")) {
+        return rs_cli_usage(PROG, "--identity and --name exclude each other");
+    }
+    if (a->name != NULL) {
+        char *end = NULL;
+        unsigned long long nv;
+        errno = 0;
+        nv = strtoull(a->name, &end, 16);
+        if (errno != 0 || end == a->name || *end != '\0') {
+            return rs_cli_usage(PROG, "--name: expected a 64-bit hex NAME, got '%s'", a->name);
+        }
+        cfg->name = (uint64_t)nv;
+    } else if (rs_cli_given(opts, "--identity")) {
+        rw_j1939_name_t n;
+        rw_j1939_name_unpack(cfg->name, &n);
+        n.identity = (uint32_t)a->identity;
+        cfg->name = rw_j1939_name_pack(&n);
+    }
+    if (cfg->sa == cfg->engine_sa || cfg->sa == cfg->pcyl_sa) {
+        return rs_cli_usage(PROG, "--sa %u is an input source's address (--engine-sa / --pcyl-sa)", (unsigned)cfg->sa);
+    }
     if (a->iface == NULL) {
         return rs_cli_usage(PROG, "missing --can IFACE");
     }
@@ -337,8 +384,8 @@ int main(int argc, char **argv)
     (void)sigaction(SIGTERM, &sa, NULL);
     (void)sigaction(SIGUSR1, &sa, NULL);
     if (!quiet) {
-        fprintf(stderr, "ringwear-ecu: on %s (CAN FD %s), source address 0x%02X, calibration %s\n", iface,
-                sc.fd_frames ? "on" : "off", (unsigned)cfg.sa,
+        fprintf(stderr, "ringwear-ecu: on %s (CAN FD %s), preferred source address 0x%02X, NAME 0x%016llX, calibration %s\n",
+                iface, sc.fd_frames ? "on" : "off", (unsigned)cfg.sa, (unsigned long long)cfg.name,
                 a.cal != NULL ? g_cal_img.hdr->engine_name : "built-in (study_5ring.ini)");
     }
     while (!g_stop) {

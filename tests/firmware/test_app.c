@@ -31,7 +31,7 @@ typedef struct {
     uint8_t send_eec1;
     uint8_t fd;
     /* what the engine node received from the ECU */
-    uint32_t n_status, n_cycle, n_diag, n_dm1, n_ring, n_wear, n_bad;
+    uint32_t n_claim, n_status, n_cycle, n_diag, n_dm1, n_ring, n_wear, n_bad;
     rw_msg_status_t status;
     rw_msg_cycle_t cycle;
     rw_msg_dm1_t dm1;
@@ -83,7 +83,7 @@ static void rig_init(rig_t *r, int fd)
     r->send_pcyl = 1u;
     r->send_eec1 = 1u;
     r->fd = (uint8_t)fd;
-    r->n_status = r->n_cycle = r->n_diag = r->n_dm1 = r->n_ring = r->n_wear = r->n_bad = 0u;
+    r->n_claim = r->n_status = r->n_cycle = r->n_diag = r->n_dm1 = r->n_ring = r->n_wear = r->n_bad = 0u;
     for (i = 0u; i < RW_DIAG_N_ALL; ++i) {
         r->diag[i] = 0xFFFFFFFFu;
     }
@@ -180,10 +180,27 @@ static void drain_engine_rx(rig_t *r)
                             !rw_isfinite_f32(rr.p_fric_mean_w);
         } else if (pgn == RW_PGN_WEAR && rw_proto_dec_wear(&f, &w) == RW_OK) {
             r->n_wear++;
+        } else if (pgn == RW_PGN_ADDR_CLAIMED) {
+            r->n_claim++;
         } else {
             r->n_bad++;
         }
     }
+}
+
+/* after rw_app_init: the ECU claims its address and is silent for the claim window (J1939-81);
+ * poll it through the window with no engine traffic (nothing but the claim comes out), to its
+ * last microsecond: the next poll (rig_run's first) starts the ECU's schedule */
+static void rig_claim(rig_t *r)
+{
+    uint32_t k;
+    for (k = 0u; k < RW_APP_CLAIM_WAIT_US / 1000u; ++k) {
+        (void)rw_app_poll(&r->app);
+        drain_engine_rx(r);
+        rw_loopback_advance_us(&r->bus, 1000u);
+    }
+    RW_CHECK(r->app.ac_state == (uint8_t)RW_AC_CLAIMING && r->app.sa == RW_SA_RINGWEAR && r->n_claim == 1u);
+    RW_CHECK(r->n_status + r->n_cycle + r->n_diag + r->n_dm1 + r->n_ring + r->n_wear + r->n_bad == 0u);
 }
 
 /* run the engine and the ECU for ms milliseconds */
@@ -243,12 +260,14 @@ static void test_app_init_checks(void)
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &nosend, &r->time) == RW_E_ARG);
     RW_CHECK(rw_app_init(NULL, &r->cfg, &r->ecu, &r->time) == RW_E_ARG);
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
 }
 
 static void check_clean_run(rig_t *r, uint32_t samples_per_frame)
 {
     uint32_t frames;
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     rig_run(r, 2000u); /* 2 s = 17.5 cycles */
     frames = r->app.diag[RW_DIAG_PCYL_OK];
     RW_CHECK(frames > 0u);
@@ -318,6 +337,7 @@ static void test_app_counts_every_fault(void)
     uint32_t i;
     rig_init(r, 0);
     RW_CHECK(rw_app_init(a, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     rig_run(r, 500u);
     last = a->est.last_deg;
     ok0 = a->est.diag.samples_ok;
@@ -388,10 +408,13 @@ static void test_app_counts_every_fault(void)
     rig_run(r, 300u);
     RW_CHECK(a->txq_count == 0u);
     RW_CHECK(a->diag[RW_DIAG_TX_BUSY] >= 1u && a->diag[RW_DIAG_TX_DROPPED] == 0u);
-    /* engine speed lost */
+    /* engine speed lost (one event; the claim window before the engine's first EEC1 may have
+     * counted one already) */
     r->send_eec1 = 0u;
+    i = a->diag[RW_DIAG_SPEED_STALE];
+    RW_CHECK(i <= 1u);
     rig_run(r, 200u);
-    RW_CHECK(a->diag[RW_DIAG_SPEED_STALE] == 1u && a->diag[RW_DIAG_SAMPLE_NOSPEED] > 0u);
+    RW_CHECK(a->diag[RW_DIAG_SPEED_STALE] == i + 1u && a->diag[RW_DIAG_SAMPLE_NOSPEED] > 0u);
     RW_CHECK((a->faults_active & (1u << RW_FAULT_SPEED)) != 0u);
     r->send_eec1 = 1u;
     rig_run(r, 1500u);
@@ -409,6 +432,7 @@ static void test_app_requests(void)
     uint32_t n0;
     rig_init(r, 0);
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     rig_run(r, 50u);
     n0 = r->n_status;
     (void)rw_proto_enc_request(RW_PGN_STATUS, RW_SA_RINGWEAR, 0xF9u, &f);
@@ -445,6 +469,7 @@ static void test_app_outputs_hook(void)
     uint32_t i;
     rig_init(r, 0);
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     r->app.out.valid = 1u;
     r->app.out.n_rings = 5u;
     r->app.out.n_liner_bins = 10u;
@@ -475,6 +500,7 @@ static void time_run(rig_t *r, uint32_t raw_per_ms, float eec1_rpm, uint32_t bur
     r->eec1_rpm = eec1_rpm;
     r->burst_ms = burst_ms;
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     rig_run(r, ms);
 }
 
@@ -512,6 +538,7 @@ static void test_app_time_check(void)
     r->raw_per_ms = 10u * RAW_PER_MS;
     r->bad_every = 4u;
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     rig_run(r, 3000u);
     rw_test_note("time_check_10x_with_rejects_cycles_counted", (double)r->app.est.cycles_total);
     RW_CHECK(r->app.est.cycles_total <= 2u && r->app.est.diag.rej_range > 0u);
@@ -525,6 +552,7 @@ static void test_app_time_check(void)
     rig_init(r, 0);
     r->raw_per_ms = 10u * RAW_PER_MS;
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     {
         uint32_t b;
         for (b = 0u; b < 30u; ++b) {
@@ -550,6 +578,7 @@ static void test_app_random_pcyl_flood(void)
     uint32_t rng = 0x2545F491u;
     rig_init(r, 0);
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     for (k = 0u; k < 3000u; ++k) {
         rw_msg_pcyl_t m;
         rw_can_frame_t f;
@@ -595,6 +624,7 @@ static void test_app_dead_sensor_dm1(void)
     rig_init(r, 0);
     r->p_mode = 1u;
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
     RW_CHECK(rw_est_attach(&r->app.est, &g_app_model) == RW_OK);
     rig_run(r, 2000u); /* 17 cycles: START, SETTLE x3, then plausible */
@@ -630,6 +660,7 @@ static void test_app_gain_needs_ic1(void)
     rig_init(r, 0);
     r->p_mode = 3u;
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
     RW_CHECK(rw_est_attach(&r->app.est, &g_app_model) == RW_OK);
     rig_run(r, 1500u);
@@ -659,6 +690,7 @@ static void test_app_out_of_calibration_dm1(void)
     r->raw_per_ms = 360u; /* 1200 rpm = 7.2 deg/ms */
     r->eec1_rpm = 1200.0f;
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
     RW_CHECK(rw_est_attach(&r->app.est, &g_app_model) == RW_OK);
     rig_run(r, 1500u); /* 15 cycles */
@@ -715,6 +747,7 @@ static void test_app_et1_stale_dtcs(void)
     r->et1_period_ms = 100u;
     r->cfg.et1_timeout_us = 300000u;
     RW_CHECK(rw_app_init(a, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
     RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
     RW_CHECK(rw_est_attach(&a->est, &g_app_model) == RW_OK);
     rig_run(r, 1000u);
@@ -774,6 +807,148 @@ static void test_app_et1_stale_dtcs(void)
     RW_CHECK(g_app_model.lt.pause_s == 0.0f);
 }
 
+/* ---- address claim (J1939-81): two monitors of the same preferred address on one bus */
+
+extern rw_app_t rw_test_app2; /* test_svc.c: the suites' second application instance */
+#define g_app_b rw_test_app2
+static rw_app_cfg_t g_cfg_b;
+
+static void cfg_copy(rw_app_cfg_t *d, const rw_app_cfg_t *s)
+{
+    const uint8_t *a = (const uint8_t *)s;
+    uint8_t *b = (uint8_t *)d;
+    uint32_t i;
+    for (i = 0u; i < (uint32_t)sizeof *d; ++i) { /* freestanding: no memcpy */
+        b[i] = a[i];
+    }
+}
+
+static uint64_t ac_name(uint32_t identity, int aac)
+{
+    rw_j1939_name_t n;
+    rw_j1939_name_unpack(g_rig.cfg.name, &n);
+    n.identity = identity;
+    n.arbitrary_address = (uint8_t)(aac != 0);
+    return rw_j1939_name_pack(&n);
+}
+
+/* the frames waiting at a port: how many address claims from sa with name, and how many others */
+static void ac_read(const rw_hal_can_t *port, uint8_t sa, uint64_t name, uint32_t *claims, uint32_t *others)
+{
+    rw_can_frame_t f;
+    uint64_t nm;
+    uint8_t s2;
+    uint32_t n;
+    *claims = *others = 0u;
+    for (n = 0u; n < 1000u && port->recv(port->ctx, &f) == 1; ++n) {
+        if (rw_proto_dec_addr_claim(&f, &nm, &s2) == RW_OK && s2 == sa && nm == name) {
+            ++*claims;
+        } else {
+            ++*others;
+        }
+    }
+}
+
+static void test_app_address_claim(void)
+{
+    rig_t *r = &g_rig;
+    rw_can_frame_t f;
+    uint64_t nm;
+    uint8_t sa;
+    uint32_t k, c, o;
+    /* the NAME's fields round-trip through the packing (linux/can/j1939.h layout) */
+    {
+        rw_j1939_name_t n = {0x1ABCDEu, 0x5A5u, 5u, 17u, 129u, 99u, 9u, 4u, 1u}, m;
+        const uint64_t v = rw_j1939_name_pack(&n);
+        rw_j1939_name_unpack(v, &m);
+        RW_CHECK(m.identity == n.identity && m.manufacturer == n.manufacturer && m.ecu_instance == n.ecu_instance &&
+                 m.function_instance == n.function_instance && m.function == n.function &&
+                 m.vehicle_system == n.vehicle_system && m.vehicle_system_instance == n.vehicle_system_instance &&
+                 m.industry_group == n.industry_group && m.arbitrary_address == 1u);
+        RW_CHECK((v >> 63) == 1u && ((v >> 60) & 7u) == 4u && (v & 0x1FFFFFu) == 0x1ABCDEu && ((v >> 40) & 0xFFu) == 129u);
+        RW_CHECK(rw_proto_enc_addr_claim(v, 0x81u, &f) == RW_OK && f.id == 0x18EEFF81u && f.len == 8u &&
+                 f.data[0] == (uint8_t)v && f.data[7] == (uint8_t)(v >> 56));
+        RW_CHECK(rw_proto_dec_addr_claim(&f, &nm, &sa) == RW_OK && nm == v && sa == 0x81u);
+        f.len = 7u;
+        RW_CHECK(rw_proto_dec_addr_claim(&f, &nm, &sa) == RW_E_RANGE);
+    }
+    for (k = 0u; k < 2u; ++k) {
+        /* A (the rig's ECU port): identity 1; B (the engine port): identity 2, the same preferred
+         * address.  k = 0 both arbitrary-address capable: A's NAME is the lower, B moves to the next
+         * free self-configurable address, 0xA1; k = 1 neither (bit 63 clear, so both NAMEs lower than
+         * any capable one): A's still the lower, B has no address.  A polls first, so B hears A's
+         * claim before its own went out: it drops it (never claimed 0xA0 on the bus, so A has
+         * nothing to defend) */
+        rig_init(r, 0);
+        r->cfg.name = ac_name(1u, k == 0u);
+        cfg_copy(&g_cfg_b, &r->cfg);
+        g_cfg_b.name = ac_name(2u, k == 0u);
+        RW_CHECK(r->cfg.name < g_cfg_b.name);
+        RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+        RW_CHECK(rw_app_init(&g_app_b, &g_cfg_b, &r->eng, &r->time) == RW_OK);
+        RW_CHECK(r->app.ac_state == (uint8_t)RW_AC_CLAIMING && g_app_b.ac_state == (uint8_t)RW_AC_CLAIMING);
+        for (c = 0u; c < 600u; ++c) {
+            rw_loopback_advance_us(&r->bus, 1000u);
+            (void)rw_app_poll(&r->app);
+            (void)rw_app_poll(&g_app_b);
+        }
+        RW_CHECK(r->app.ac_state == (uint8_t)RW_AC_CLAIMED && r->app.sa == RW_SA_RINGWEAR);
+        RW_CHECK(r->app.ac_lost == 0u && g_app_b.ac_lost == 1u && r->app.ac_claims == 1u);
+        if (k == 0u) {
+            RW_CHECK(g_app_b.ac_state == (uint8_t)RW_AC_CLAIMED && g_app_b.sa == RW_SA_RINGWEAR + 1u);
+            RW_CHECK(g_app_b.ac_claims == 2u);
+            RW_CHECK(g_app_b.diag[RW_DIAG_TX_FRAMES] > 2u); /* its claim of 0xA1, then its normal traffic */
+        } else {
+            /* after the pseudo-random delay its cannot-claim: nothing else ever */
+            RW_CHECK(g_app_b.ac_state == (uint8_t)RW_AC_LOST && g_app_b.sa == RW_SA_NULL && g_app_b.ac_cannot_due == 0u);
+            RW_CHECK(g_app_b.ac_claims == 2u && g_app_b.diag[RW_DIAG_TX_FRAMES] == 1u);
+            /* a global request for the address claimed, from a third address: B answers "cannot
+             * claim" (source 254, its NAME) and nothing else */
+            RW_CHECK(rw_proto_enc_request(RW_PGN_ADDR_CLAIMED, RW_SA_GLOBAL, 0x33u, &f) == RW_OK);
+            RW_CHECK(r->ecu.send(r->ecu.ctx, &f) == RW_OK);
+            (void)rw_app_poll(&g_app_b);
+            ac_read(&r->ecu, RW_SA_NULL, g_cfg_b.name, &c, &o);
+            RW_CHECK(c == 1u && o == 0u && g_app_b.diag[RW_DIAG_TX_FRAMES] == 2u);
+            /* A answers the same request with its claim of 0xA0 */
+            (void)ac_read(&r->eng, 0u, 0u, &c, &o); /* what A sent before */
+            RW_CHECK(r->eng.send(r->eng.ctx, &f) == RW_OK);
+            (void)rw_app_poll(&r->app);
+            ac_read(&r->eng, RW_SA_RINGWEAR, r->cfg.name, &c, &o);
+            RW_CHECK(c == 1u);
+            /* a request for the claim addressed to A: the same; to another address: no answer */
+            RW_CHECK(rw_proto_enc_request(RW_PGN_ADDR_CLAIMED, RW_SA_RINGWEAR, 0x33u, &f) == RW_OK);
+            RW_CHECK(r->eng.send(r->eng.ctx, &f) == RW_OK);
+            (void)rw_app_poll(&r->app);
+            ac_read(&r->eng, RW_SA_RINGWEAR, r->cfg.name, &c, &o);
+            RW_CHECK(c == 1u);
+            RW_CHECK(rw_proto_enc_request(RW_PGN_ADDR_CLAIMED, 0x55u, 0x33u, &f) == RW_OK);
+            RW_CHECK(r->eng.send(r->eng.ctx, &f) == RW_OK);
+            (void)rw_app_poll(&r->app);
+            ac_read(&r->eng, RW_SA_RINGWEAR, r->cfg.name, &c, &o);
+            RW_CHECK(c == 0u);
+        }
+    }
+    /* a later contender with a lower NAME takes A's address: A (arbitrary-address capable) moves,
+     * and sends nothing under its old address after the contention */
+    rig_init(r, 0);
+    r->cfg.name = ac_name(5u, 1);
+    RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    rig_claim(r);
+    rig_run(r, 100u);
+    RW_CHECK(r->app.ac_state == (uint8_t)RW_AC_CLAIMED && r->n_status > 0u);
+    RW_CHECK(rw_proto_enc_addr_claim(ac_name(3u, 0), RW_SA_RINGWEAR, &f) == RW_OK);
+    RW_CHECK(r->eng.send(r->eng.ctx, &f) == RW_OK);
+    r->n_status = 0u;
+    (void)rw_app_poll(&r->app);
+    RW_CHECK(r->app.ac_state == (uint8_t)RW_AC_CLAIMING && r->app.sa == RW_SA_RINGWEAR + 1u && r->app.ac_lost == 1u);
+    ac_read(&r->eng, RW_SA_RINGWEAR + 1u, r->cfg.name, &c, &o);
+    RW_CHECK(c == 1u && o == 0u);
+    /* the inputs keep coming; the outputs resume from the new address after its claim window */
+    rig_run(r, 400u);
+    RW_CHECK(r->app.ac_state == (uint8_t)RW_AC_CLAIMED && r->n_status == 0u); /* (the rig counts 0xA0 only) */
+    RW_CHECK(r->app.diag[RW_DIAG_PCYL_OK] > 0u);
+}
+
 void rw_tests_app(void)
 {
     RW_RUN(test_app_init_checks);
@@ -788,4 +963,5 @@ void rw_tests_app(void)
     RW_RUN(test_app_gain_needs_ic1);
     RW_RUN(test_app_out_of_calibration_dm1);
     RW_RUN(test_app_et1_stale_dtcs);
+    RW_RUN(test_app_address_claim);
 }

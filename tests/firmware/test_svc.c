@@ -25,7 +25,10 @@ static uint8_t g_bad_key[32];
 static uint32_t g_ent_calls;
 /* the ECU application around the service (the cases through rw_app) */
 static rw_loopback_bus_t g_bus;
-static rw_app_t g_app;
+/* the suites' second application instance (test_app.c's address-claim contender uses it too: one
+ * copy of ~6 KiB in the target's RAM) */
+rw_app_t rw_test_app2;
+#define g_app rw_test_app2
 static rw_app_cfg_t g_app_cfg;
 
 /* rw_app on port 0 of a fresh loopback bus with g_svc attached (g_svc initialised by the caller);
@@ -43,7 +46,20 @@ static int app_boot(rw_hal_can_t *tool)
         return 0;
     }
     rw_app_attach_svc(&g_app, &g_svc);
-    return 1;
+    /* the address claim window (J1939-81), to its end: the ECU sends nothing but its claim in it
+     * (dropped here); the caller's next poll starts its schedule */
+    {
+        rw_can_frame_t f;
+        uint32_t k, n = 0u;
+        for (k = 0u; k < RW_APP_CLAIM_WAIT_US / 1000u; ++k) {
+            (void)rw_app_poll(&g_app);
+            rw_loopback_advance_us(&g_bus, 1000u);
+        }
+        while (tool->recv(tool->ctx, &f) == 1) {
+            n += RW_J1939_PGN(f.id) == RW_PGN_ADDR_CLAIMED ? 1u : 100u;
+        }
+        return g_app.ac_state == (uint8_t)RW_AC_CLAIMING && n == 1u;
+    }
 }
 
 typedef struct {
@@ -823,7 +839,9 @@ static void test_svc_in_app(void)
     RW_CHECK(app_boot(&tool));
     (void)rw_svc_frame(RW_PGN_SVC_CMD, TESTER_SA, RW_SVC_CMD_READ, b, 0u, &f);
     RW_CHECK(tool.send(tool.ctx, &f) == RW_OK);
-    for (k = 0u; k < 1100u; ++k) {
+    /* 2.1 s: DM1 rotates one DTC a second over the active ones, here three (the record, its
+     * events, and the engine speed: no EEC1 on this bus, stale since the claim window) */
+    for (k = 0u; k < 2100u; ++k) {
         rw_loopback_advance_us(&g_bus, 1000u);
         (void)rw_app_poll(&g_app);
         while (tool.recv(tool.ctx, &f) == 1) {

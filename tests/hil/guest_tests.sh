@@ -412,4 +412,53 @@ figure flood_counted "$(tr '\n' ' ' < "$F")"
 # ---- 9. wear record and authenticated service
 [ -f "$BIN/svc_tests.sh" ] && . "$BIN/svc_tests.sh"
 
+# ---- 10. J1939 address claim (J1939-81, PGN 60928): two monitors of the same preferred address, then
+# the kernel's J1939 stack (can-j1939) driven by can-utils' j1939acd as the contender the project did
+# not write.  NAMEs: A identity 1, B identity 2, both arbitrary-address capable (NAME bit 63: the
+# default), so A's is the lower (the winner); a NAME without bit 63 is lower than either.
+candump -L "$IF,18EE0000:03FF0000" > "$OUT/claims.log" 2>&1 &
+CLAIMS=$!
+ecu_start ac_a --identity 1
+"$BIN/ringwear-ecu" --can "$IF" --quiet --identity 2 > "$OUT/ac_b.ecu" 2>&1 &
+B_PID=$!
+timeout 20 candump -n 1 "$IF,10FF23A1:1FFFFFFF" > /dev/null 2>&1 && b_moved=1 || b_moved=0
+timeout 20 candump -n 2 "$IF,10FF23A0:1FFFFFFF" > /dev/null 2>&1 && a_kept=1 || a_kept=0
+ok_if claim-two-monitors '[ "$b_moved" -eq 1 ] && [ "$a_kept" -eq 1 ]' \
+    "the second monitor (higher NAME) moved to 0xA1 (STATUS 10FF23A1: $b_moved), the first kept 0xA0 ($a_kept)"
+kill -TERM "$B_PID" 2>/dev/null; wait "$B_PID" 2>/dev/null
+# j1939acd claims 0xA0 (only that address) with the lowest NAME: the monitor must give it up and move on
+# (0xA1 is taken by the stopped monitor's claim as far as it knows: 0xA2), and send nothing from 0xA0
+j1939acd -r 160 0000000000000001 "$IF" > "$OUT/acd1.log" 2>&1 &
+ACD1=$!
+timeout 20 candump -n 1 "$IF,10FF23A2:1FFFFFFF" > /dev/null 2>&1 && a_moved=1 || a_moved=0
+sleep 1
+timeout 2 candump -L "$IF,10FF23A0:1FFFFFFF" > "$OUT/after_acd1.log" 2>&1
+n_old=$(wc -l < "$OUT/after_acd1.log")
+ok_if claim-j1939acd-wins '[ "$a_moved" -eq 1 ] && [ "$n_old" -eq 0 ]' \
+    "j1939acd (NAME 1) took 0xA0: the monitor moved to 0xA2 ($a_moved), $n_old STATUS from 0xA0 after"
+# j1939acd with a higher NAME and the monitor's new address first in its range: it asks for the
+# claims on the bus first (a request for PGN 60928), the monitor answers with its claim of 0xA2, and
+# the kernel's claimer takes the next address of its range (170); should it claim 0xA2 anyway, the
+# monitor must have defended each such claim
+j1939acd -r 162,170 FFFFFFFFFFFFFFF0 "$IF" > "$OUT/acd2.log" 2>&1 &
+ACD2=$!
+sleep 2
+timeout 20 candump -n 2 "$IF,10FF23A2:1FFFFFFF" > /dev/null 2>&1 && a_kept2=1 || a_kept2=0
+kill "$ACD1" "$ACD2" 2>/dev/null; wait "$ACD1" "$ACD2" 2>/dev/null
+ecu_stop
+kill "$CLAIMS" 2>/dev/null; wait "$CLAIMS" 2>/dev/null
+# the claims as can-utils logged them: identifier 18EEFF<sa>, the NAME little-endian
+acd2_170=$(grep -ci '18EEFFAA#F0FFFFFFFFFFFFFF' "$OUT/claims.log")
+acd2_162=$(grep -ci '18EEFFA2#F0FFFFFFFFFFFFFF' "$OUT/claims.log")
+a_defend=$(grep -ci '18EEFFA2#01000000' "$OUT/claims.log")
+ok_if claim-kept-against-higher-name '[ "$a_kept2" -eq 1 ] && [ "$acd2_170" -ge 1 ] && [ "$a_defend" -ge $((2 + acd2_162)) ]' \
+    "the monitor kept 0xA2 ($a_kept2) and claimed it $a_defend times (its move, then answers); j1939acd (higher NAME) claimed 0xA2 $acd2_162 times and took 170 ($acd2_170 claims)"
+# the contention of the two monitors as logged: B's claim of 0xA0, A's claim again (the defence), B's of 0xA1
+b_a0=$(grep -ci '18EEFFA0#0200000000FF00C0' "$OUT/claims.log")
+a_a0=$(grep -ci '18EEFFA0#0100000000FF00C0' "$OUT/claims.log")
+b_a1=$(grep -ci '18EEFFA1#0200000000FF00C0' "$OUT/claims.log")
+ok_if claim-defence-logged '[ "$b_a0" -ge 1 ] && [ "$a_a0" -ge 2 ] && [ "$b_a1" -ge 1 ] && [ "$(grep -i -n "18EEFFA0#02" "$OUT/claims.log" | head -1 | cut -d: -f1)" -lt "$(grep -i -n "18EEFFA1#02" "$OUT/claims.log" | head -1 | cut -d: -f1)" ]' \
+    "candump: B claimed 0xA0 $b_a0, A 0xA0 $a_a0 (first and defence), B 0xA1 $b_a1 (after)"
+figure claims_log "$(tr '\n' ' ' < "$OUT/claims.log" | head -c 1500)"
+
 echo "RW_HIL_RESULT pass=$pass fail=$fail"

@@ -91,7 +91,7 @@ else
         done
         order+=("$name")
     }
-    for m in can can-raw can-dev vcan; do add_mod "$m" || stop "guest modules" "module $m"; done
+    for m in can can-raw can-dev vcan can-j1939; do add_mod "$m" || stop "guest modules" "module $m"; done
     # binaries with their shared libraries
     add_bin() {
         local src=$1 lib
@@ -102,7 +102,7 @@ else
     }
     add_bin /bin/busybox
     for a in $("$R/bin/busybox" --list); do [ -e "$R/bin/$a" ] || ln -s busybox "$R/bin/$a"; done
-    for b in candump cangen cansend canplayer; do add_bin "$(command -v $b)"; done
+    for b in candump cangen cansend canplayer j1939acd; do add_bin "$(command -v $b)"; done
     rm -f "$R/bin/ip" && add_bin "$(command -v ip)"   # iproute2: busybox's ip cannot create vcan links
     cp "$H/bin/"* "$R/hil/" && cp tests/hil/guest_tests.sh "$R/hil/"   # lib.sh is in $H/bin
     for l in "$R/hil/ringwear-ecu" "$R/hil/ringwear-ecu-bench" "$R/hil/rw_hil"; do
