@@ -9,7 +9,7 @@
 # Usage: BUILD=build bash tests/sh/test_dbc.sh
 set -u
 BUILD=${BUILD:-build}
-DBC=ringwear.dbc
+DBC=${DBC:-ringwear.dbc}
 . tests/sh/lib.sh
 lib_tmp
 
@@ -96,7 +96,8 @@ for name, w in want.items():
 # the not-available raw values of docs/PROTOCOL.md, as the tools see them (VAL_ tables): a value
 # table a tool shows instead of 0xFFFF x factor (STATUS_Crank 0xFFFF is not 1310.7 deg)
 na = {"PCYL": ["PCYL_Crank0", "PCYL_P0", "PCYL_P1"], "PCYL_FD": ["PCYLFD_Crank0"] + ["PCYLFD_P%d" % k for k in range(30)],
-      "RING": ["RING_MinFilm", "RING_PeakAsperityLoad", "RING_MeanFrictionPower"], "STATUS": ["STATUS_Crank"]}
+      "RING": ["RING_%s_R%d" % (q, r) for r in range(1, 6) for q in ("MinFilm", "PeakAsperityLoad", "MeanFrictionPower")],
+      "STATUS": ["STATUS_Crank"]}
 n_na = 0
 for msg, names in na.items():
     for sn in names:
@@ -106,13 +107,20 @@ for msg, names in na.items():
         else:
             n_na += 1
 # the units tools show: pressures kPa, films and wear depths um (the codec's SI scaled)
-for msg, sn, unit in (("PCYL", "PCYL_P0", "kPa"), ("CYCLE", "CYCLE_PeakPressure", "kPa"), ("RING", "RING_MinFilm", "um"),
+for msg, sn, unit in (("PCYL", "PCYL_P0", "kPa"), ("CYCLE", "CYCLE_PeakPressure", "kPa"), ("RING", "RING_MinFilm_R1", "um"),
                       ("WEAR", "WEAR_Depth", "um")):
     got = cj.get(msg, {}).get("signals", {}).get(sn, {}).get("unit")
     if got != unit:
         errs.append("%s.%s unit %r, want %r" % (msg, sn, got, unit))
-if abs(cj.get("RING", {}).get("signals", {}).get("RING_MinFilm", {}).get("factor", 0) - 0.01) > 1e-15:
-    errs.append("RING_MinFilm: not 0.01 um/bit")
+if abs(cj.get("RING", {}).get("signals", {}).get("RING_MinFilm_R5", {}).get("factor", 0) - 0.01) > 1e-15:
+    errs.append("RING_MinFilm_R5: not 0.01 um/bit")
+# RING multiplexed by the ring index: the index the multiplexer, each ring's signals on their value
+rs = cj.get("RING", {}).get("signals", {})
+if not rs.get("RING_Index", {}).get("multiplexer"):
+    errs.append("RING_Index: not the multiplexer")
+for r in range(1, 6):
+    if rs.get("RING_MinFilm_R%d" % r, {}).get("multiplex") != "m%d" % (r - 1):
+        errs.append("RING_MinFilm_R%d: multiplexed on %r, want %d" % (r, rs.get("RING_MinFilm_R%d" % r, {}).get("multiplex"), r - 1))
 # the active-fault count reaches every fault kind of the application
 nf = [int(m.group(1)) for m in re.finditer(r"RW_FAULT_N = (\d+)", open("firmware/app/rw_app.h").read())]
 af = cj.get("STATUS", {}).get("signals", {}).get("STATUS_ActiveFaults", {})
@@ -128,6 +136,98 @@ PY
     ok "candied: every message and signal of the DBC, as written: $out"
 else
     bad "candied: every message and signal of the DBC" "$out"
+fi
+# 3. a recorded bus log decoded by candied, against what the ECU sent: `ringsim play --can loopback`
+# (the ECU firmware in process, 20 cycles in real time) logs the bus in candump -L and prints the
+# last values it received (decoded by the project's codec, rw_proto); candied decodes the log's
+# frames of the monitor and its last RING per ring index, DIAG per counter, CYCLE and STATUS must
+# agree with them.  (candied 2.2.0 decodes every multiplexed signal of a frame whatever the
+# multiplexer's value: the one of the frame's own index is taken.)
+RS="$BUILD/ringsim"
+if "$RS" play --can loopback --engine host_sim/engines/study_5ring.ini --cycles 20 --log "$T/bus.log" > "$T/play.txt" 2> "$T/play.err"; then
+    ok "play --can loopback: a bus log of 20 cycles ($(wc -l < "$T/bus.log") frames)"
+else
+    bad "play --can loopback" "$(tail -2 "$T/play.err")"
+fi
+NODE_PATH="$NPM_DIR/node_modules" node - "$DBC" "$T/bus.log" >"$T/decoded.json" 2>"$T/decode.err" <<'JS'
+const fs = require('fs');
+const { Dbc, Can } = require('candied');
+const can = new Can();
+can.database = new Dbc().load(fs.readFileSync(process.argv[2], 'utf8'));
+const last = {};
+let n = 0, unknown = 0;
+for (const line of fs.readFileSync(process.argv[3], 'utf8').split('\n')) {
+    const m = /^\(\d+\.\d+\) \S+ ([0-9A-F]{8})#([0-9A-F]*)$/i.exec(line.trim());
+    if (!m || (parseInt(m[1], 16) & 0xFF) !== 0xA0) continue;
+    const bytes = m[2].match(/../g).map(h => parseInt(h, 16));
+    const msg = can.decode(can.createFrame((parseInt(m[1], 16) | 0x80000000) >>> 0, bytes));
+    n++;
+    if (!msg) { unknown++; continue; }
+    // the multiplexer's value, then only the signals of that value (and the plain ones)
+    let mux = null;
+    for (const [, bs] of msg.boundSignals) if (bs.boundData.signal.multiplexer) mux = bs.rawValue;
+    const v = {};
+    for (const [sn, bs] of msg.boundSignals) {
+        const mx = bs.boundData.signal.multiplex;
+        if (mx && mx !== 'M' && mx !== 'm' + mux) continue;
+        v[sn] = bs.value;
+    }
+    let key = msg.name;
+    if (msg.name === 'RING') key += v.RING_Index;
+    if (msg.name === 'DIAG') key += ':' + v.DIAG_Index;
+    last[key] = v;
+}
+console.log(JSON.stringify({ frames: n, unknown: unknown, last: last }));
+JS
+if out=$(python3 - "$T/decoded.json" "$T/play.txt" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+last, errs, n = d["last"], [], 0
+play = [l.split() for l in open(sys.argv[2])]
+def near(a, b, lsb):
+    return abs(a - b) <= 0.5 * lsb + 1e-9 * max(1.0, abs(b))
+if d["frames"] == 0 or d["unknown"] != 0:
+    errs.append("%d frames of the monitor, %d unknown to the DBC" % (d["frames"], d["unknown"]))
+for f in play:
+    if f[:2] == ["play", "ring"]:
+        k = int(f[2])
+        v = last.get("RING%d" % (k - 1), {})
+        for sig, val, lsb in (("MinFilm", float(f[4]) * 1e6, 0.01), ("PeakAsperityLoad", float(f[6]), 2.0),
+                              ("MeanFrictionPower", float(f[8]), 1.0)):
+            got = v.get("RING_%s_R%d" % (sig, k))
+            n += 1
+            if got is None or not near(got, val, lsb):
+                errs.append("ring %d %s: candied %r, the ECU %r" % (k, sig, got, val))
+    elif f[:2] == ["play", "diag"] and len(f) == 4:
+        # the last DIAG frame of this counter's index (the only one that carries DIAG_<name>)
+        vals = [v["DIAG_" + f[2]] for key, v in last.items() if key.startswith("DIAG:") and ("DIAG_" + f[2]) in v]
+        n += 1
+        if len(vals) != 1 or int(vals[0]) != int(f[3]):
+            errs.append("diag %s: candied %r, the ECU %s" % (f[2], vals, f[3]))
+    elif f[:2] == ["play", "cycle"]:
+        v = last.get("CYCLE", {})
+        for sig, val, lsb in (("CYCLE_Number", float(f[3]), 1.0), ("CYCLE_PeakPressure", float(f[5]) / 1e3, 0.5),
+                              ("CYCLE_PeakCrank", float(f[7]), 0.02)):
+            n += 1
+            if v.get(sig) is None or not near(v[sig], val, lsb):
+                errs.append("%s: candied %r, the ECU %r" % (sig, v.get(sig), val))
+    elif f[:2] == ["play", "status"]:
+        v = last.get("STATUS", {})
+        for sig, val, lsb in (("STATUS_State", float(f[3]), 1.0), ("STATUS_EngineSpeed", float(f[9]), 0.125)):
+            n += 1
+            if v.get(sig) is None or not near(v[sig], val, lsb):
+                errs.append("%s: candied %r, the ECU %r" % (sig, v.get(sig), val))
+if n < 5 * 3 + 50:
+    errs.append("only %d values compared" % n)
+if errs:
+    print("; ".join(errs[:6]) + (" ... (%d)" % len(errs) if len(errs) > 6 else ""))
+    sys.exit(1)
+print("%d frames of the monitor, %d values (5 rings x 3, every DIAG counter, CYCLE, STATUS) as the ECU sent them" % (d["frames"], n))
+PY
+); then
+    ok "candied decodes the bus log to the values sent: $out"
+else
+    bad "candied decodes the bus log to the values sent" "$out $(head -c 300 "$T/decode.err")"
 fi
 summary
 exit $?
