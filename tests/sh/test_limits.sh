@@ -32,7 +32,7 @@ sed -e 's/^accept_rpm_max = 1260 /accept_rpm_max = 1200 /; s/^valid_rpm_max = 11
     -e 's/^valid_p_max_pa = 16e6 /valid_p_max_pa = 17.5e6 /; s/^ooc_wear_factor = 1.2 /ooc_wear_factor = 1.4 /' \
     -e 's/^accept_p_max_pa = 25e6 /accept_p_max_pa = 30e6 /; s/^accept_rpm_min = 100 /accept_rpm_min = 150 /' \
     -e 's/^valid_rpm_min = 500 /valid_rpm_min = 550 /' "$ENGINE" > "$T/eng.ini"
-if "$GEN" "$T/eng.ini" "$T/cal.h" rw_cal_t1 > "$T/gen.log" 2>&1; then
+if "$GEN" "$T/eng.ini" "$T/cal.h" rw_cal_t1 "$T/cal.cal" > "$T/gen.log" 2>&1; then
     want='.p_min_pa = 0.00000000e+00f .p_max_pa = 3.00000000e+07f .rpm_min = 1.50000000e+02f .rpm_max = 1.20000000e+03f .valid_p_max_pa = 1.75000000e+07f .valid_rpm_min = 5.50000000e+02f .valid_rpm_max = 1.10000000e+03f .ooc_wear_factor = 1.39999998e+00f'
     got=$(grep -oE '\.(p_min_pa|p_max_pa|rpm_min|rpm_max|valid_p_max_pa|valid_rpm_min|valid_rpm_max|ooc_wear_factor) = [^,]*' "$T/cal.h" | tr '\n' ' ' | sed 's/ $//')
     ok_if "gen_cal writes the engine file's [limits]" '[ "$got" = "$want" ]' "$got"
@@ -41,8 +41,9 @@ else
 fi
 # and refuses a validated range outside the accepted one (rs_config's check)
 sed -e 's/^valid_rpm_max = 1155 /valid_rpm_max = 1300 /' "$ENGINE" > "$T/bad.ini"
-"$GEN" "$T/bad.ini" "$T/bad.h" rw_cal_t2 > "$T/bad.log" 2>&1; rc=$?
-ok_if "gen_cal refuses valid_rpm_max above accept_rpm_max" '[ $rc -ne 0 ] && [ ! -e "$T/bad.h" ]' \
+"$GEN" "$T/bad.ini" "$T/bad.h" rw_cal_t2 "$T/bad.cal" > "$T/bad.log" 2>&1; rc=$?
+# refused for the reason (the configuration's check names the key), not as a usage error
+ok_if "gen_cal refuses valid_rpm_max above accept_rpm_max" '[ $rc -eq 1 ] && [ ! -e "$T/bad.h" ] && [ ! -e "$T/bad.cal" ] && grep -q "valid_rpm_max" "$T/bad.log"' \
     "exit $rc: $(head -1 "$T/bad.log")"
 
 # logs of the study engine, its own traces, outside the validated range: every cycle with a verdict
