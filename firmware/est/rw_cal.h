@@ -140,7 +140,8 @@ typedef struct {
     /** its face's tables (rings with the same face share them): the face starts face_rel bytes after
      *  this struct (self-relative, so that the calibration is position independent: the same bytes
      *  work in the generated header, in a calibration image file loaded anywhere and in the target's
-     *  calibration flash section; rw_cal_face(), docs/CALIBRATION.md) */
+     *  calibration flash section; rw_cal_face(), docs/CALIBRATION.md).  So a copy of an rw_cal_t alone
+     *  has no faces: copy the object that holds it and its faces (rs_cal_t, the image) */
     int32_t face_rel;
 } rw_cal_ring_t;
 
