@@ -140,8 +140,8 @@ fi
 # 3. a recorded bus log decoded by candied, against what the ECU sent: `ringsim play --can loopback`
 # (the ECU firmware in process, 20 cycles in real time) logs the bus in candump -L and prints the
 # last values it received (decoded by the project's codec, rw_proto); candied decodes the log's
-# frames of the monitor and its last RING per ring index, DIAG per counter, CYCLE and STATUS must
-# agree with them.  (candied 2.2.0 decodes every multiplexed signal of a frame whatever the
+# frames of the monitor and its last RING per ring index, DIAG per counter, CYCLE, STATUS, WEAR per
+# entry and DM1 must agree with them.  (candied 2.2.0 decodes every multiplexed signal of a frame whatever the
 # multiplexer's value: the one of the frame's own index is taken.)
 RS="$BUILD/ringsim"
 if "$RS" play --can loopback --engine host_sim/engines/study_5ring.ini --cycles 20 --log "$T/bus.log" > "$T/play.txt" 2> "$T/play.err"; then
@@ -175,6 +175,7 @@ for (const line of fs.readFileSync(process.argv[3], 'utf8').split('\n')) {
     let key = msg.name;
     if (msg.name === 'RING') key += v.RING_Index;
     if (msg.name === 'DIAG') key += ':' + v.DIAG_Index;
+    if (msg.name === 'WEAR') key += v.WEAR_Table + ':' + v.WEAR_Index;
     last[key] = v;
 }
 console.log(JSON.stringify({ frames: n, unknown: unknown, last: last }));
@@ -217,12 +218,26 @@ for f in play:
             n += 1
             if v.get(sig) is None or not near(v[sig], val, lsb):
                 errs.append("%s: candied %r, the ECU %r" % (sig, v.get(sig), val))
+    elif f[:2] == ["play", "wear"] and len(f) == 6:
+        # the wear table (PROTOCOL.md WEAR: table 0 liner bins from 0, 1 ring totals; play's ring
+        # numbers from 1): the last entry of each, depth [um] against the ECU's [pm]
+        tab, idx = (0, int(f[3])) if f[2] == "liner" else (1, int(f[3]) - 1)
+        v = last.get("WEAR%d:%d" % (tab, idx), {})
+        n += 1
+        if v.get("WEAR_Depth") is None or not near(v["WEAR_Depth"] * 1e6, float(f[5]), 1.0):
+            errs.append("wear %s %s: candied %r um, the ECU %s pm" % (f[2], f[3], v.get("WEAR_Depth"), f[5]))
+    elif f[:2] == ["play", "dm1"]:
+        v = last.get("DM1", {})
+        n += 1
+        spn = int(v.get("DM1_SPN_Low16", -1)) + (int(v.get("DM1_SPN_High3", 0)) << 16)
+        if (spn, v.get("DM1_FMI"), v.get("DM1_OccurrenceCount")) != (int(f[3]), int(f[5]), int(f[7])):
+            errs.append("DM1: candied spn %d fmi %r oc %r, the ECU %s" % (spn, v.get("DM1_FMI"), v.get("DM1_OccurrenceCount"), f[3:]))
 if n < 5 * 3 + 50:
     errs.append("only %d values compared" % n)
 if errs:
     print("; ".join(errs[:6]) + (" ... (%d)" % len(errs) if len(errs) > 6 else ""))
     sys.exit(1)
-print("%d frames of the monitor, %d values (5 rings x 3, every DIAG counter, CYCLE, STATUS) as the ECU sent them" % (d["frames"], n))
+print("%d frames of the monitor, %d values (5 rings x 3, every DIAG counter, CYCLE, STATUS, the wear table, DM1) as the ECU sent them" % (d["frames"], n))
 PY
 ); then
     ok "candied decodes the bus log to the values sent: $out"
