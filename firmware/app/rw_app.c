@@ -164,12 +164,9 @@ rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can
     /* the address claim at power-on: nothing else for RW_APP_CLAIM_WAIT_US */
     app->sa = cfg->sa;
     app->ac_state = (uint8_t)RW_AC_CLAIMING;
-    if (app->can.set_filters(app->can.ctx, filt, 8u) < 0) {
-        ac_send_claim(app, app->t_start_us, 1);
-        return RW_E_IO;
-    }
-    ac_send_claim(app, app->t_start_us, 1);
-    return RW_OK;
+    i = app->can.set_filters(app->can.ctx, filt, 8u) < 0 ? 1u : 0u;
+    ac_send_claim(app, app->t_start_us, 1); /* without filters too: the app runs on, counting foreign frames */
+    return i != 0u ? RW_E_IO : RW_OK;
 }
 
 /* ------------------------------------------------------------ transmit queue */
@@ -1201,7 +1198,10 @@ rw_status_t rw_app_poll(rw_app_t *app)
     }
     if (app->svc != NULL) { /* periodic commit, timeouts, service answers */
         rw_svc_poll(app->svc, now, app->est.cycles_total);
-        for (i = 0u; i < RW_SVC_TXQ && app->txq_count < RW_APP_TXQ && rw_svc_next_tx(app->svc, app->sa, &f); ++i) {
+        /* the answers wait in the service's queue while there is no address (txq_push would drop them) */
+        for (i = 0u; app->ac_state == (uint8_t)RW_AC_CLAIMED && i < RW_SVC_TXQ && app->txq_count < RW_APP_TXQ &&
+                     rw_svc_next_tx(app->svc, app->sa, &f);
+             ++i) {
             txq_push(app, &f);
         }
     }

@@ -33,7 +33,7 @@ static rw_app_cfg_t g_app_cfg;
 
 /* rw_app on port 0 of a fresh loopback bus with g_svc attached (g_svc initialised by the caller);
  * *tool is port 1, the tester's side.  Returns 1 when rw_app_init succeeded. */
-static int app_boot(rw_hal_can_t *tool)
+static int app_boot_claiming(rw_hal_can_t *tool)
 {
     rw_hal_can_t ecu;
     rw_hal_time_t tm;
@@ -46,6 +46,14 @@ static int app_boot(rw_hal_can_t *tool)
         return 0;
     }
     rw_app_attach_svc(&g_app, &g_svc);
+    return 1;
+}
+
+static int app_boot(rw_hal_can_t *tool)
+{
+    if (!app_boot_claiming(tool)) {
+        return 0;
+    }
     /* the address claim window (J1939-81), to its end: the ECU sends nothing but its claim in it
      * (dropped here); the caller's next poll starts its schedule */
     {
@@ -818,6 +826,37 @@ static void test_svc_read_open(void)
     RW_CHECK(g_svc.cnt[RW_SVC_CNT_BAD_FRAMES] == 2u);
 }
 
+/* a command in the address-claim window: its answers wait for the address (they were taken off
+ * the service's queue and dropped there) */
+static void test_svc_answer_waits_for_address(void)
+{
+    rw_hal_can_t tool;
+    rw_can_frame_t f;
+    uint8_t b[6] = {RW_SVC_READ_LOG, 0xFFu, 0xFFu, 0xFFu, 0xFFu, 0xFFu};
+    uint32_t k, n_in_window = 0u, n_rsp = 0u;
+    uint32_t i;
+    setup();
+    for (i = 0u; i < 2u * PAGE; ++i) {
+        g_img[i] = 0x00u; /* nothing valid: the log holds the RESET event */
+    }
+    RW_CHECK(svc_boot(g_key, 32u) == RW_E_CORRUPT);
+    RW_CHECK(app_boot_claiming(&tool));
+    (void)rw_svc_frame(RW_PGN_SVC_CMD, TESTER_SA, RW_SVC_CMD_READ, b, 0u, &f);
+    RW_CHECK(tool.send(tool.ctx, &f) == RW_OK);
+    for (k = 0u; k < 600u; ++k) {
+        rw_loopback_advance_us(&g_bus, 1000u);
+        (void)rw_app_poll(&g_app);
+        while (tool.recv(tool.ctx, &f) == 1) {
+            if (RW_J1939_PGN(f.id) == RW_PGN_SVC_RSP) {
+                n_rsp++;
+                n_in_window += g_app.ac_state != (uint8_t)RW_AC_CLAIMED;
+            }
+        }
+    }
+    RW_CHECK(g_app.ac_state == (uint8_t)RW_AC_CLAIMED);
+    RW_CHECK(n_rsp == 4u && n_in_window == 0u);
+}
+
 /* through rw_app on the loopback bus: SVC_CMD in, SVC_RSP out, DM1 NVM fault */
 
 static void test_svc_in_app(void)
@@ -1094,6 +1133,7 @@ void rw_tests_svc(void)
     RW_RUN(test_svc_reset_reported_until_ack);
     RW_RUN(test_svc_convert_format1);
     RW_RUN(test_svc_read_open);
+    RW_RUN(test_svc_answer_waits_for_address);
     RW_RUN(test_svc_in_app);
     RW_RUN(test_svc_commit_beyond_65535_cycles);
     RW_RUN(test_svc_commit_count_restart);
