@@ -25,7 +25,6 @@ int main(int argc, char **argv)
     rs_err_t err;
     rs_atomic_t a;
     rs_calimg_t img;
-    const char *base;
     if (argc != 5 && argc != 6) {
         fprintf(stderr, "usage: gen_cal ENGINE.ini OUT.h NAME OUT.cal [TRACE_OUT.h]\n");
         return 2;
@@ -34,8 +33,7 @@ int main(int argc, char **argv)
         fprintf(stderr, "gen_cal: %s\n", err.msg);
         return 1;
     }
-    base = strrchr(argv[1], '/') != NULL ? strrchr(argv[1], '/') + 1 : argv[1];
-    if (rs_calimg_write(argv[4], &g_cal, rs_config_id(&cfg), cfg.cylinders, base, 0u, NULL, &err) != RS_OK ||
+    if (rs_calimg_write(argv[4], &g_cal, &cfg, argv[1], 0u, NULL, &err) != RS_OK ||
         rs_calimg_read(argv[4], &img, &err) != RS_OK) {
         fprintf(stderr, "gen_cal: %s\n", err.msg);
         return 1;

@@ -8,9 +8,11 @@
 #include "rs_util.h"
 #include "rw_nvm.h"
 
-rs_status_t rs_calimg_write(const char *path, const rs_cal_t *cal, uint32_t engine_id, int cylinders,
-                            const char *engine_name, unsigned flags, uint32_t *bytes_out, rs_err_t *err)
+rs_status_t rs_calimg_write(const char *path, const rs_cal_t *cal, const rs_config_t *cfg, const char *engine_path,
+                            unsigned flags, uint32_t *bytes_out, rs_err_t *err)
 {
+    const int cylinders = cfg->cylinders;
+    const char *const slash = strrchr(engine_path, '/');
     static rw_cal_t c;
     rw_cal_img_hdr_t h;
     const rw_cal_face_t *face[RW_CAL_IMG_MAX_FACES];
@@ -39,14 +41,12 @@ rs_status_t rs_calimg_write(const char *path, const rs_cal_t *cal, uint32_t engi
     h.hdr_bytes = (uint16_t)sizeof h;
     h.layout = rw_cal_layout();
     h.payload_bytes = (uint32_t)(sizeof(rw_cal_t) + nf * sizeof(rw_cal_face_t));
-    h.engine_id = engine_id;
+    h.engine_id = rs_config_id(cfg);
     h.n_rings = (uint8_t)RW_CAL_RINGS;
     h.n_faces = (uint8_t)nf;
     h.n_cylinders = (uint8_t)cylinders;
     h.flags = (uint8_t)flags;
-    if (engine_name != NULL) {
-        strncpy(h.engine_name, engine_name, sizeof h.engine_name - 1u);
-    }
+    strncpy(h.engine_name, slash != NULL ? slash + 1 : engine_path, sizeof h.engine_name - 1u);
     crc = rw_crc32_update(0xFFFFFFFFu, (const uint8_t *)&h, (uint32_t)offsetof(rw_cal_img_hdr_t, crc32));
     crc = rw_crc32_update(crc, (const uint8_t *)&c, (uint32_t)sizeof c);
     for (k = 0; k < nf; ++k) {

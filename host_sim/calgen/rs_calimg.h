@@ -23,13 +23,14 @@ typedef struct {
 } rs_calimg_t;
 
 /**
- * Write cal (rings pointing into its face[]) as an image at path, atomically: identical faces
- * merged (byte comparison), the header with engine_id (rs_config_id), cylinders and engine_name
- * (truncated to RW_CAL_IMG_NAME_LEN - 1).  RS_OK, RS_E_IO or RS_E_VALUE with one line in err.
- * *bytes_out (if not NULL) receives the image size.
+ * Write cal (rings pointing into its face[]), built from cfg, the engine file at engine_path, as an
+ * image at path, atomically: identical faces merged (byte comparison), the header with the engine
+ * id (rs_config_id of cfg), its cylinder count and the engine file's name without directories
+ * (truncated to RW_CAL_IMG_NAME_LEN - 1), flags RW_CAL_IMG_F_*.  RS_OK, RS_E_IO or RS_E_VALUE with
+ * one line in err.  *bytes_out (if not NULL) receives the image size.
  */
-rs_status_t rs_calimg_write(const char *path, const rs_cal_t *cal, uint32_t engine_id, int cylinders,
-                            const char *engine_name, unsigned flags, uint32_t *bytes_out, rs_err_t *err);
+rs_status_t rs_calimg_write(const char *path, const rs_cal_t *cal, const rs_config_t *cfg, const char *engine_path,
+                            unsigned flags, uint32_t *bytes_out, rs_err_t *err);
 
 /** Read and check the image at path (rw_cal_img_check).  RS_OK, RS_E_IO (cannot open or read) or
  * RS_E_VALUE (refused: the reason in err, e.g. "CRC-32 mismatch (corrupt)"). */

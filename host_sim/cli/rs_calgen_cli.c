@@ -63,13 +63,6 @@ static int parse(int argc, char **argv, calgen_args_t *a)
     return RS_CLI_GO;
 }
 
-/* the file name without its directories (the image's engine name) */
-static const char *base_name(const char *path)
-{
-    const char *s = strrchr(path, '/');
-    return s != NULL ? s + 1 : path;
-}
-
 static void print_hdr(const rw_cal_img_hdr_t *h, const char *path, uint32_t bytes, int have_engine, uint32_t engine_id)
 {
     rs_json_t j;
@@ -113,14 +106,15 @@ int rs_calgen_main(int argc, char **argv)
     }
     if (a.info != NULL) {
         rs_calimg_t img;
+        const uint32_t id = a.engine != NULL ? rs_config_id(&cfg) : 0u;
         int match;
         if ((st = rs_calimg_read(a.info, &img, &err)) != RS_OK) {
             return rs_cli_error("ringsim", st, &err);
         }
-        match = a.engine == NULL || img.hdr->engine_id == rs_config_id(&cfg);
-        print_hdr(img.hdr, a.info, img.len, a.engine != NULL, a.engine != NULL ? rs_config_id(&cfg) : 0u);
+        match = a.engine == NULL || img.hdr->engine_id == id;
+        print_hdr(img.hdr, a.info, img.len, a.engine != NULL, id);
         if (!match) {
-            (void)rs_calimg_match(&img, a.engine, rs_config_id(&cfg), PROG, &err);
+            (void)rs_calimg_match(&img, a.engine, id, PROG, &err);
             fprintf(stderr, "%s\n", err.msg);
         }
         rs_calimg_free(&img);
@@ -133,8 +127,8 @@ int rs_calgen_main(int argc, char **argv)
     if ((st = rs_calgen_build_face(&cfg, !a.rigid, &cal, &err)) != RS_OK) {
         return rs_cli_error("ringsim", st, &err);
     }
-    if ((st = rs_calimg_write(a.out, &cal, rs_config_id(&cfg), cfg.cylinders, base_name(a.engine),
-                              a.rigid ? RW_CAL_IMG_F_RIGID : 0u, &bytes, &err)) != RS_OK) {
+    if ((st = rs_calimg_write(a.out, &cal, &cfg, a.engine, a.rigid ? RW_CAL_IMG_F_RIGID : 0u, &bytes, &err)) !=
+        RS_OK) {
         return rs_cli_error("ringsim", st, &err);
     }
     {

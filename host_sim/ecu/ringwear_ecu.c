@@ -99,7 +99,7 @@ static const char *const g_help =
     "               a lower NAME, the ECU moves to a free address of 128..247 (arbitrary address capable)\n"
     "  --identity N the NAME's identity number, 0..2097151: unique per unit (its serial number) so that\n"
     "               two monitors on one bus have different NAMEs (docs/INSTALL.md)\n"
-    "  --name HEX   the whole 64-bit NAME (J1939-81; hex, e.g. 0xC40FF00000000007), instead of --identity\n"
+    "  --name HEX   the whole 64-bit NAME (J1939-81; hex, e.g. 0xC000FF0000000007: the default with identity 7), instead of --identity\n"
     "  --engine-sa ADDR  the only source of EEC1, ET1 and IC1 (default 0, engine #1)\n"
     "  --pcyl-sa ADDR    the only source of the cylinder pressure (default 0; a separate\n"
     "               pressure-indicating unit has its own address)\n"

@@ -91,8 +91,7 @@ static void test_write_read_round_trip(void)
     static rs_cal_t back;
     static rw_est_model_t model;
     unsigned r;
-    RW_CHECK(rs_calimg_write(g_tmp, &g_cal, rs_config_id(&g_cfg), g_cfg.cylinders, "study_5ring.ini", 0u, &bytes,
-                             &err) == RS_OK);
+    RW_CHECK(rs_calimg_write(g_tmp, &g_cal, &g_cfg, "host_sim/engines/study_5ring.ini", 0u, &bytes, &err) == RS_OK);
     RW_CHECK(bytes == (uint32_t)sizeof rw_cal_study_img);
     /* identical faces merged back: the same bytes as the compiled-in object */
     b = read_all(g_tmp, &n);
