@@ -71,15 +71,20 @@ VARIANT_OPT_san   := -O1 -g $(SAN)
 VARIANT_OPT_ubsan := -O2 -g $(UBSAN)
 
 ARM_CPU := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb
+# the target carries one cylinder's estimator (an rw_est_model_t is ~17 KiB of its RAM; docs/PROTOCOL.md
+# "Cylinders": what fits where)
 ARM_CFLAGS := $(ARM_CPU) $(WARN_FW) $(FREESTANDING) -O2 -g -ffunction-sections -fdata-sections \
-              -fstack-usage -fcallgraph-info=su
+              -fstack-usage -fcallgraph-info=su -DRW_APP_MAX_CYL=1u
 ARM_LD := linker/stm32f405_ringwear.ld
 ARM_LDFLAGS := $(ARM_CPU) -nostdlib -T $(ARM_LD) -Wl,--gc-sections -Wl,--print-memory-usage \
                -Wl,--fatal-warnings -Wl,--no-warn-rwx-segments
 # the test images hold the reference tables: they get the whole chip, not the ECU budgets; the
 # deepest test chain that -fcallgraph-info bounds is 3.7 KiB (test_est_model_wear_sweep_exact)
 ARM_TEST_LDFLAGS := -Wl,--defsym=RW_FLASH_BUDGET=1024K -Wl,--defsym=RW_RAM_BUDGET=128K \
-                    -Wl,--defsym=RW_STACK_SIZE=15K
+                    -Wl,--defsym=RW_STACK_SIZE=14K
+# the unit suites' image reads no calibration section (the built-in image is in its code): the
+# whole 1 MiB is its flash
+ARM_UNIT_LDFLAGS := -Wl,--defsym=RW_CODE_FLASH=1024K
 
 # ---------------------------------------------------------------- generated headers
 GEN_REFS  := $(BUILD)/host/gen_refs
@@ -145,7 +150,7 @@ HIL_TOOL     := $(BUILD)/hil/rw_hil
 TOOLS        := $(BUILD)/host/fit_gt $(BUILD)/host/bench_model $(BUILD)/host/bench_nvm $(BUILD)/host/micro_pc \
                 $(BUILD)/host/noisy_trace
 
-.PHONY: all help test arm target-test target-test-build lint demo bench plots clean host-tests deps hil fuzz fuzz-cov \
+.PHONY: all help dbc test arm target-test target-test-build lint demo bench plots clean host-tests deps hil fuzz fuzz-cov \
         est-run print-host-tests print-inc-fw print-inc-host
 .DEFAULT_GOAL := all
 
@@ -311,7 +316,7 @@ ARM_TEST_OBJ := $(call obj,arm,$(UNIT_SRC) tests/target/main_target.c $(HAL_ARM_
 target-test-build: $(ARM_TEST_ELF)
 $(ARM_TEST_ELF): $(ARM_TEST_OBJ) $(LIB_FW_arm) $(LIB_HALSIM_arm) $(ARM_LD)
 	@mkdir -p $(@D)
-	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_TEST_LDFLAGS) $(filter %.o %.a,$^) -lgcc -o $@
+	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_TEST_LDFLAGS) $(ARM_UNIT_LDFLAGS) $(filter %.o %.a,$^) -lgcc -o $@
 
 # the estimator over the recorded study trace: target image (SysTick counts) and its host twin
 EST_RUN_ARM_OBJ := $(call obj,arm,tests/target/est_run.c $(HAL_ARM_SRC) firmware/arm/startup.c)
@@ -362,6 +367,11 @@ plots:
 	@bash tests/tools/ensure_deps.sh demo
 	@$(MAKE) --no-print-directory BUILD=$(BUILD) $(RINGSIM)
 	@bash tests/tools/plots.sh $(BUILD)
+
+# ringwear.dbc from its template (each per-cylinder message for cylinders 1..20; tests/sh/test_dbc.sh
+# checks the committed file is this)
+dbc:
+	$(PYTHON) host_sim/tools/gen_dbc.py host_sim/tools/ringwear.dbc.in ringwear.dbc 20
 
 clean:
 	rm -rf $(BUILD)

@@ -14,10 +14,14 @@ RW_FLASH_BUDGET = DEFINED(RW_FLASH_BUDGET) ? RW_FLASH_BUDGET : 128K;
 RW_RAM_BUDGET   = DEFINED(RW_RAM_BUDGET)   ? RW_RAM_BUDGET   : 32K;
 RW_STACK_SIZE   = DEFINED(RW_STACK_SIZE)   ? RW_STACK_SIZE   : 4K;
 
+/* RW_CODE_FLASH: the code's flash below the calibration sector (896 KiB); the unit-test image, which
+ * reads no calibration section, takes the whole 1 MiB (--defsym=RW_CODE_FLASH=1024K: its CAL region
+ * then lies past the chip and holds nothing) */
+RW_CODE_FLASH = DEFINED(RW_CODE_FLASH) ? RW_CODE_FLASH : 896K;
 MEMORY
 {
-    FLASH (rx)  : ORIGIN = 0x08000000, LENGTH = 896K
-    CAL   (r)   : ORIGIN = 0x080E0000, LENGTH = 128K
+    FLASH (rx)  : ORIGIN = 0x08000000, LENGTH = RW_CODE_FLASH
+    CAL   (r)   : ORIGIN = 0x08000000 + RW_CODE_FLASH, LENGTH = 128K
     RAM   (rwx) : ORIGIN = 0x20000000, LENGTH = 128K
 }
 

@@ -53,7 +53,7 @@ void rw_app_cfg_default(rw_app_cfg_t *cfg, const rw_cal_t *cal)
     cfg->engine_sa = RW_SA_ENGINE;
     cfg->pcyl_sa = RW_SA_ENGINE;
     cfg->e2e_max_delta = 3u;
-    cfg->use_fd = 0u;
+    cfg->n_cyl = 1u;
     cfg->rx_budget = 256u;
     /* time check: 10 % covers the cyclic speed variation of a diesel (a few %) and the speed change
      * between two EEC1 frames (100 ms) in a load step; 100 ms of phase covers the receive latency
@@ -83,7 +83,7 @@ static int cfg_ok(const rw_app_cfg_t *c)
            c->dm1_period_us <= 10000000u && c->wear_period_us <= 10000000u && c->sa != c->engine_sa &&
            c->sa != c->pcyl_sa && c->sa < RW_SA_NULL && c->engine_sa < RW_SA_NULL && c->pcyl_sa < RW_SA_NULL &&
            c->time_tol_pct >= 1u && c->time_tol_pct <= 50u && c->time_slack_us >= 1000u &&
-           c->time_slack_us <= 1000000u;
+           c->time_slack_us <= 1000000u && c->n_cyl >= 1u && c->n_cyl <= RW_APP_MAX_CYL;
 }
 
 static void app_count(rw_app_t *app, rw_diag_idx_t i)
@@ -106,7 +106,11 @@ static void app_reset(rw_app_t *app)
         b[i] = 0u;
     }
     for (i = 0u; i < (uint32_t)RW_FAULT_N; ++i) {
+        uint32_t c;
         app->t_fault_us[i] = RW_APP_NEVER;
+        for (c = 0u; c < RW_APP_MAX_CYL; ++c) {
+            app->cyl[c].t_fault_us[i] = RW_APP_NEVER;
+        }
     }
 }
 
@@ -127,14 +131,20 @@ rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can
         can->set_filters == NULL || can->get_bus == NULL || time->now_us == NULL) {
         return RW_E_ARG;
     }
-    if (!cfg_ok(cfg) || rw_est_init(&app->est, &cfg->est) != RW_OK) {
+    if (!cfg_ok(cfg)) {
         return RW_E_CONFIG;
+    }
+    for (i = 0u; i < cfg->n_cyl; ++i) {
+        if (rw_est_init(&app->cyl[i].est, &cfg->est) != RW_OK) {
+            return RW_E_CONFIG;
+        }
+        /* each cylinder's stream has its own data IDs (its PGNs) */
+        rw_e2e_rx_init(&app->cyl[i].e2e_pcyl, RW_DATAID_CYL(RW_PGN_PCYL_BASE, i), cfg->e2e_max_delta);
+        rw_e2e_rx_init(&app->cyl[i].e2e_pcyl_fd, RW_DATAID_CYL(RW_PGN_PCYL_FD_BASE, i), cfg->e2e_max_delta);
     }
     app->can = *can;
     app->time = *time;
     app->cfg = cfg;
-    rw_e2e_rx_init(&app->e2e_pcyl, RW_DATAID_PCYL, cfg->e2e_max_delta);
-    rw_e2e_rx_init(&app->e2e_pcyl_fd, RW_DATAID_PCYL_FD, cfg->e2e_max_delta);
     app->state = RW_STATE_WAIT_INPUT;
     app->t_start_us = app->time.now_us(app->time.ctx);
     app->next_status_us = app->t_start_us;
@@ -147,7 +157,8 @@ rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can
      * frame from a foreign node is counted rather than silently filtered */
     for (i = 0u; i < 4u; ++i) {
         filt[i].id = RW_J1939_ID(0u, pgns[i], 0u);
-        filt[i].mask = 0x03FFFF00u;
+        /* the pressure PGNs: the whole block of 32 (every cylinder; one not estimated is counted unknown) */
+        filt[i].mask = i < 2u ? 0x03FFE000u : 0x03FFFF00u;
         filt[i].ext = 1u;
         filt[i].pad_[0] = filt[i].pad_[1] = filt[i].pad_[2] = 0u;
     }
@@ -320,10 +331,10 @@ static uint8_t next_ctr(uint8_t *c)
 
 /*
  * Called once per completed 720-deg cycle, after the CYCLE
- * frame is queued.  Fills app->out from the estimator model's results of
+ * frame is queued.  Fills the cylinder's out from the estimator model's results of
  * that cycle (rw_est_cycle(): per-ring minimum film, peak asperity
  * load, mean friction power; the liner and ring wear table) and sets
- * app->out.valid = 1; RING frames are then queued at once and WEAR entries
+ * out.valid = 1; RING frames are then queued at once and WEAR entries
  * multiplexed every cfg->wear_period_us.  Without an attached model
  * (rw_est_attach) or before its first complete cycle the outputs stay
  * invalid and neither frame is sent.
@@ -335,42 +346,43 @@ static uint32_t lsb_to_pm(uint64_t lsb)
 }
 
 /* take the record and the estimator's table as the new base (see rw_app.h) */
-static void wear_rebase(rw_app_t *app)
+static void wear_rebase(rw_app_t *app, rw_app_cyl_t *c)
 {
-    const rw_est_model_t *m = app->est.model;
+    const rw_est_model_t *m = c->est.model;
     rw_wear_rec_t *rec = rw_svc_rec(app->svc);
     uint32_t j;
     if (rec == NULL) {
         return;
     }
-    app->svc_gen = app->svc->generation;
+    c->svc_gen = app->svc->generation;
     for (j = 0u; j < RW_APP_MAX_WEAR_BINS; ++j) {
-        app->base_liner_fm[j] = j < RW_WEAR_REC_BINS ? rec->liner_fm[(size_t)j * RW_WEAR_REC_SECTORS] : 0u;
+        c->base_liner_fm[j] = j < RW_WEAR_REC_BINS ? rec->liner_fm[(size_t)j * RW_WEAR_REC_SECTORS] : 0u;
     }
     for (j = 0u; j < RW_APP_MAX_RINGS; ++j) {
-        app->base_ring_fm[j] = j < RW_WEAR_REC_RINGS ? rec->ring_fm[j] : 0u;
-        app->est_ring_at_base[j] = (m != NULL && j < RW_CAL_RINGS) ? m->wear.ring_lsb[j] : 0u;
+        c->base_ring_fm[j] = j < RW_WEAR_REC_RINGS ? rec->ring_fm[j] : 0u;
+        c->est_ring_at_base[j] = (m != NULL && j < RW_CAL_RINGS) ? m->wear.ring_lsb[j] : 0u;
     }
     for (j = 0u; j < RW_WEAR_BINS; ++j) {
-        app->est_liner_at_base[j] = m != NULL ? m->wear.liner_lsb[j] : 0u;
+        c->est_liner_at_base[j] = m != NULL ? m->wear.liner_lsb[j] : 0u;
     }
 }
 
-static void rw_app_collect_outputs(rw_app_t *app)
+static void rw_app_collect_outputs(rw_app_t *app, rw_app_cyl_t *c)
 {
-    const rw_est_model_t *m = app->est.model; /* attached with rw_est_attach() after rw_app_init() */
+    const rw_est_model_t *m = c->est.model; /* attached with rw_est_attach() after rw_app_init() */
+    rw_app_outputs_t *out = &c->out;
     uint32_t r, j;
     if (m == NULL || !m->have_cycle) {
         return;
     }
     for (r = 0u; r < RW_APP_MAX_RINGS && r < RW_CAL_RINGS; ++r) {
-        app->out.ring[r].h_min_m = rw_est_cycle(m)[r].h_min_m; /* nominal film, negative in mixed lubrication (RING offset -100 um) */
-        app->out.ring[r].w_asp_max_n = rw_est_cycle(m)[r].w_asp_max_n;
-        app->out.ring[r].p_fric_mean_w = rw_est_cycle(m)[r].p_fric_mean_w;
-        app->out.ring_wear_pm[r] = lsb_to_pm(m->wear.ring_lsb[r]);
+        out->ring[r].h_min_m = rw_est_cycle(m)[r].h_min_m; /* nominal film, negative in mixed lubrication (RING offset -100 um) */
+        out->ring[r].w_asp_max_n = rw_est_cycle(m)[r].w_asp_max_n;
+        out->ring[r].p_fric_mean_w = rw_est_cycle(m)[r].p_fric_mean_w;
+        out->ring_wear_pm[r] = lsb_to_pm(m->wear.ring_lsb[r]);
     }
-    if (app->svc != NULL && app->svc->generation != app->svc_gen) {
-        wear_rebase(app); /* a service operation changed the record: it is the new base */
+    if (app->svc != NULL && app->svc->generation != c->svc_gen) {
+        wear_rebase(app, c); /* a service operation changed the record: it is the new base */
     }
     /* the liner table's bins merged to the frame's: the deepest of each group */
     for (j = 0u; j < RW_APP_MAX_WEAR_BINS; ++j) {
@@ -379,7 +391,7 @@ static void rw_app_collect_outputs(rw_app_t *app)
         for (b = j * RW_WEAR_BINS / RW_APP_MAX_WEAR_BINS; b < b1; ++b) {
             deepest = m->wear.liner_lsb[b] > deepest ? m->wear.liner_lsb[b] : deepest;
         }
-        app->out.liner_wear_pm[j] = lsb_to_pm(deepest);
+        out->liner_wear_pm[j] = lsb_to_pm(deepest);
     }
     if (app->svc != NULL) {
         /* the record (and what CAN reports) = base + the estimator's wear since the base;
@@ -389,17 +401,17 @@ static void rw_app_collect_outputs(rw_app_t *app)
             uint32_t b, b1 = (j + 1u) * RW_WEAR_BINS / RW_APP_MAX_WEAR_BINS;
             uint64_t deepest = 0u, fm;
             for (b = j * RW_WEAR_BINS / RW_APP_MAX_WEAR_BINS; b < b1; ++b) {
-                const uint64_t d = m->wear.liner_lsb[b] - app->est_liner_at_base[b];
+                const uint64_t d = m->wear.liner_lsb[b] - c->est_liner_at_base[b];
                 deepest = d > deepest ? d : deepest;
             }
-            fm = app->base_liner_fm[j] + deepest / 1000u;
+            fm = c->base_liner_fm[j] + deepest / 1000u;
             rec->liner_fm[(size_t)j * RW_WEAR_REC_SECTORS] = fm;
-            app->out.liner_wear_pm[j] = (uint32_t)((fm / RW_WEAR_FM_PER_PM) > UINT32_MAX ? UINT32_MAX : fm / RW_WEAR_FM_PER_PM);
+            out->liner_wear_pm[j] = (uint32_t)((fm / RW_WEAR_FM_PER_PM) > UINT32_MAX ? UINT32_MAX : fm / RW_WEAR_FM_PER_PM);
         }
         for (r = 0u; r < RW_APP_MAX_RINGS && r < RW_CAL_RINGS && r < RW_WEAR_REC_RINGS && rec != NULL; ++r) {
-            const uint64_t fm = app->base_ring_fm[r] + (m->wear.ring_lsb[r] - app->est_ring_at_base[r]) / 1000u;
+            const uint64_t fm = c->base_ring_fm[r] + (m->wear.ring_lsb[r] - c->est_ring_at_base[r]) / 1000u;
             rec->ring_fm[r] = fm;
-            app->out.ring_wear_pm[r] = (uint32_t)((fm / RW_WEAR_FM_PER_PM) > UINT32_MAX ? UINT32_MAX : fm / RW_WEAR_FM_PER_PM);
+            out->ring_wear_pm[r] = (uint32_t)((fm / RW_WEAR_FM_PER_PM) > UINT32_MAX ? UINT32_MAX : fm / RW_WEAR_FM_PER_PM);
         }
         if (rec != NULL) {
             rec->n_bins = (uint8_t)RW_APP_MAX_WEAR_BINS;
@@ -407,22 +419,23 @@ static void rw_app_collect_outputs(rw_app_t *app)
             rec->n_rings = (uint8_t)r;
         }
     }
-    app->out.n_rings = (uint8_t)r;
-    app->out.n_liner_bins = (uint8_t)RW_APP_MAX_WEAR_BINS;
-    app->out.valid = 1u;
+    out->n_rings = (uint8_t)r;
+    out->n_liner_bins = (uint8_t)RW_APP_MAX_WEAR_BINS;
+    out->valid = 1u;
 }
 
-static void queue_ring_outputs(rw_app_t *app)
+static void queue_ring_outputs(rw_app_t *app, rw_app_cyl_t *c)
 {
     uint32_t i;
     rw_can_frame_t f;
-    uint32_t n = app->out.n_rings > RW_APP_MAX_RINGS ? RW_APP_MAX_RINGS : app->out.n_rings;
-    /* cppcheck does not follow the writer of app->out (rw_app_collect_outputs) and takes it as zero */
+    uint32_t n = c->out.n_rings > RW_APP_MAX_RINGS ? RW_APP_MAX_RINGS : c->out.n_rings;
+    /* cppcheck does not follow the writer of c->out (rw_app_collect_outputs) and takes it as zero */
     // cppcheck-suppress knownConditionTrueFalse
     for (i = 0u; i < n; ++i) {
-        rw_msg_ring_t m = app->out.ring[i];
+        rw_msg_ring_t m = c->out.ring[i];
         m.ring = (uint8_t)i;
-        m.counter = next_ctr(&app->ctr_ring);
+        m.cyl = (uint8_t)(c - app->cyl);
+        m.counter = next_ctr(&c->ctr_ring);
         if (rw_proto_enc_ring(&m, app->sa, &f) == RW_OK) {
             txq_push(app, &f);
         }
@@ -436,54 +449,55 @@ static int fresh(uint64_t now, uint64_t t, uint8_t have, uint32_t timeout_us)
     return have && now >= t && now - t <= (uint64_t)timeout_us;
 }
 
-static void finish_cycle(rw_app_t *app, uint8_t incomplete, uint64_t now)
+static void finish_cycle(rw_app_t *app, rw_app_cyl_t *c, uint8_t incomplete, uint64_t now)
 {
     rw_msg_cycle_t m;
     rw_can_frame_t f;
-    app->cycle_count = (uint16_t)(app->cycle_count + 1u);
-    m.cycle = app->cycle_count;
-    m.p_max_raw = rw_proto_p_to_raw(app->cyc_p_max_pa);
-    m.p_max_crank_raw = rw_proto_crank_to_raw(app->cyc_p_max_deg);
+    c->cycle_count = (uint16_t)(c->cycle_count + 1u);
+    m.cycle = c->cycle_count;
+    m.p_max_raw = rw_proto_p_to_raw(c->cyc_p_max_pa);
+    m.p_max_crank_raw = rw_proto_crank_to_raw(c->cyc_p_max_deg);
     m.flags = incomplete ? RW_CYCLE_F_INCOMPLETE : 0u;
-    m.counter = next_ctr(&app->ctr_cycle);
-    rw_app_collect_outputs(app);
-    if (app->est.model != NULL && (app->est.model->plaus.flags & (RW_PLAUS_F_OOC | RW_PLAUS_F_NOWEAR)) ==
+    m.counter = next_ctr(&c->ctr_cycle);
+    m.cyl = (uint8_t)(c - app->cyl);
+    rw_app_collect_outputs(app, c);
+    if (c->est.model != NULL && (c->est.model->plaus.flags & (RW_PLAUS_F_OOC | RW_PLAUS_F_NOWEAR)) ==
                                       RW_PLAUS_F_OOC) {
         /* out of the validated range (docs/ESTIMATOR.md "Limits"), and not flagged: reported, its wear
          * credited by the conservative rule, its ring results sent (they are the estimate, the CYCLE bit
          * qualifies them); counted in est_ooc (rw_plaus_diag_t ooc) alike.  Each side it lies on raises
          * its DTC (a speed below the range and a peak above it: both) */
-        const uint8_t dir = app->est.model->plaus.ooc_dir;
+        const uint8_t dir = c->est.model->plaus.ooc_dir;
         m.flags |= RW_CYCLE_F_OOC;
         if ((dir & RW_PLAUS_OOC_BELOW) != 0u) {
-            app->t_fault_us[RW_FAULT_OOC_LOW] = now;
+            c->t_fault_us[RW_FAULT_OOC_LOW] = now;
         }
         if ((dir & RW_PLAUS_OOC_ABOVE) != 0u) {
-            app->t_fault_us[RW_FAULT_OOC_HIGH] = now;
+            c->t_fault_us[RW_FAULT_OOC_HIGH] = now;
         }
     }
-    if (app->est.model != NULL && (app->est.model->plaus.flags & RW_PLAUS_F_NOWEAR) != 0u) {
+    if (c->est.model != NULL && (c->est.model->plaus.flags & RW_PLAUS_F_NOWEAR) != 0u) {
         /* a flagged cycle (rw_plaus): it earned no wear; its ring results are not available and its
          * sensor faults go to DM1 */
-        const uint16_t pf = app->est.model->plaus.flags;
+        const uint16_t pf = c->est.model->plaus.flags;
         uint32_t k, r;
         m.flags |= RW_CYCLE_F_IMPLAUSIBLE;
         for (k = (uint32_t)RW_FAULT_PCYL_DEAD; k < RW_FAULT_PLAUS_END; ++k) {
             if ((pf & rw_fault_plaus[k - (uint32_t)RW_FAULT_PCYL_DEAD]) != 0u) {
-                app->t_fault_us[k] = now;
+                c->t_fault_us[k] = now;
             }
         }
         for (r = 0u; r < RW_APP_MAX_RINGS; ++r) {
-            app->out.ring[r].h_min_m = rw_nan_f32();
-            app->out.ring[r].w_asp_max_n = rw_nan_f32();
-            app->out.ring[r].p_fric_mean_w = rw_nan_f32();
+            c->out.ring[r].h_min_m = rw_nan_f32();
+            c->out.ring[r].w_asp_max_n = rw_nan_f32();
+            c->out.ring[r].p_fric_mean_w = rw_nan_f32();
         }
     }
     if (rw_proto_enc_cycle(&m, app->sa, &f) == RW_OK) {
         txq_push(app, &f);
     }
-    if (app->out.valid) {
-        queue_ring_outputs(app);
+    if (c->out.valid) {
+        queue_ring_outputs(app, c);
     }
 }
 
@@ -508,13 +522,13 @@ static void finish_cycle(rw_app_t *app, uint8_t incomplete, uint64_t now)
  * frame, or a pressure timeout, costs 0.4 s of wear at the default slack).  Advances of
  * 360 deg or more (behind) are left to the estimator's order rule.
  * @return 1 pass, 2 take as a new chain (resynchronise first; earns nothing), 0 drop. */
-static int time_check(rw_app_t *app, float crank, uint64_t t_us, uint64_t now)
+static int time_check(rw_app_t *app, rw_app_cyl_t *c, float crank, uint64_t t_us, uint64_t now)
 {
-    const rw_app_cfg_t *c = app->cfg;
+    const rw_app_cfg_t *cf = app->cfg;
     const float rate_deg_per_us = 6.0e-6f * app->speed_rpm;
-    const float tol = (float)c->time_tol_pct * 0.01f;
-    const float lim = rate_deg_per_us * (float)c->time_slack_us;
-    const uint64_t dt_us = t_us >= app->tc_last_us ? t_us - app->tc_last_us : 0u;
+    const float tol = (float)cf->time_tol_pct * 0.01f;
+    const float lim = rate_deg_per_us * (float)cf->time_slack_us;
+    const uint64_t dt_us = t_us >= c->tc_last_us ? t_us - c->tc_last_us : 0u;
     float adv;
     float exp_deg;
     float ph;
@@ -524,79 +538,79 @@ static int time_check(rw_app_t *app, float crank, uint64_t t_us, uint64_t now)
     }
     if (app->bench_until_us != 0u || (app->svc != NULL && rw_svc_bench(app->svc, now))) {
         app_count(app, RW_DIAG_SAMPLE_BENCH);
-        app->tc_have = 0u;
+        c->tc_have = 0u;
         return 1;
     }
     /* what a sample the estimator takes makes the state (time_commit); a rejected one changes nothing */
-    app->tc_pend_phase_deg = app->tc_phase_deg;
-    app->tc_pend_adv_deg = app->tc_prob_adv_deg;
-    app->tc_pend_exp_deg = app->tc_prob_exp_deg;
-    app->tc_pend_prob = app->tc_prob;
-    if (!app->tc_have) {
+    c->tc_pend_phase_deg = c->tc_phase_deg;
+    c->tc_pend_adv_deg = c->tc_prob_adv_deg;
+    c->tc_pend_exp_deg = c->tc_prob_exp_deg;
+    c->tc_pend_prob = c->tc_prob;
+    if (!c->tc_have) {
         /* a new stream.  The first after the power-up earns at once; one after a pressure timeout
          * or the end of bench mode starts on probation, or a flood paused for a timeout now and
          * then would start every burst afresh with a slack's worth of free advance */
-        app->tc_have = 1u;
-        app->tc_last_us = t_us;
-        app->tc_phase_deg = app->tc_pend_phase_deg = 0.0f;
-        app->tc_prob_adv_deg = app->tc_pend_adv_deg = 0.0f;
-        app->tc_prob_exp_deg = app->tc_pend_exp_deg = 0.0f;
-        app->tc_prob = app->tc_pend_prob = app->tc_started;
-        app->tc_started = 1u;
-        return app->tc_prob ? 2 : 1;
+        c->tc_have = 1u;
+        c->tc_last_us = t_us;
+        c->tc_phase_deg = c->tc_pend_phase_deg = 0.0f;
+        c->tc_prob_adv_deg = c->tc_pend_adv_deg = 0.0f;
+        c->tc_prob_exp_deg = c->tc_pend_exp_deg = 0.0f;
+        c->tc_prob = c->tc_pend_prob = c->tc_started;
+        c->tc_started = 1u;
+        return c->tc_prob ? 2 : 1;
     }
-    if (!app->est.have_last) {
+    if (!c->est.have_last) {
         /* no reference angle (the estimator took nothing since the stream began or since a
          * resynchronisation): this sample becomes it; on probation it stays a chain start, so
          * samples the estimator rejects cannot end a probation */
-        return app->tc_prob ? 2 : 1;
+        return c->tc_prob ? 2 : 1;
     }
-    adv = crank - app->est.last_deg;
+    adv = crank - c->est.last_deg;
     if (adv < 0.0f) {
         adv += 720.0f;
     }
     if (!(adv > 0.0f) || adv >= 360.0f) {
-        return app->tc_prob ? 2 : 1; /* repeated or behind: the estimator rejects it */
+        return c->tc_prob ? 2 : 1; /* repeated or behind: the estimator rejects it */
     }
     exp_deg = rate_deg_per_us * (float)dt_us;
-    if (app->tc_prob) {
+    if (c->tc_prob) {
         float d;
-        app->tc_pend_adv_deg += adv;
-        app->tc_pend_exp_deg += exp_deg;
-        d = app->tc_pend_adv_deg - app->tc_pend_exp_deg;
+        c->tc_pend_adv_deg += adv;
+        c->tc_pend_exp_deg += exp_deg;
+        d = c->tc_pend_adv_deg - c->tc_pend_exp_deg;
         d = d < 0.0f ? -d : d;
-        if (d > tol * app->tc_pend_exp_deg + lim) { /* off: the probation starts again here */
-            app->tc_pend_adv_deg = 0.0f;
-            app->tc_pend_exp_deg = 0.0f;
-        } else if (app->tc_pend_exp_deg >= 4.0f * lim && d <= tol * app->tc_pend_exp_deg + 0.5f * lim) {
-            app->tc_pend_prob = 0u; /* proven: the samples after this one earn again */
-            app->tc_pend_phase_deg = 0.0f;
+        if (d > tol * c->tc_pend_exp_deg + lim) { /* off: the probation starts again here */
+            c->tc_pend_adv_deg = 0.0f;
+            c->tc_pend_exp_deg = 0.0f;
+        } else if (c->tc_pend_exp_deg >= 4.0f * lim && d <= tol * c->tc_pend_exp_deg + 0.5f * lim) {
+            c->tc_pend_prob = 0u; /* proven: the samples after this one earn again */
+            c->tc_pend_phase_deg = 0.0f;
         }
         return 2;
     }
     leak = exp_deg * tol;
-    ph = app->tc_phase_deg + adv - exp_deg;
+    ph = c->tc_phase_deg + adv - exp_deg;
     ph = ph > 0.0f ? (ph > leak ? ph - leak : 0.0f) : (ph < -leak ? ph + leak : 0.0f);
-    if (ph <= lim && ph >= -lim && (adv <= c->est.max_step_deg || adv <= exp_deg + leak + c->est.max_step_deg)) {
-        app->tc_pend_phase_deg = ph;
+    if (ph <= lim && ph >= -lim && (adv <= cf->est.max_step_deg || adv <= exp_deg + leak + cf->est.max_step_deg)) {
+        c->tc_pend_phase_deg = ph;
         return 1;
     }
     /* dropped, and the stream is on probation from here: once a sample was off, a later one that
      * looks right may be a whole revolution ahead (the angle is known modulo 720 deg only) */
-    app->tc_prob = 1u;
-    app->tc_prob_adv_deg = 0.0f;
-    app->tc_prob_exp_deg = 0.0f;
+    c->tc_prob = 1u;
+    c->tc_prob_adv_deg = 0.0f;
+    c->tc_prob_exp_deg = 0.0f;
     return 0;
 }
 
 /* the sample time_check passed was taken by the estimator: it is the new reference */
-static void time_commit(rw_app_t *app, uint64_t t_us)
+static void time_commit(rw_app_cyl_t *c, uint64_t t_us)
 {
-    app->tc_phase_deg = app->tc_pend_phase_deg;
-    app->tc_prob_adv_deg = app->tc_pend_adv_deg;
-    app->tc_prob_exp_deg = app->tc_pend_exp_deg;
-    app->tc_prob = app->tc_pend_prob;
-    app->tc_last_us = t_us;
+    c->tc_phase_deg = c->tc_pend_phase_deg;
+    c->tc_prob_adv_deg = c->tc_pend_adv_deg;
+    c->tc_prob_exp_deg = c->tc_pend_exp_deg;
+    c->tc_prob = c->tc_pend_prob;
+    c->tc_last_us = t_us;
 }
 
 rw_status_t rw_app_bench_test(rw_app_t *app, uint32_t seconds)
@@ -608,7 +622,9 @@ rw_status_t rw_app_bench_test(rw_app_t *app, uint32_t seconds)
     }
     now = app->time.now_us(app->time.ctx);
     app->bench_until_us = seconds == 0u ? 0u : now + (uint64_t)seconds * 1000000u;
-    app->tc_have = 0u;
+    for (now = 0u; now < RW_APP_MAX_CYL; ++now) {
+        app->cyl[now].tc_have = 0u;
+    }
     return RW_OK;
 #else
     (void)app;
@@ -617,7 +633,7 @@ rw_status_t rw_app_bench_test(rw_app_t *app, uint32_t seconds)
 #endif
 }
 
-static void push_samples(rw_app_t *app, const rw_msg_pcyl_t *m, uint64_t t_us, uint64_t now)
+static void push_samples(rw_app_t *app, rw_app_cyl_t *c, const rw_msg_pcyl_t *m, uint64_t t_us, uint64_t now)
 {
     uint32_t i;
     int speed_ok = fresh(now, app->t_speed_us, app->have_speed, app->cfg->speed_timeout_us);
@@ -638,45 +654,45 @@ static void push_samples(rw_app_t *app, const rw_msg_pcyl_t *m, uint64_t t_us, u
         }
         crank = rw_msg_pcyl_crank_deg(m, i);
         p = rw_proto_p_from_raw(m->p_raw[i]);
-        tc = time_check(app, crank, t_us, now);
+        tc = time_check(app, c, crank, t_us, now);
         if (tc != 1) {
             app_count(app, RW_DIAG_SAMPLE_TIME); /* a probation sample earns nothing either */
-            app->t_fault_us[RW_FAULT_TIME] = now;
-            rw_est_mark_cycle(&app->est, RW_PLAUS_F_CRANK); /* the cycle in progress: a crank jump */
+            c->t_fault_us[RW_FAULT_TIME] = now;
+            rw_est_mark_cycle(&c->est, RW_PLAUS_F_CRANK); /* the cycle in progress: a crank jump */
             rw_svc_event(app->svc, RW_EV_FAULT, RW_EV_FAULT_TIME, 0u, app->diag[RW_DIAG_SAMPLE_TIME]);
             if (tc == 0) {
                 continue;
             }
-            rw_est_resync(&app->est);
+            rw_est_resync(&c->est);
         }
-        prev = app->est.last_deg;
-        had_last = app->est.have_last;
-        gap_before = app->est.cycle_gap;
-        if (rw_est_push_sample(&app->est, crank, p, app->speed_rpm) != RW_OK) {
-            app->t_fault_us[RW_FAULT_INPUT] = now;
+        prev = c->est.last_deg;
+        had_last = c->est.have_last;
+        gap_before = c->est.cycle_gap;
+        if (rw_est_push_sample(&c->est, crank, p, app->speed_rpm) != RW_OK) {
+            c->t_fault_us[RW_FAULT_INPUT] = now;
             continue;
         }
-        time_commit(app, t_us);
+        time_commit(c, t_us);
         if (had_last && crank < prev) { /* the estimator's wrap rule: a cycle completed */
             float adv = crank - prev + 720.0f;
-            finish_cycle(app, (uint8_t)(gap_before || adv > app->cfg->est.max_step_deg), now);
-            app->cyc_p_max_pa = p;
-            app->cyc_p_max_deg = crank;
-        } else if (!had_last || p > app->cyc_p_max_pa) {
-            app->cyc_p_max_pa = p;
-            app->cyc_p_max_deg = crank;
+            finish_cycle(app, c, (uint8_t)(gap_before || adv > app->cfg->est.max_step_deg), now);
+            c->cyc_p_max_pa = p;
+            c->cyc_p_max_deg = crank;
+        } else if (!had_last || p > c->cyc_p_max_pa) {
+            c->cyc_p_max_pa = p;
+            c->cyc_p_max_deg = crank;
         }
     }
 }
 
-static void rx_pcyl(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
+static void rx_pcyl(rw_app_t *app, rw_app_cyl_t *c, const rw_can_frame_t *f, uint64_t now)
 {
     rw_msg_pcyl_t m;
     rw_e2e_rx_t *rx;
     rw_status_t st = rw_proto_dec_pcyl(f, &m);
     rw_e2e_result_t r;
-    int fd = RW_J1939_PGN(f->id) == RW_PGN_PCYL_FD;
-    rx = fd ? &app->e2e_pcyl_fd : &app->e2e_pcyl;
+    int fd = (RW_J1939_PGN(f->id) & ~RW_PGN_CYL_MASK) == RW_PGN_PCYL_FD_BASE;
+    rx = fd ? &c->e2e_pcyl_fd : &c->e2e_pcyl;
     if (st == RW_E_RANGE) {
         app_count(app, RW_DIAG_DLC_ERROR);
         return;
@@ -685,7 +701,7 @@ static void rx_pcyl(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         /* a good CRC with a bad field is a sender bug, a bad CRC is corruption */
         if (rw_e2e_crc(rx->data_id, f->data, f->len) != f->data[0] || (f->data[1] & 0x0Fu) >= 15u) {
             app_count(app, RW_DIAG_E2E_ERROR);
-            app->t_fault_us[RW_FAULT_PCYL_E2E] = now;
+            c->t_fault_us[RW_FAULT_PCYL_E2E] = now;
         } else {
             app_count(app, RW_DIAG_FIELD_ERROR);
         }
@@ -698,26 +714,26 @@ static void rx_pcyl(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
     }
     if (r == RW_E2E_WRONG_SEQUENCE) {
         app_count(app, RW_DIAG_E2E_WRONG_SEQ);
-        app->t_fault_us[RW_FAULT_PCYL_E2E] = now;
+        c->t_fault_us[RW_FAULT_PCYL_E2E] = now;
         return;
     }
     if (r != RW_E2E_OK) {
         app_count(app, RW_DIAG_E2E_ERROR);
-        app->t_fault_us[RW_FAULT_PCYL_E2E] = now;
+        c->t_fault_us[RW_FAULT_PCYL_E2E] = now;
         return;
     }
     app_count_n(app, RW_DIAG_E2E_LOST, rx->lost);
     app_count(app, RW_DIAG_PCYL_OK);
-    if (app->pcyl_lost && now > app->t_pcyl_us) {
+    if (c->pcyl_lost && now > c->t_pcyl_us) {
         /* pressure back after a timeout: the liner wall went on for the time without samples */
-        rw_est_lt_pause(&app->est, (float)(now - app->t_pcyl_us) * 1e-6f);
+        rw_est_lt_pause(&c->est, (float)(now - c->t_pcyl_us) * 1e-6f);
     }
-    app->t_pcyl_us = now;
-    app->have_pcyl = 1u;
-    app->pcyl_lost = 0u;
+    c->t_pcyl_us = now;
+    c->have_pcyl = 1u;
+    c->pcyl_lost = 0u;
     /* the frame's receive time (HAL timestamp, the same clock as now) for the time check; a
      * missing or future stamp counts as received now */
-    push_samples(app, &m, (f->t_us != 0u && f->t_us <= now) ? f->t_us : now, now);
+    push_samples(app, c, &m, (f->t_us != 0u && f->t_us <= now) ? f->t_us : now, now);
 }
 
 static void queue_status(rw_app_t *app, uint64_t now);
@@ -726,7 +742,9 @@ static void queue_dm1(rw_app_t *app);
 static void rx_request(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
 {
     uint32_t pgn;
+    uint32_t base = 0u;
     uint8_t da;
+    uint8_t cyl = 0u;
     rw_status_t st = rw_proto_dec_request(f, &pgn, &da);
     if (st == RW_E_RANGE) {
         app_count(app, RW_DIAG_DLC_ERROR);
@@ -751,12 +769,14 @@ static void rx_request(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         queue_status(app, now);
     } else if (pgn == RW_PGN_DIAG) {
         app->diag_idx = 0u;
+        app->diag_cyl = 0u;
         app->diag_burst = 1u;
     } else if (pgn == RW_PGN_DM1) {
         queue_dm1(app);
-    } else if (pgn == RW_PGN_WEAR) {
-        app->wear_idx = 0u;
-        app->wear_burst = app->out.valid;
+    } else if (rw_pgn_cyl_split(pgn, &base, &cyl) && base == RW_PGN_WEAR_BASE && cyl < app->cfg->n_cyl) {
+        /* that cylinder's table as a burst (when it exists) */
+        app->cyl[cyl].wear_idx = 0u;
+        app->cyl[cyl].wear_burst = app->cyl[cyl].out.valid;
     } else if (da == app->sa) {
         /* not supported, asked of us: a NACK (PGN 59392 to global, the requester's address in it;
          * J1939-21 5.4.4); a global request for it is not answered (J1939-21 5.4.2) */
@@ -792,6 +812,9 @@ static void rx_error_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
 static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
 {
     uint32_t pgn;
+    uint32_t base = 0u;
+    uint8_t cyl = 0u;
+    int pcyl;
     app_count(app, RW_DIAG_RX_FRAMES);
     if ((f->flags & RW_CAN_F_ERR) != 0u) {
         rx_error_frame(app, f, now);
@@ -814,11 +837,14 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
         rw_svc_rx(app->svc, f, now);
         return;
     }
-    if (pgn != RW_PGN_PCYL && pgn != RW_PGN_PCYL_FD && pgn != RW_PGN_EEC1 && pgn != RW_PGN_ET1 && pgn != RW_PGN_IC1) {
+    /* a cylinder's pressure: of one the ECU estimates (a cylinder beyond n_cyl is not ours) */
+    pcyl = rw_pgn_cyl_split(pgn, &base, &cyl) && (base == RW_PGN_PCYL_BASE || base == RW_PGN_PCYL_FD_BASE) &&
+           cyl < app->cfg->n_cyl;
+    if (!pcyl && pgn != RW_PGN_EEC1 && pgn != RW_PGN_ET1 && pgn != RW_PGN_IC1) {
         app_count(app, RW_DIAG_UNKNOWN);
         return;
     }
-    if (RW_J1939_SA(f->id) != ((pgn == RW_PGN_PCYL || pgn == RW_PGN_PCYL_FD) ? app->cfg->pcyl_sa : app->cfg->engine_sa)) {
+    if (RW_J1939_SA(f->id) != (pcyl ? app->cfg->pcyl_sa : app->cfg->engine_sa)) {
         app_count(app, RW_DIAG_FOREIGN_SA);
         return;
     }
@@ -842,7 +868,9 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
             app->p_boost_pa = m.boost_pa;
             app->t_ic1_us = now;
             app->have_ic1 = 1u;
-            rw_est_set_charge(&app->est, m.boost_pa + RW_APP_P_AMBIENT_PA);
+            for (cyl = 0u; cyl < app->cfg->n_cyl; ++cyl) {
+                rw_est_set_charge(&app->cyl[cyl].est, m.boost_pa + RW_APP_P_AMBIENT_PA);
+            }
         }
     } else if (pgn == RW_PGN_ET1) {
         rw_msg_et1_t m;
@@ -869,16 +897,50 @@ static void rx_frame(rw_app_t *app, const rw_can_frame_t *f, uint64_t now)
             }
         }
     } else {
-        rx_pcyl(app, f, now);
+        rx_pcyl(app, &app->cyl[cyl], f, now);
     }
 }
 
 /* ------------------------------------------------------------ supervision */
 
+static int event_at(const rw_app_t *app, uint64_t t, uint64_t now)
+{
+    return t != RW_APP_NEVER && now >= t && now - t <= (uint64_t)app->cfg->fault_window_us;
+}
+
 static int event_active(const rw_app_t *app, rw_fault_t k, uint64_t now)
 {
-    uint64_t t = app->t_fault_us[k];
-    return t != RW_APP_NEVER && now >= t && now - t <= (uint64_t)app->cfg->fault_window_us;
+    return event_at(app, app->t_fault_us[k], now);
+}
+
+/* one cylinder's pressure stream: timeout, staleness, its event faults (RW_FAULTS_CYL) */
+static void supervise_cyl(rw_app_t *app, rw_app_cyl_t *c, int turning, uint64_t up, uint64_t now)
+{
+    const rw_app_cfg_t *cf = app->cfg;
+    const int pcyl_ok = fresh(now, c->t_pcyl_us, c->have_pcyl, cf->pcyl_timeout_us);
+    uint32_t act = 0u;
+    uint32_t k;
+    uint8_t st;
+    /* a timeout resynchronises the estimator's crank phase */
+    if (c->have_pcyl && !pcyl_ok && !c->pcyl_lost) {
+        c->pcyl_lost = 1u;
+        rw_est_resync(&c->est);
+        c->tc_have = 0u; /* the time check restarts with the next sample */
+    }
+    st = (uint8_t)(!pcyl_ok && (c->have_pcyl || turning) && up > cf->pcyl_timeout_us);
+    if (st && !c->pcyl_stale) {
+        app_count(app, RW_DIAG_PCYL_STALE);
+    }
+    c->pcyl_stale = st;
+    if (c->pcyl_stale) {
+        act |= 1u << RW_FAULT_PCYL_STALE;
+    }
+    for (k = 0u; k < (uint32_t)RW_FAULT_N; ++k) {
+        if ((RW_FAULTS_CYL & (1u << k)) != 0u && k != (uint32_t)RW_FAULT_PCYL_STALE && event_at(app, c->t_fault_us[k], now)) {
+            act |= 1u << k;
+        }
+    }
+    c->faults_active = act;
 }
 
 static void supervise(rw_app_t *app, uint64_t now)
@@ -887,7 +949,7 @@ static void supervise(rw_app_t *app, uint64_t now)
     rw_can_bus_t bus;
     uint32_t act = 0u;
     uint32_t k;
-    int pcyl_ok = fresh(now, app->t_pcyl_us, app->have_pcyl, c->pcyl_timeout_us);
+    int pcyl_ok = 0; /* some cylinder's pressure is fresh */
     int speed_ok = fresh(now, app->t_speed_us, app->have_speed, c->speed_timeout_us);
     int et1_ok = fresh(now, app->t_et1_us, app->have_et1, c->et1_timeout_us);
     int cool_ok = fresh(now, app->t_et1_cool_us, app->have_et1_cool, c->et1_timeout_us);
@@ -912,17 +974,12 @@ static void supervise(rw_app_t *app, uint64_t now)
             app->bus_state = bus.state;
         }
     }
-    /* pressure: a timeout resynchronises the estimator's crank phase */
-    if (app->have_pcyl && !pcyl_ok && !app->pcyl_lost) {
-        app->pcyl_lost = 1u;
-        rw_est_resync(&app->est);
-        app->tc_have = 0u; /* the time check restarts with the next sample */
+    /* pressure, per cylinder: their faults join the ECU's */
+    for (k = 0u; k < c->n_cyl; ++k) {
+        supervise_cyl(app, &app->cyl[k], turning, up, now);
+        act |= app->cyl[k].faults_active;
+        pcyl_ok |= fresh(now, app->cyl[k].t_pcyl_us, app->cyl[k].have_pcyl, c->pcyl_timeout_us);
     }
-    st = (uint8_t)(!pcyl_ok && (app->have_pcyl || turning) && up > c->pcyl_timeout_us);
-    if (st && !app->pcyl_stale) {
-        app_count(app, RW_DIAG_PCYL_STALE);
-    }
-    app->pcyl_stale = st;
     st = (uint8_t)(!speed_ok && up > c->speed_timeout_us);
     if (st && !app->speed_stale) {
         app_count(app, RW_DIAG_SPEED_STALE);
@@ -939,14 +996,18 @@ static void supervise(rw_app_t *app, uint64_t now)
         app->et1_cool_stale = stc;
     }
     app->et1_stale = st;
-    rw_est_set_temps(&app->est, cool_ok ? app->t_coolant_k : rw_nan_f32(), et1_ok ? app->t_oil_k : rw_nan_f32());
-    if (app->have_ic1 && !fresh(now, app->t_ic1_us, app->have_ic1, c->ic1_timeout_us)) {
-        app->have_ic1 = 0u; /* stale: the gain check falls back to the level's range */
-        rw_est_set_charge(&app->est, rw_nan_f32());
-    }
-
-    if (app->pcyl_stale) {
-        act |= 1u << RW_FAULT_PCYL_STALE;
+    {
+        const int ic1_stale = app->have_ic1 && !fresh(now, app->t_ic1_us, app->have_ic1, c->ic1_timeout_us);
+        if (ic1_stale) {
+            app->have_ic1 = 0u; /* stale: the gain check falls back to the level's range */
+        }
+        for (k = 0u; k < c->n_cyl; ++k) {
+            rw_est_set_temps(&app->cyl[k].est, cool_ok ? app->t_coolant_k : rw_nan_f32(),
+                             et1_ok ? app->t_oil_k : rw_nan_f32());
+            if (ic1_stale) {
+                rw_est_set_charge(&app->cyl[k].est, rw_nan_f32());
+            }
+        }
     }
     if (app->speed_stale) {
         act |= 1u << RW_FAULT_SPEED;
@@ -960,17 +1021,8 @@ static void supervise(rw_app_t *app, uint64_t now)
     if (app->bus_state != (uint8_t)RW_CAN_STATE_ACTIVE || event_active(app, RW_FAULT_BUS, now)) {
         act |= 1u << RW_FAULT_BUS;
     }
-    if (event_active(app, RW_FAULT_PCYL_E2E, now)) {
-        act |= 1u << RW_FAULT_PCYL_E2E;
-    }
     if (event_active(app, RW_FAULT_RX_OVFL, now)) {
         act |= 1u << RW_FAULT_RX_OVFL;
-    }
-    if (event_active(app, RW_FAULT_INPUT, now)) {
-        act |= 1u << RW_FAULT_INPUT;
-    }
-    if (event_active(app, RW_FAULT_TIME, now)) {
-        act |= 1u << RW_FAULT_TIME;
     }
     if (rw_svc_fault(app->svc)) {
         act |= 1u << RW_FAULT_NVM;
@@ -980,12 +1032,6 @@ static void supervise(rw_app_t *app, uint64_t now)
     }
     if (rw_svc_events_unacked(app->svc) != 0u) {
         act |= 1u << RW_FAULT_EVENTS;
-    }
-    /* the plausibility's and the out-of-calibration faults: events of the last window */
-    for (k = (uint32_t)RW_FAULT_PCYL_DEAD; k <= (uint32_t)RW_FAULT_OOC_LOW; ++k) {
-        if (event_active(app, (rw_fault_t)k, now)) {
-            act |= 1u << k;
-        }
     }
     for (k = 0u; k < (uint32_t)RW_FAULT_N; ++k) {
         if ((act & (1u << k)) != 0u && (app->faults_active & (1u << k)) == 0u && app->fault_oc[k] < 126u) {
@@ -1018,7 +1064,12 @@ static void queue_status(rw_app_t *app, uint64_t now)
     rw_can_frame_t f;
     const rw_app_cfg_t *c = app->cfg;
     uint8_t fl = app->bus_flags;
-    if (fresh(now, app->t_pcyl_us, app->have_pcyl, c->pcyl_timeout_us)) {
+    uint32_t k, n_fresh = 0u, n_valid = 0u;
+    for (k = 0u; k < c->n_cyl; ++k) {
+        n_fresh += fresh(now, app->cyl[k].t_pcyl_us, app->cyl[k].have_pcyl, c->pcyl_timeout_us) ? 1u : 0u;
+        n_valid += app->cyl[k].out.valid ? 1u : 0u;
+    }
+    if (n_fresh == c->n_cyl) { /* every cylinder's */
         fl |= RW_STATUS_F_PCYL_FRESH;
     }
     if (fresh(now, app->t_speed_us, app->have_speed, c->speed_timeout_us)) {
@@ -1028,7 +1079,7 @@ static void queue_status(rw_app_t *app, uint64_t now)
         fresh(now, app->t_et1_cool_us, app->have_et1_cool, c->et1_timeout_us)) {
         fl |= RW_STATUS_F_ET1_FRESH; /* both temperatures */
     }
-    if (app->out.valid) {
+    if (n_valid == c->n_cyl) {
         fl |= RW_STATUS_F_OUTPUTS_VALID;
     }
     if (app->bus_state == (uint8_t)RW_CAN_STATE_WARNING) {
@@ -1037,7 +1088,8 @@ static void queue_status(rw_app_t *app, uint64_t now)
     if (app->bus_state >= (uint8_t)RW_CAN_STATE_PASSIVE) {
         fl |= RW_STATUS_F_BUS_PASSIVE;
     }
-    m.crank_raw = app->est.have_last ? rw_proto_crank_to_raw(app->est.last_deg) : RW_PROTO_U16_NA;
+    /* cylinder 1's crank angle (each cylinder's PCYL carries its own, PROTOCOL.md "Cylinders") */
+    m.crank_raw = app->cyl[0].est.have_last ? rw_proto_crank_to_raw(app->cyl[0].est.last_deg) : RW_PROTO_U16_NA;
     m.speed_raw = app->have_speed ? rw_proto_rpm_to_raw(app->speed_rpm) : RW_PROTO_U16_NA;
     m.state = app->state;
     m.flags = fl;
@@ -1080,18 +1132,29 @@ static void queue_diag(rw_app_t *app)
 {
     rw_msg_diag_t m;
     rw_can_frame_t f;
+    const uint32_t n_cyl = app->cfg->n_cyl;
+    const int per_cyl = rw_app_diag_per_cyl(app->diag_idx);
     m.index = app->diag_idx;
-    m.value = rw_app_diag_value(app, app->diag_idx);
+    m.cyl = per_cyl ? app->diag_cyl : RW_DIAG_CYL_ECU;
+    m.value = rw_app_diag_value_cyl(app, app->diag_cyl, app->diag_idx);
     m.counter = next_ctr(&app->ctr_diag);
-    m.pad_[0] = m.pad_[1] = 0u;
-    /* next index: the app counters, then the estimator's */
+    m.pad_ = 0u;
+    /* next index: the app counters, then the estimator's and the plausibility's blocks of cylinder 1,
+     * of cylinder 2, ... */
     if (app->diag_idx + 1u == (uint32_t)RW_DIAG_N_APP) {
         app->diag_idx = (uint8_t)RW_DIAG_EST_SAMPLES_OK;
+        app->diag_cyl = 0u;
     } else if (app->diag_idx + 1u == (uint32_t)RW_DIAG_N_EST) {
         app->diag_idx = (uint8_t)RW_DIAG_PLAUS_CYCLES;
     } else if (app->diag_idx + 1u >= (uint32_t)RW_DIAG_N_ALL) {
-        app->diag_idx = 0u;
-        app->diag_burst = 0u;
+        if ((uint32_t)app->diag_cyl + 1u < n_cyl) {
+            app->diag_cyl++;
+            app->diag_idx = (uint8_t)RW_DIAG_EST_SAMPLES_OK;
+        } else {
+            app->diag_idx = 0u;
+            app->diag_cyl = 0u;
+            app->diag_burst = 0u;
+        }
     } else {
         app->diag_idx++;
     }
@@ -1100,35 +1163,37 @@ static void queue_diag(rw_app_t *app)
     }
 }
 
-static void queue_wear(rw_app_t *app)
+static void queue_wear(rw_app_t *app, rw_app_cyl_t *c)
 {
     rw_msg_wear_t m;
     rw_can_frame_t f;
-    uint32_t nb = app->out.n_liner_bins > RW_APP_MAX_WEAR_BINS ? RW_APP_MAX_WEAR_BINS : app->out.n_liner_bins;
-    uint32_t nr = app->out.n_rings > RW_APP_MAX_RINGS ? RW_APP_MAX_RINGS : app->out.n_rings;
-    uint32_t i = app->wear_idx;
+    uint32_t nb = c->out.n_liner_bins > RW_APP_MAX_WEAR_BINS ? RW_APP_MAX_WEAR_BINS : c->out.n_liner_bins;
+    uint32_t nr = c->out.n_rings > RW_APP_MAX_RINGS ? RW_APP_MAX_RINGS : c->out.n_rings;
+    uint32_t i = c->wear_idx;
     if (nb + nr == 0u) {
         return;
     }
     if (i >= nb + nr) {
         i = 0u;
     }
-    // cppcheck-suppress knownConditionTrueFalse ; app->out is written by rw_app_collect_outputs
+    // cppcheck-suppress knownConditionTrueFalse ; c->out is written by rw_app_collect_outputs
     if (i < nb) {
         m.table = RW_WEAR_TABLE_LINER;
         m.index = (uint8_t)i;
         m.size = (uint8_t)nb;
-        m.wear_raw = app->out.liner_wear_pm[i];
+        m.wear_raw = c->out.liner_wear_pm[i];
     } else {
         m.table = RW_WEAR_TABLE_RING;
         m.index = (uint8_t)(i - nb);
         m.size = (uint8_t)nr;
-        m.wear_raw = app->out.ring_wear_pm[i - nb];
+        m.wear_raw = c->out.ring_wear_pm[i - nb];
     }
-    m.counter = next_ctr(&app->ctr_wear);
-    app->wear_idx = (uint8_t)((i + 1u) % (nb + nr));
-    if (app->wear_idx == 0u) {
-        app->wear_burst = 0u;
+    m.counter = next_ctr(&c->ctr_wear);
+    m.cyl = (uint8_t)(c - app->cyl);
+    m.pad_[0] = m.pad_[1] = m.pad_[2] = 0u;
+    c->wear_idx = (uint8_t)((i + 1u) % (nb + nr));
+    if (c->wear_idx == 0u) {
+        c->wear_burst = 0u;
     }
     if (rw_proto_enc_wear(&m, app->sa, &f) == RW_OK) {
         txq_push(app, &f);
@@ -1160,8 +1225,30 @@ static void schedule(rw_app_t *app, uint64_t now)
     if (due(&app->next_dm1_us, now, c->dm1_period_us)) {
         queue_dm1(app);
     }
-    if (app->out.valid && (due(&app->next_wear_us, now, c->wear_period_us) || app->wear_burst)) {
-        queue_wear(app);
+    {
+        /* a requested table's burst first; else one entry of the periodic schedule, which goes
+         * through each cylinder's table in turn */
+        uint32_t k;
+        int burst = 0;
+        for (k = 0u; k < c->n_cyl && !burst; ++k) {
+            if (app->cyl[k].wear_burst) {
+                queue_wear(app, &app->cyl[k]);
+                burst = 1;
+            }
+        }
+        if (!burst && due(&app->next_wear_us, now, c->wear_period_us)) {
+            for (k = 0u; k < c->n_cyl; ++k) { /* the next cylinder with a table */
+                rw_app_cyl_t *cy = &app->cyl[app->wear_cyl % c->n_cyl];
+                if (cy->out.valid) {
+                    queue_wear(app, cy);
+                    if (cy->wear_idx == 0u) { /* its table is through: the next cylinder's */
+                        app->wear_cyl = (uint8_t)((app->wear_cyl + 1u) % c->n_cyl);
+                    }
+                    break;
+                }
+                app->wear_cyl = (uint8_t)((app->wear_cyl + 1u) % c->n_cyl);
+            }
+        }
     }
 }
 
@@ -1197,7 +1284,11 @@ rw_status_t rw_app_poll(rw_app_t *app)
         schedule(app, now);
     }
     if (app->svc != NULL) { /* periodic commit, timeouts, service answers */
-        rw_svc_poll(app->svc, now, app->est.cycles_total);
+        uint64_t cycles = 0u; /* the engine's cycles: the most any cylinder counted */
+        for (i = 0u; i < app->cfg->n_cyl; ++i) {
+            cycles = app->cyl[i].est.cycles_total > cycles ? app->cyl[i].est.cycles_total : cycles;
+        }
+        rw_svc_poll(app->svc, now, cycles);
         /* the answers wait in the service's queue while there is no address (txq_push would drop them) */
         for (i = 0u; app->ac_state == (uint8_t)RW_AC_CLAIMED && i < RW_SVC_TXQ && app->txq_count < RW_APP_TXQ &&
                      rw_svc_next_tx(app->svc, app->sa, &f);
@@ -1211,33 +1302,55 @@ rw_status_t rw_app_poll(rw_app_t *app)
 
 void rw_app_shutdown(rw_app_t *app)
 {
-    if (app == NULL || app->est.model == NULL) {
+    uint32_t k;
+    if (app == NULL || app->cfg == NULL) {
         return;
     }
-    rw_est_wear_flush(app->est.model);
-    rw_app_collect_outputs(app);
+    for (k = 0u; k < app->cfg->n_cyl; ++k) {
+        if (app->cyl[k].est.model != NULL) {
+            rw_est_wear_flush(app->cyl[k].est.model);
+            rw_app_collect_outputs(app, &app->cyl[k]);
+        }
+    }
 }
 
 void rw_app_attach_svc(rw_app_t *app, rw_svc_t *svc)
 {
     if (app != NULL) {
+        uint32_t k;
         app->svc = svc;
-        if (svc != NULL) {
-            wear_rebase(app); /* the loaded record is the base of the estimator's wear */
+        for (k = 0u; svc != NULL && k < RW_APP_MAX_CYL; ++k) {
+            wear_rebase(app, &app->cyl[k]); /* the loaded record is the base of the estimator's wear */
         }
     }
 }
 
+int rw_app_diag_per_cyl(uint32_t index)
+{
+    return (index >= (uint32_t)RW_DIAG_EST_SAMPLES_OK && index < (uint32_t)RW_DIAG_N_EST) ||
+           (index >= (uint32_t)RW_DIAG_PLAUS_CYCLES && index < (uint32_t)RW_DIAG_N_ALL);
+}
+
 uint32_t rw_app_diag_value(const rw_app_t *app, uint32_t index)
 {
+    return rw_app_diag_value_cyl(app, 0u, index);
+}
+
+uint32_t rw_app_diag_value_cyl(const rw_app_t *app, uint32_t cyl, uint32_t index)
+{
     const rw_est_diag_t *d;
+    const rw_est_t *est;
     if (app == NULL) {
         return 0u;
     }
     if (index < (uint32_t)RW_DIAG_N_APP) {
         return app->diag[index];
     }
-    d = &app->est.diag;
+    if (cyl >= RW_APP_MAX_CYL) {
+        return 0u;
+    }
+    est = &app->cyl[cyl].est;
+    d = &est->diag;
     switch (index) {
     case RW_DIAG_EST_SAMPLES_OK: return d->samples_ok;
     case RW_DIAG_EST_REJ_NAN: return d->rej_nan;
@@ -1246,16 +1359,16 @@ uint32_t rw_app_diag_value(const rw_app_t *app, uint32_t index)
     case RW_DIAG_EST_GAPS: return d->gaps;
     case RW_DIAG_EST_CYCLES: return d->cycles;
     case RW_DIAG_EST_CYCLES_INCOMPLETE: return d->cycles_incomplete;
-    case RW_DIAG_EST_RING_NOCONV: return app->est.model != NULL ? app->est.model->diag.ring_noconv : 0u;
-    case RW_DIAG_EST_RING_CLAMP: return app->est.model != NULL ? app->est.model->diag.ring_clamp : 0u;
-    case RW_DIAG_EST_OOC: return app->est.model != NULL ? app->est.model->plaus.diag.ooc : 0u;
-    case RW_DIAG_EST_LT_COOLANT_SUB: return app->est.model != NULL ? app->est.model->diag.lt_coolant_sub : 0u;
-    case RW_DIAG_EST_LT_OIL_SUB: return app->est.model != NULL ? app->est.model->diag.lt_oil_sub : 0u;
-    case RW_DIAG_EST_LT_RATED: return app->est.model != NULL ? app->est.model->diag.lt_rated : 0u;
+    case RW_DIAG_EST_RING_NOCONV: return est->model != NULL ? est->model->diag.ring_noconv : 0u;
+    case RW_DIAG_EST_RING_CLAMP: return est->model != NULL ? est->model->diag.ring_clamp : 0u;
+    case RW_DIAG_EST_OOC: return est->model != NULL ? est->model->plaus.diag.ooc : 0u;
+    case RW_DIAG_EST_LT_COOLANT_SUB: return est->model != NULL ? est->model->diag.lt_coolant_sub : 0u;
+    case RW_DIAG_EST_LT_OIL_SUB: return est->model != NULL ? est->model->diag.lt_oil_sub : 0u;
+    case RW_DIAG_EST_LT_RATED: return est->model != NULL ? est->model->diag.lt_rated : 0u;
     default: break;
     }
-    if (app->est.model != NULL && index >= (uint32_t)RW_DIAG_PLAUS_CYCLES && index < (uint32_t)RW_DIAG_N_ALL) {
-        const rw_plaus_diag_t *pd = &app->est.model->plaus.diag;
+    if (est->model != NULL && index >= (uint32_t)RW_DIAG_PLAUS_CYCLES && index < (uint32_t)RW_DIAG_N_ALL) {
+        const rw_plaus_diag_t *pd = &est->model->plaus.diag;
         if (index == (uint32_t)RW_DIAG_PLAUS_CYCLES) {
             return pd->cycles;
         }
@@ -1304,11 +1417,17 @@ uint32_t rw_app_idle_us(const rw_app_t *app)
     uint64_t now;
     uint64_t next;
     uint64_t dt;
+    uint32_t k;
     if (app == NULL || app->cfg == NULL) {
         return 10000u;
     }
-    if (app->diag_burst || app->wear_burst || rw_svc_pending(app->svc)) {
+    if (app->diag_burst || rw_svc_pending(app->svc)) {
         return 0u;
+    }
+    for (k = 0u; k < app->cfg->n_cyl; ++k) {
+        if (app->cyl[k].wear_burst) {
+            return 0u;
+        }
     }
     if (app->txq_count > 0u) {
         return 1000u; /* the HAL refused a frame: retry in 1 ms */
@@ -1317,8 +1436,8 @@ uint32_t rw_app_idle_us(const rw_app_t *app)
     next = app->next_status_us;
     next = app->next_diag_us < next ? app->next_diag_us : next;
     next = app->next_dm1_us < next ? app->next_dm1_us : next;
-    if (app->out.valid && app->next_wear_us < next) {
-        next = app->next_wear_us;
+    if (app->next_wear_us < next) {
+        next = app->next_wear_us; /* (nothing goes out without a table: at most a wasted wake-up) */
     }
     dt = next > now ? next - now : 0u;
     return dt > 10000u ? 10000u : (uint32_t)dt;

@@ -36,6 +36,12 @@
 #define RW_APP_MAX_RINGS 5u
 #define RW_APP_MAX_WEAR_BINS 64u
 #define RW_APP_TXQ 16u /**< transmit queue (frames) */
+/** Cylinders one instance can estimate (rw_app_cfg_t.n_cyl <= this): each costs an rw_app_cyl_t here and
+ *  an rw_est_model_t the caller attaches (~17 KiB).  The host ECU carries the protocol's 20; a target
+ *  build sets what its RAM holds (firmware/arm: 1, docs/PROTOCOL.md "Cylinders"). */
+#ifndef RW_APP_MAX_CYL
+#define RW_APP_MAX_CYL 20u
+#endif
 
 /** Indices of the diagnostic counters (DIAG frame mux index, PROTOCOL.md table). */
 typedef enum {
@@ -133,6 +139,13 @@ typedef enum {
     RW_FAULT_N = 20
 } rw_fault_t;
 
+/** Faults of one cylinder's pressure stream (each cylinder keeps its own event times and mask,
+ *  rw_app_cyl_t; the ECU's mask is their union with the others). */
+#define RW_FAULTS_CYL ((1u << RW_FAULT_PCYL_STALE) | (1u << RW_FAULT_PCYL_E2E) | (1u << RW_FAULT_INPUT) | \
+                       (1u << RW_FAULT_TIME) | (1u << RW_FAULT_PCYL_DEAD) | (1u << RW_FAULT_PCYL_FROZEN) | \
+                       (1u << RW_FAULT_PCYL_CAL) | (1u << RW_FAULT_PCYL_MISSING) | (1u << RW_FAULT_CRANK_TDC) | \
+                       (1u << RW_FAULT_CRANK_JUMP) | (1u << RW_FAULT_OOC_HIGH) | (1u << RW_FAULT_OOC_LOW))
+
 /** Informational faults: reported in DM1 but they do not make the state DEGRADED (the record's
  *  unacknowledged events; an out-of-calibration cycle, whose data are valid and credited by the rule). */
 #define RW_FAULTS_INFO ((1u << RW_FAULT_EVENTS) | (1u << RW_FAULT_OOC_HIGH) | (1u << RW_FAULT_OOC_LOW))
@@ -164,7 +177,8 @@ typedef struct {
     uint8_t pcyl_sa;            /**< the only source accepted for the cylinder pressure (the engine
                                      controller or a separate pressure-indicating unit) */
     uint8_t e2e_max_delta;      /**< counter advance still OK (frames lost), 1..14 */
-    uint8_t use_fd;             /**< reserved: outputs are classic frames in both cases */
+    uint8_t n_cyl;              /**< cylinders estimated, 1..RW_APP_MAX_CYL: pressure of cylinders 1..n_cyl
+                                     (PCYL PGN 0xFF40 + index), one estimator each on the one calibration */
     uint16_t rx_budget;         /**< most frames handled per poll, 1..1024 */
     uint16_t time_tol_pct;      /**< time check: crank rate may differ from 6 x EEC1 speed by this, 1..50 % */
     uint32_t pcyl_timeout_us;   /**< pressure is stale after this, 1 ms .. 10 s */
@@ -196,44 +210,24 @@ typedef struct {
     uint8_t pad_;
 } rw_app_outputs_t;
 
-/** Application instance (caller-owned, static). */
+/** One cylinder's state in the application: its pressure stream, estimator, outputs and the wear
+ *  carried into the record (rw_app_t.cyl[i], i = cylinder - 1). */
 typedef struct {
-    const rw_app_cfg_t *cfg;
-    rw_hal_can_t can;
-    rw_hal_time_t time;
-    rw_est_t est;
+    rw_est_t est;          /**< its estimator (the model attached by the caller: rw_est_attach) */
     rw_e2e_rx_t e2e_pcyl;
     rw_e2e_rx_t e2e_pcyl_fd;
     rw_app_outputs_t out;
-    rw_can_frame_t txq[RW_APP_TXQ];
-    uint32_t diag[RW_DIAG_N_APP];  /**< saturating counters, rw_diag_idx_t */
-    uint64_t t_start_us;
     uint64_t t_pcyl_us;    /**< last good pressure frame */
-    uint64_t t_speed_us;   /**< last good EEC1 speed */
-    uint64_t t_et1_us;     /**< last good ET1 oil temperature */
-    uint64_t t_et1_cool_us; /**< last good ET1 coolant temperature */
-    uint64_t t_fault_us[RW_FAULT_N]; /**< last occurrence of each event fault */
-    uint64_t next_status_us, next_diag_us, next_dm1_us, next_wear_us;
-    uint32_t bus_rx_dropped_seen; /**< HAL rx_dropped already counted */
-    float speed_rpm;
-    float t_oil_k;
-    float t_coolant_k;
+    uint64_t t_fault_us[RW_FAULT_N]; /**< last occurrence of each event fault of RW_FAULTS_CYL on this cylinder */
+    uint32_t faults_active; /**< RW_FAULTS_CYL bits active on this cylinder */
     float cyc_p_max_pa;    /**< peak of the cycle in progress */
     float cyc_p_max_deg;
-    uint16_t txq_head, txq_count;
-    uint32_t faults_active;    /**< bit per rw_fault_t */
-    uint8_t fault_oc[RW_FAULT_N]; /**< occurrence counts (0..126) */
-    uint8_t have_pcyl, have_speed, have_et1, pcyl_stale, speed_stale, et1_stale;
-    uint8_t ctr_status, ctr_diag, ctr_cycle, ctr_ring, ctr_wear;
-    uint8_t diag_idx, dm1_idx, wear_idx, diag_burst, wear_burst;
-    uint8_t bus_state;
-    uint8_t bus_flags;     /**< RW_STATUS_F_BUS_* seen */
-    uint8_t state;         /**< RW_STATE_* */
-    uint8_t pcyl_lost;     /**< the estimator was resynchronised after a pressure timeout */
     uint16_t cycle_count;  /**< completed cycles for the CYCLE frame (wraps) */
-    uint8_t have_et1_cool; /**< a valid coolant temperature was received */
-    uint8_t et1_cool_stale; /**< the coolant temperature is stale (have_et1 / et1_stale: the oil's) */
-    rw_svc_t *svc;         /**< wear record + service, borrowed (rw_app_attach_svc), NULL = none */
+    uint8_t have_pcyl, pcyl_stale;
+    uint8_t pcyl_lost;     /**< the estimator was resynchronised after a pressure timeout */
+    uint8_t ctr_cycle, ctr_ring, ctr_wear; /**< E2E counters of its output PGNs */
+    uint8_t wear_idx, wear_burst;
+    uint8_t pad_[2];
     /* the estimator's wear carried into the persistent record (rw_app_collect_outputs):
      * record = base (the record when the base was taken: boot, or after a service
      * change) + the estimator's wear since then */
@@ -244,7 +238,6 @@ typedef struct {
     uint64_t est_ring_at_base[RW_APP_MAX_RINGS]; /**< estimator ring totals at the base [1e-18 m] */
     /* time check (rw_app.c time_check): the crank's phase against the receive clock */
     uint64_t tc_last_us;   /**< receive time of the last sample the estimator took (its angle: est.last_deg) */
-    uint64_t bench_until_us; /**< bench mode (time check off) while now < this; 0 = off */
     float tc_phase_deg;    /**< crank advance minus 6 n dt, leaked by the tolerance, |.| <= slack [deg] */
     float tc_prob_adv_deg; /**< probation: crank advance summed [deg] */
     float tc_prob_exp_deg; /**< probation: 6 n dt summed [deg] */
@@ -253,6 +246,42 @@ typedef struct {
     uint8_t tc_prob;       /**< in probation (nothing earns until the stream keeps time again) */
     uint8_t tc_pend_prob;
     uint8_t tc_started;    /**< a stream was seen since the power-up (later ones start on probation) */
+} rw_app_cyl_t;
+RW_STATIC_ASSERT(sizeof(rw_app_cyl_t) <= 3072, rw_app_cyl_t_fits_budget);
+
+/** Application instance (caller-owned, static). */
+typedef struct {
+    const rw_app_cfg_t *cfg;
+    rw_hal_can_t can;
+    rw_hal_time_t time;
+    rw_app_cyl_t cyl[RW_APP_MAX_CYL]; /**< cylinders 1..cfg->n_cyl */
+    rw_can_frame_t txq[RW_APP_TXQ];
+    uint32_t diag[RW_DIAG_N_APP];  /**< saturating counters, rw_diag_idx_t (the ECU's: every cylinder) */
+    uint64_t t_start_us;
+    uint64_t t_speed_us;   /**< last good EEC1 speed */
+    uint64_t t_et1_us;     /**< last good ET1 oil temperature */
+    uint64_t t_et1_cool_us; /**< last good ET1 coolant temperature */
+    uint64_t t_fault_us[RW_FAULT_N]; /**< last occurrence of each event fault of the ECU (the cylinders'
+                                          own: rw_app_cyl_t.t_fault_us) */
+    uint64_t next_status_us, next_diag_us, next_dm1_us, next_wear_us;
+    uint32_t bus_rx_dropped_seen; /**< HAL rx_dropped already counted */
+    float speed_rpm;
+    float t_oil_k;
+    float t_coolant_k;
+    uint16_t txq_head, txq_count;
+    uint32_t faults_active;    /**< bit per rw_fault_t: the ECU's and every cylinder's */
+    uint8_t fault_oc[RW_FAULT_N]; /**< occurrence counts (0..126) */
+    uint8_t have_speed, have_et1, speed_stale, et1_stale;
+    uint8_t ctr_status, ctr_diag;
+    uint8_t diag_idx, diag_cyl, dm1_idx, diag_burst;
+    uint8_t wear_cyl;      /**< the cylinder whose table the WEAR schedule is sending */
+    uint8_t bus_state;
+    uint8_t bus_flags;     /**< RW_STATUS_F_BUS_* seen */
+    uint8_t state;         /**< RW_STATE_* */
+    uint8_t have_et1_cool; /**< a valid coolant temperature was received */
+    uint8_t et1_cool_stale; /**< the coolant temperature is stale (have_et1 / et1_stale: the oil's) */
+    rw_svc_t *svc;         /**< wear record + service, borrowed (rw_app_attach_svc), NULL = none */
+    uint64_t bench_until_us; /**< bench mode (time check off) while now < this; 0 = off */
     /* the charge-air pressure for the pressure plausibility's gain check (IC1 SPN 102) */
     uint8_t have_ic1;      /**< a valid boost pressure received (and not yet stale) */
     uint8_t pad_ic1_[3];
@@ -268,8 +297,10 @@ typedef struct {
     uint8_t ac_cannot_due; /**< a cannot-claim to send at ac_t_us */
     uint8_t pad_ac_;
 } rw_app_t;
-/* 3 KiB of loop state + 2.2 KiB for carrying the estimator wear into the record */
-RW_STATIC_ASSERT(sizeof(rw_app_t) <= 6144, rw_app_t_fits_budget);
+/* 2 KiB of loop state (1.3 KiB of it the transmit queue) + per cylinder 2.9 KiB (2.2 KiB of it carrying the
+ * estimator wear into the record) */
+RW_STATIC_ASSERT(sizeof(rw_app_t) <= 2048u + RW_APP_MAX_CYL * sizeof(rw_app_cyl_t), rw_app_t_fits_budget);
+RW_STATIC_ASSERT(RW_APP_MAX_CYL >= 1u && RW_APP_MAX_CYL <= RW_PROTO_MAX_CYL, rw_app_max_cyl_in_protocol);
 
 /**
  * Check cfg, reset app, install the acceptance filters on can.
@@ -289,8 +320,13 @@ rw_status_t rw_app_init(rw_app_t *app, const rw_app_cfg_t *cfg, const rw_hal_can
  */
 rw_status_t rw_app_poll(rw_app_t *app);
 
-/** A counter by DIAG mux index (app counters and the estimator's), 0 for an unused index. */
+/** A counter by DIAG mux index (app counters and the estimator's), 0 for an unused index: the
+ *  ECU's counters, and for the estimator's and the plausibility's blocks cylinder 1's. */
 uint32_t rw_app_diag_value(const rw_app_t *app, uint32_t index);
+/** The same for cylinder cyl (0-based; the ECU's counters, 0..RW_DIAG_N_APP - 1, whatever cyl). */
+uint32_t rw_app_diag_value_cyl(const rw_app_t *app, uint32_t cyl, uint32_t index);
+/** 1 when DIAG index is one of a cylinder's (the estimator's and the plausibility's blocks). */
+int rw_app_diag_per_cyl(uint32_t index);
 
 /**
  * Attach the persistent wear record and the authenticated service

@@ -218,17 +218,17 @@ rw_status_t rw_proto_enc_pcyl(const rw_msg_pcyl_t *m, int fd, uint8_t sa, rw_can
         return RW_E_ARG;
     }
     if (m->crank0_raw >= RW_PROTO_CRANK_RAW_CYCLE || m->step_code < 1u || m->step_code > 15u ||
-        m->n_slots < 1u || m->n_slots > slots) {
+        m->n_slots < 1u || m->n_slots > slots || m->cyl >= RW_PROTO_MAX_CYL) {
         return RW_E_RANGE;
     }
-    frame_init(f, RW_PRIO_PCYL, fd ? RW_PGN_PCYL_FD : RW_PGN_PCYL, sa, fd ? 64u : 8u,
+    frame_init(f, RW_PRIO_PCYL, RW_PGN_CYL(fd ? RW_PGN_PCYL_FD_BASE : RW_PGN_PCYL_BASE, m->cyl), sa, fd ? 64u : 8u,
                fd ? (uint8_t)(RW_CAN_F_FD | RW_CAN_F_BRS) : 0u);
     f->data[1] = (uint8_t)(m->step_code << 4);
     rw_le_put_u16(&f->data[2], m->crank0_raw);
     for (i = 0u; i < slots; ++i) {
         rw_le_put_u16(&f->data[4u + 2u * i], i < m->n_slots ? m->p_raw[i] : RW_PROTO_U16_NA);
     }
-    rw_e2e_protect(fd ? RW_DATAID_PCYL_FD : RW_DATAID_PCYL, m->counter, f->data, f->len);
+    rw_e2e_protect(RW_DATAID_CYL(fd ? RW_PGN_PCYL_FD_BASE : RW_PGN_PCYL_BASE, m->cyl), m->counter, f->data, f->len);
     return RW_OK;
 }
 
@@ -238,6 +238,8 @@ rw_status_t rw_proto_dec_pcyl(const rw_can_frame_t *f, rw_msg_pcyl_t *m)
     int fd;
     rw_status_t st;
     uint16_t dataid;
+    uint32_t base = 0u;
+    uint8_t cyl = 0u;
     if (f == NULL || m == NULL) {
         return RW_E_ARG;
     }
@@ -245,16 +247,20 @@ rw_status_t rw_proto_dec_pcyl(const rw_can_frame_t *f, rw_msg_pcyl_t *m)
     m->step_code = 0u;
     m->n_slots = 0u;
     m->counter = 0u;
-    m->pad_ = 0u;
+    m->cyl = 0u;
     for (i = 0u; i < RW_PROTO_PCYL_FD_SLOTS; ++i) {
         m->p_raw[i] = RW_PROTO_U16_NA;
     }
-    fd = (f->id <= 0x1FFFFFFFu && RW_J1939_PGN(f->id) == RW_PGN_PCYL_FD) ? 1 : 0;
-    st = frame_check(f, fd ? RW_PGN_PCYL_FD : RW_PGN_PCYL, fd ? 64u : 8u, fd);
+    if (f->id > 0x1FFFFFFFu || !rw_pgn_cyl_split(RW_J1939_PGN(f->id), &base, &cyl) ||
+        (base != RW_PGN_PCYL_BASE && base != RW_PGN_PCYL_FD_BASE)) {
+        return RW_E_RANGE;
+    }
+    fd = base == RW_PGN_PCYL_FD_BASE ? 1 : 0;
+    st = frame_check(f, RW_PGN_CYL(base, cyl), fd ? 64u : 8u, fd);
     if (st != RW_OK) {
         return st;
     }
-    dataid = fd ? RW_DATAID_PCYL_FD : RW_DATAID_PCYL;
+    dataid = RW_DATAID_CYL(base, cyl);
     if (rw_e2e_crc(dataid, f->data, f->len) != f->data[0] || (f->data[1] & 0x0Fu) >= 15u) {
         return RW_E_CORRUPT;
     }
@@ -263,6 +269,7 @@ rw_status_t rw_proto_dec_pcyl(const rw_can_frame_t *f, rw_msg_pcyl_t *m)
     }
     m->step_code = (uint8_t)(f->data[1] >> 4);
     m->counter = (uint8_t)(f->data[1] & 0x0Fu);
+    m->cyl = cyl;
     m->crank0_raw = rw_le_get_u16(&f->data[2]);
     m->n_slots = (uint8_t)(fd ? RW_PROTO_PCYL_FD_SLOTS : RW_PROTO_PCYL_SLOTS);
     for (i = 0u; i < m->n_slots; ++i) {
@@ -523,15 +530,44 @@ static rw_status_t dec_protected8(const rw_can_frame_t *f, uint32_t pgn, uint16_
     return RW_OK;
 }
 
+int rw_pgn_cyl_split(uint32_t pgn, uint32_t *base, uint8_t *cyl)
+{
+    const uint32_t b = pgn & ~RW_PGN_CYL_MASK;
+    const uint32_t c = pgn & RW_PGN_CYL_MASK;
+    if ((b != RW_PGN_PCYL_BASE && b != RW_PGN_PCYL_FD_BASE && b != RW_PGN_RING_BASE && b != RW_PGN_WEAR_BASE &&
+         b != RW_PGN_CYCLE_BASE) ||
+        c >= RW_PROTO_MAX_CYL) {
+        return 0;
+    }
+    if (base != NULL) {
+        *base = b;
+    }
+    if (cyl != NULL) {
+        *cyl = (uint8_t)c;
+    }
+    return 1;
+}
+
+/* decoder prologue of a per-cylinder protected 8-byte output of block base: *cyl from the PGN */
+static rw_status_t dec_protected8_cyl(const rw_can_frame_t *f, uint32_t base, uint8_t *cyl)
+{
+    uint32_t b = 0u;
+    if ((f->flags & RW_CAN_F_EXT) == 0u || f->id > 0x1FFFFFFFu || !rw_pgn_cyl_split(RW_J1939_PGN(f->id), &b, cyl) ||
+        b != base) {
+        return RW_E_RANGE;
+    }
+    return dec_protected8(f, RW_PGN_CYL(base, *cyl), RW_DATAID_CYL(base, *cyl));
+}
+
 rw_status_t rw_proto_enc_ring(const rw_msg_ring_t *m, uint8_t sa, rw_can_frame_t *f)
 {
     if (m == NULL || f == NULL) {
         return RW_E_ARG;
     }
-    if (m->ring > 14u) {
+    if (m->ring > 14u || m->cyl >= RW_PROTO_MAX_CYL) {
         return RW_E_RANGE;
     }
-    frame_init(f, RW_PRIO_OUT, RW_PGN_RING, sa, 8u, 0u);
+    frame_init(f, RW_PRIO_OUT, RW_PGN_CYL(RW_PGN_RING_BASE, m->cyl), sa, 8u, 0u);
     f->data[1] = (uint8_t)(m->ring << 4);
     rw_le_put_u16(&f->data[2], rw_isfinite_f32(m->h_min_m)
                              ? (uint16_t)round_u32(clampf((m->h_min_m - RW_PROTO_HMIN_OFFSET_M) / RW_PROTO_HMIN_M_PER_BIT, 0.0f,
@@ -545,7 +581,7 @@ rw_status_t rw_proto_enc_ring(const rw_msg_ring_t *m, uint8_t sa, rw_can_frame_t
                              ? (uint16_t)round_u32(clampf(m->p_fric_mean_w / RW_PROTO_PFRIC_W_PER_BIT,
                                                           0.0f, (float)RW_PROTO_U16_MAX_VALID))
                              : RW_PROTO_U16_NA);
-    rw_e2e_protect(RW_DATAID_RING, m->counter, f->data, 8u);
+    rw_e2e_protect(RW_DATAID_CYL(RW_PGN_RING_BASE, m->cyl), m->counter, f->data, 8u);
     return RW_OK;
 }
 
@@ -561,9 +597,8 @@ rw_status_t rw_proto_dec_ring(const rw_can_frame_t *f, rw_msg_ring_t *m)
         return RW_E_ARG;
     }
     m->h_min_m = m->w_asp_max_n = m->p_fric_mean_w = 0.0f;
-    m->ring = m->counter = 0u;
-    m->pad_[0] = m->pad_[1] = 0u;
-    st = dec_protected8(f, RW_PGN_RING, RW_DATAID_RING);
+    m->ring = m->counter = m->cyl = m->pad_ = 0u;
+    st = dec_protected8_cyl(f, RW_PGN_RING_BASE, &m->cyl);
     if (st != RW_OK) {
         return st;
     }
@@ -583,15 +618,15 @@ rw_status_t rw_proto_enc_wear(const rw_msg_wear_t *m, uint8_t sa, rw_can_frame_t
     if (m == NULL || f == NULL) {
         return RW_E_ARG;
     }
-    if (m->table > 15u || m->size == 0u || m->index >= m->size) {
+    if (m->table > 15u || m->size == 0u || m->index >= m->size || m->cyl >= RW_PROTO_MAX_CYL) {
         return RW_E_RANGE;
     }
-    frame_init(f, RW_PRIO_OUT, RW_PGN_WEAR, sa, 8u, 0u);
+    frame_init(f, RW_PRIO_OUT, RW_PGN_CYL(RW_PGN_WEAR_BASE, m->cyl), sa, 8u, 0u);
     f->data[1] = (uint8_t)(m->table << 4);
     f->data[2] = m->index;
     f->data[3] = m->size;
     rw_le_put_u32(&f->data[4], m->wear_raw);
-    rw_e2e_protect(RW_DATAID_WEAR, m->counter, f->data, 8u);
+    rw_e2e_protect(RW_DATAID_CYL(RW_PGN_WEAR_BASE, m->cyl), m->counter, f->data, 8u);
     return RW_OK;
 }
 
@@ -602,8 +637,9 @@ rw_status_t rw_proto_dec_wear(const rw_can_frame_t *f, rw_msg_wear_t *m)
         return RW_E_ARG;
     }
     m->wear_raw = 0u;
-    m->table = m->index = m->size = m->counter = 0u;
-    st = dec_protected8(f, RW_PGN_WEAR, RW_DATAID_WEAR);
+    m->table = m->index = m->size = m->counter = m->cyl = 0u;
+    m->pad_[0] = m->pad_[1] = m->pad_[2] = 0u;
+    st = dec_protected8_cyl(f, RW_PGN_WEAR_BASE, &m->cyl);
     if (st != RW_OK) {
         return st;
     }
@@ -623,15 +659,15 @@ rw_status_t rw_proto_enc_cycle(const rw_msg_cycle_t *m, uint8_t sa, rw_can_frame
     if (m == NULL || f == NULL) {
         return RW_E_ARG;
     }
-    if (m->flags > 15u || m->p_max_crank_raw >= RW_PROTO_CRANK_RAW_CYCLE) {
+    if (m->flags > 15u || m->p_max_crank_raw >= RW_PROTO_CRANK_RAW_CYCLE || m->cyl >= RW_PROTO_MAX_CYL) {
         return RW_E_RANGE;
     }
-    frame_init(f, RW_PRIO_OUT, RW_PGN_CYCLE, sa, 8u, 0u);
+    frame_init(f, RW_PRIO_OUT, RW_PGN_CYL(RW_PGN_CYCLE_BASE, m->cyl), sa, 8u, 0u);
     f->data[1] = (uint8_t)(m->flags << 4);
     rw_le_put_u16(&f->data[2], m->cycle);
     rw_le_put_u16(&f->data[4], m->p_max_raw);
     rw_le_put_u16(&f->data[6], m->p_max_crank_raw);
-    rw_e2e_protect(RW_DATAID_CYCLE, m->counter, f->data, 8u);
+    rw_e2e_protect(RW_DATAID_CYL(RW_PGN_CYCLE_BASE, m->cyl), m->counter, f->data, 8u);
     return RW_OK;
 }
 
@@ -642,8 +678,8 @@ rw_status_t rw_proto_dec_cycle(const rw_can_frame_t *f, rw_msg_cycle_t *m)
         return RW_E_ARG;
     }
     m->cycle = m->p_max_raw = m->p_max_crank_raw = 0u;
-    m->flags = m->counter = 0u;
-    st = dec_protected8(f, RW_PGN_CYCLE, RW_DATAID_CYCLE);
+    m->flags = m->counter = m->cyl = m->pad_ = 0u;
+    st = dec_protected8_cyl(f, RW_PGN_CYCLE_BASE, &m->cyl);
     if (st != RW_OK) {
         return st;
     }
@@ -702,6 +738,7 @@ rw_status_t rw_proto_enc_diag(const rw_msg_diag_t *m, uint8_t sa, rw_can_frame_t
     frame_init(f, RW_PRIO_DIAG, RW_PGN_DIAG, sa, 8u, 0u);
     f->data[1] = 0x00u;
     f->data[2] = m->index;
+    f->data[3] = m->cyl;
     rw_le_put_u32(&f->data[4], m->value);
     rw_e2e_protect(RW_DATAID_DIAG, m->counter, f->data, 8u);
     return RW_OK;
@@ -714,14 +751,14 @@ rw_status_t rw_proto_dec_diag(const rw_can_frame_t *f, rw_msg_diag_t *m)
         return RW_E_ARG;
     }
     m->value = 0u;
-    m->index = m->counter = 0u;
-    m->pad_[0] = m->pad_[1] = 0u;
+    m->index = m->counter = m->cyl = m->pad_ = 0u;
     st = dec_protected8(f, RW_PGN_DIAG, RW_DATAID_DIAG);
     if (st != RW_OK) {
         return st;
     }
     m->counter = (uint8_t)(f->data[1] & 0x0Fu);
     m->index = f->data[2];
+    m->cyl = f->data[3];
     m->value = rw_le_get_u32(&f->data[4]);
     return RW_OK;
 }

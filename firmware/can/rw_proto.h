@@ -49,11 +49,24 @@
 #define RW_PGN_ET1 65262u     /**< 0xFEEE engine temperature 1 */
 #define RW_PGN_IC1 65270u     /**< 0xFEF6 inlet / exhaust conditions 1 (SPN 102 boost pressure) */
 #define RW_PGN_DM1 65226u     /**< 0xFECA active diagnostic trouble codes */
-#define RW_PGN_PCYL 65296u    /**< 0xFF10 PropB: cylinder pressure, classic 8-byte layout */
-#define RW_PGN_PCYL_FD 65297u /**< 0xFF11 PropB: cylinder pressure, CAN FD 64-byte layout */
-#define RW_PGN_RING 65312u    /**< 0xFF20 PropB: per-ring outputs of one cycle */
-#define RW_PGN_WEAR 65313u    /**< 0xFF21 PropB: wear table, multiplexed */
-#define RW_PGN_CYCLE 65314u   /**< 0xFF22 PropB: per-cycle summary */
+/* Per-cylinder frames: a block of 32 PropB PGNs each, the cylinder index (0 = cylinder 1) in the
+ * group extension's low 5 bits (PROTOCOL.md "Cylinders"): each cylinder's stream has its own PGN,
+ * E2E data ID and counter, so a frame of one cylinder presented as another's fails the CRC. */
+#define RW_PROTO_MAX_CYL 20u          /**< cylinders the protocol addresses (J1939's per-cylinder SPNs go to 20) */
+#define RW_PGN_CYL_MASK 0x1Fu         /**< the cylinder index bits of a per-cylinder PGN */
+#define RW_PGN_PCYL_BASE 0xFF40u      /**< PropB 0xFF40 + cylinder: cylinder pressure, classic 8-byte layout */
+#define RW_PGN_PCYL_FD_BASE 0xFF60u   /**< 0xFF60 + cylinder: cylinder pressure, CAN FD 64-byte layout */
+#define RW_PGN_RING_BASE 0xFF80u      /**< 0xFF80 + cylinder: per-ring outputs of one cycle */
+#define RW_PGN_WEAR_BASE 0xFFA0u      /**< 0xFFA0 + cylinder: wear table, multiplexed */
+#define RW_PGN_CYCLE_BASE 0xFFC0u     /**< 0xFFC0 + cylinder: per-cycle summary */
+/** PGN of cylinder cyl (0-based, < RW_PROTO_MAX_CYL) in the block of base. */
+#define RW_PGN_CYL(base, cyl) ((uint32_t)(base) + ((uint32_t)(cyl) & RW_PGN_CYL_MASK))
+/** Cylinder 1's (the single-cylinder case) */
+#define RW_PGN_PCYL RW_PGN_PCYL_BASE
+#define RW_PGN_PCYL_FD RW_PGN_PCYL_FD_BASE
+#define RW_PGN_RING RW_PGN_RING_BASE
+#define RW_PGN_WEAR RW_PGN_WEAR_BASE
+#define RW_PGN_CYCLE RW_PGN_CYCLE_BASE
 #define RW_PGN_STATUS 65315u  /**< 0xFF23 PropB: status */
 #define RW_PGN_DIAG 65316u    /**< 0xFF24 PropB: diagnostic counters, multiplexed */
 
@@ -129,12 +142,17 @@ rw_e2e_result_t rw_e2e_check(rw_e2e_rx_t *rx, const uint8_t *payload, uint32_t l
 /** Write counter (0..14, taken mod 15) into byte 1's low nibble and the CRC into byte 0. */
 void rw_e2e_protect(uint16_t data_id, uint8_t counter, uint8_t *payload, uint32_t len);
 
-/** Data IDs: the low 16 bits of the PGN. */
+/** Data IDs: the low 16 bits of the PGN (per-cylinder frames: of that cylinder's PGN). */
 #define RW_DATAID_PCYL ((uint16_t)(RW_PGN_PCYL & 0xFFFFu))
 #define RW_DATAID_PCYL_FD ((uint16_t)(RW_PGN_PCYL_FD & 0xFFFFu))
 #define RW_DATAID_RING ((uint16_t)(RW_PGN_RING & 0xFFFFu))
 #define RW_DATAID_WEAR ((uint16_t)(RW_PGN_WEAR & 0xFFFFu))
 #define RW_DATAID_CYCLE ((uint16_t)(RW_PGN_CYCLE & 0xFFFFu))
+#define RW_DATAID_CYL(base, cyl) ((uint16_t)(RW_PGN_CYL(base, cyl) & 0xFFFFu))
+
+/** Split a PGN of a per-cylinder block: 1 and *base, *cyl when pgn is one with a cylinder index
+ *  below RW_PROTO_MAX_CYL; 0 (outputs untouched) else.  Either pointer may be NULL. */
+int rw_pgn_cyl_split(uint32_t pgn, uint32_t *base, uint8_t *cyl);
 #define RW_DATAID_STATUS ((uint16_t)(RW_PGN_STATUS & 0xFFFFu))
 #define RW_DATAID_DIAG ((uint16_t)(RW_PGN_DIAG & 0xFFFFu))
 
@@ -146,7 +164,7 @@ typedef struct {
     uint8_t step_code;    /**< slot spacing, 0.5 deg/bit, 1..15 */
     uint8_t n_slots;      /**< 2 (classic) or 30 (FD) */
     uint8_t counter;      /**< E2E counter 0..14 */
-    uint8_t pad_;
+    uint8_t cyl;          /**< cylinder index, 0 (cylinder 1) .. RW_PROTO_MAX_CYL - 1 (the PGN) */
     uint16_t p_raw[RW_PROTO_PCYL_FD_SLOTS]; /**< 500 Pa/bit absolute; > 0xFAFF = sample not available */
 } rw_msg_pcyl_t;
 RW_STATIC_ASSERT(sizeof(rw_msg_pcyl_t) == 6 + 2 * RW_PROTO_PCYL_FD_SLOTS, rw_msg_pcyl_t_size);
@@ -243,9 +261,10 @@ typedef struct {
     float h_min_m;       /**< minimum nominal film over the cycle [m], -100e-6..542e-6 (negative: mixed lubrication) */
     float w_asp_max_n;   /**< peak asperity contact load [N], 0..128e3 */
     float p_fric_mean_w; /**< cycle-mean friction power [W], 0..64e3 */
-    uint8_t ring;        /**< 0 = top ring .. 4 */
+    uint8_t ring;        /**< 0 = top ring .. 14 */
     uint8_t counter;
-    uint8_t pad_[2];
+    uint8_t cyl;         /**< cylinder index, 0 .. RW_PROTO_MAX_CYL - 1 (the PGN) */
+    uint8_t pad_;
 } rw_msg_ring_t;
 RW_STATIC_ASSERT(sizeof(rw_msg_ring_t) == 16, rw_msg_ring_t_size);
 rw_status_t rw_proto_enc_ring(const rw_msg_ring_t *m, uint8_t sa, rw_can_frame_t *f);
@@ -260,8 +279,10 @@ typedef struct {
     uint8_t index;       /**< entry index < size */
     uint8_t size;        /**< entries in this table, 1..255 */
     uint8_t counter;
+    uint8_t cyl;         /**< cylinder index, 0 .. RW_PROTO_MAX_CYL - 1 (the PGN) */
+    uint8_t pad_[3];
 } rw_msg_wear_t;
-RW_STATIC_ASSERT(sizeof(rw_msg_wear_t) == 8, rw_msg_wear_t_size);
+RW_STATIC_ASSERT(sizeof(rw_msg_wear_t) == 12, rw_msg_wear_t_size);
 rw_status_t rw_proto_enc_wear(const rw_msg_wear_t *m, uint8_t sa, rw_can_frame_t *f);
 rw_status_t rw_proto_dec_wear(const rw_can_frame_t *f, rw_msg_wear_t *m);
 
@@ -275,8 +296,10 @@ typedef struct {
     uint16_t p_max_crank_raw; /**< its crank angle, 0.02 deg/bit */
     uint8_t flags;        /**< RW_CYCLE_F_* (4 bits) */
     uint8_t counter;
+    uint8_t cyl;          /**< cylinder index, 0 .. RW_PROTO_MAX_CYL - 1 (the PGN) */
+    uint8_t pad_;
 } rw_msg_cycle_t;
-RW_STATIC_ASSERT(sizeof(rw_msg_cycle_t) == 8, rw_msg_cycle_t_size);
+RW_STATIC_ASSERT(sizeof(rw_msg_cycle_t) == 10, rw_msg_cycle_t_size);
 rw_status_t rw_proto_enc_cycle(const rw_msg_cycle_t *m, uint8_t sa, rw_can_frame_t *f);
 rw_status_t rw_proto_dec_cycle(const rw_can_frame_t *f, rw_msg_cycle_t *m);
 
@@ -312,8 +335,10 @@ typedef struct {
     uint32_t value;
     uint8_t index;
     uint8_t counter;
-    uint8_t pad_[2];
+    uint8_t cyl;     /**< byte 3: the cylinder (0-based) of a per-cylinder counter, RW_DIAG_CYL_ECU for the ECU's */
+    uint8_t pad_;
 } rw_msg_diag_t;
+#define RW_DIAG_CYL_ECU 0xFFu /**< rw_msg_diag_t.cyl of a counter of the whole ECU */
 RW_STATIC_ASSERT(sizeof(rw_msg_diag_t) == 8, rw_msg_diag_t_size);
 rw_status_t rw_proto_enc_diag(const rw_msg_diag_t *m, uint8_t sa, rw_can_frame_t *f);
 rw_status_t rw_proto_dec_diag(const rw_can_frame_t *f, rw_msg_diag_t *m);

@@ -470,9 +470,11 @@ rw_status_t rw_est_model_init(rw_est_model_t *m, const rw_cal_t *cal)
     }
     m->phase = 0u;
     m->gap_rings = 0u;
-    m->pad3_[0] = 0u;
-    m->pad3_[1] = 0u;
-    m->pad3_[2] = 0u;
+    for (r = 0u; r < 5u; ++r) {
+        m->pad3_[r] = 0u;
+    }
+    m->pad_wn_[0] = m->pad_wn_[1] = m->pad_wn_[2] = 0u;
+    m->pad_end_[0] = m->pad_end_[1] = m->pad_end_[2] = m->pad_end_[3] = 0u;
     for (r = 0u; r < RW_CAL_RINGS; ++r) {
         unsigned j;
         for (j = 0u; j < RW_EST_WEAR_DEG; ++j) {

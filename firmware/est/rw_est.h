@@ -213,11 +213,12 @@ typedef struct {
     float deg_prev_r[RW_CAL_RINGS];   /**< crank angle of each ring's previous step [deg] */
     float dt_acc_s[RW_CAL_RINGS];     /**< time since each ring's previous step [s] */
     uint16_t wear_next;               /**< next accumulator to deposit (ring * RW_EST_WEAR_DEG + degree) */
+    uint16_t pad_wn_[3];              /* explicit: sweep is 8-aligned (an array of models has no hidden padding) */
     rw_wear_sweep_t sweep;            /**< the deposit in progress (RW_EST_WEAR_BINS_PER_STEP bins a sample) */
     uint8_t wear_have_prev;           /**< deg_prev_r / w_prev_n valid */
     uint8_t phase;                    /**< sample parity (the half-rate rings' schedule) */
     uint8_t gap_rings;                /**< rings whose next step spans a bridged gap (bit r) */
-    uint8_t pad3_[3];
+    uint8_t pad3_[5];
     rw_wear_tab_t wear;
     rw_est_lt_t lt;          /**< liner temperature */
     rw_est_model_diag_t diag;
@@ -225,6 +226,7 @@ typedef struct {
     uint8_t cyc_cur;         /**< cyc_buf index of the cycle in progress (0..2) */
     uint8_t cyc_last;        /**< cyc_buf index of the last completed cycle (!= cyc_cur) */
     uint8_t cyc_spare_zero;  /**< the third buffer (and its IMEP sum) is zeroed */
+    uint8_t pad_end_[4];
 } rw_est_model_t;
 
 RW_STATIC_ASSERT(sizeof(rw_est_model_t) <= 17408u, rw_est_model_t_fits_budget);

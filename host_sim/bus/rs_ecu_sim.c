@@ -17,7 +17,7 @@ int rs_ecu_sim_boot(rs_ecu_sim_t *e, const rw_hal_can_t *can, const rw_hal_time_
         e->cfg.et1_timeout_us = (uint32_t)(timeouts_ms[2] * 1000ul);
     }
     if (rw_selftest_run() != 0u || rw_app_init(&e->app, &e->cfg, can, tm) != RW_OK ||
-        rw_est_model_init(&e->model, &rw_cal_study) != RW_OK || rw_est_attach(&e->app.est, &e->model) != RW_OK) {
+        rw_est_model_init(&e->model, &rw_cal_study) != RW_OK || rw_est_attach(&e->app.cyl[0].est, &e->model) != RW_OK) {
         return -1;
     }
     return 0;

@@ -24,7 +24,7 @@
 typedef struct {
     rw_app_cfg_t cfg;      /**< the configuration (borrowed by app) */
     rw_app_t app;
-    rw_est_model_t model;  /**< attached to app.est */
+    rw_est_model_t model;  /**< attached to app.cyl[0].est */
 } rs_ecu_sim_t;
 
 /**

@@ -139,7 +139,8 @@ static void handle_rx(play_t *p, const rw_can_frame_t *f)
             p->rx_bad++;
         }
     } else if (pgn == RW_PGN_DIAG) {
-        if (rw_proto_dec_diag(f, &d) == RW_OK && d.index < RW_DIAG_N_ALL) {
+        if (rw_proto_dec_diag(f, &d) == RW_OK && d.index < RW_DIAG_N_ALL &&
+            (d.cyl == 0u || d.cyl == RW_DIAG_CYL_ECU)) { /* the ECU's and cylinder 1's */
             p->rx_diag++;
             p->diag[d.index] = d.value;
             p->diag_seen[d.index] = 1;

@@ -70,6 +70,18 @@ static void dump(const rw_app_t *app)
             printf("diag %u %s %lu\n", i, name, (unsigned long)rw_app_diag_value(app, i));
         }
     }
+    for (i = 1; app->cfg != NULL && i < app->cfg->n_cyl; ++i) { /* the other cylinders' own counters */
+        unsigned j;
+        for (j = 0; j < RW_DIAG_N_ALL; ++j) {
+            if (rw_app_diag_per_cyl(j) && rw_app_diag_name(j) != NULL) {
+                printf("cyl %u diag %u %s %lu\n", i + 1u, j, rw_app_diag_name(j),
+                       (unsigned long)rw_app_diag_value_cyl(app, i, j));
+            }
+        }
+    }
+    for (i = 0; app->cfg != NULL && app->cfg->n_cyl > 1u && i < app->cfg->n_cyl; ++i) {
+        printf("cyl %u faults 0x%05x\n", i + 1u, (unsigned)app->cyl[i].faults_active);
+    }
     printf("state %u faults 0x%02x\n", (unsigned)app->state, (unsigned)app->faults_active);
     printf("address sa 0x%02X claim_state %u claims %u lost %u\n", (unsigned)app->sa, (unsigned)app->ac_state,
            (unsigned)app->ac_claims, (unsigned)app->ac_lost);
@@ -87,7 +99,7 @@ static void dump(const rw_app_t *app)
 
 static const char *const g_help =
     "usage: ringwear-ecu --can IFACE [--cal CAL] [--sa ADDR] [--identity N | --name HEX] [--engine-sa ADDR]\n"
-    "                    [--pcyl-sa ADDR] [--nvm FILE [--nvm-init] [--key-file F] [--commit-cycles N]\n"
+    "                    [--pcyl-sa ADDR] [--cylinders N] [--nvm FILE [--nvm-init] [--key-file F] [--commit-cycles N]\n"
     "                    [--svc-times D,L,G]] [--fd] [--quiet] [--timeouts P,S,E]\n"
     "Run the ringwear ECU loop on a SocketCAN interface (see docs/PROTOCOL.md).\n"
     "  --can IFACE  interface, e.g. vcan0 or can0\n"
@@ -103,6 +115,10 @@ static const char *const g_help =
     "  --engine-sa ADDR  the only source of EEC1, ET1 and IC1 (default 0, engine #1)\n"
     "  --pcyl-sa ADDR    the only source of the cylinder pressure (default 0; a separate\n"
     "               pressure-indicating unit has its own address)\n"
+    "  --cylinders N  cylinders estimated, 1..20: the pressure of cylinders 1..N (PCYL PGN 0xFF40 +\n"
+    "               cylinder - 1), each with its own estimator and wear table on the one calibration.\n"
+    "               Default: every cylinder of the calibration's engine (its [engine] cylinders); a\n"
+    "               cylinder without pressure is a fault (DM1 SPN 520192)\n"
     "  --nvm FILE   the wear record's flash image (2 x 16 KiB; docs/NVM.md); it must hold a\n"
     "               record: a missing, empty or erased FILE is refused\n"
     "  --nvm-init   start a new, empty record in FILE (created when missing); refused when\n"
@@ -131,7 +147,7 @@ static const char *const g_help =
 /* the command line */
 typedef struct {
     const char *iface, *nvm, *keyf, *svc_times, *timeouts, *cal, *name;
-    int commit_cycles, want_fd, quiet, nvm_init, bench_s, sa, identity, engine_sa, pcyl_sa;
+    int commit_cycles, want_fd, quiet, nvm_init, bench_s, sa, identity, engine_sa, pcyl_sa, cylinders;
 } ecu_args_t;
 
 /* the calibration in use: the built-in one, or the --cal image (owned here for the process) */
@@ -149,6 +165,7 @@ static int parse(int argc, char **argv, ecu_args_t *a, rw_app_cfg_t *cfg, rw_svc
                            RS_OPT_STR("--name", &a->name),
                            RS_OPT_INT("--engine-sa", &a->engine_sa, 0, 253),
                            RS_OPT_INT("--pcyl-sa", &a->pcyl_sa, 0, 253),
+                           RS_OPT_INT("--cylinders", &a->cylinders, 1, (long)RW_APP_MAX_CYL),
                            RS_OPT_STR("--nvm", &a->nvm),
                            RS_OPT_FLAG("--nvm-init", &a->nvm_init),
                            RS_OPT_STR("--key-file", &a->keyf),
@@ -186,6 +203,18 @@ static int parse(int argc, char **argv, ecu_args_t *a, rw_app_cfg_t *cfg, rw_svc
     }
     if (rs_cli_given(opts, "--pcyl-sa")) {
         cfg->pcyl_sa = (uint8_t)a->pcyl_sa;
+    }
+    {
+        /* every cylinder of the engine unless told (the image header's count; the built-in one's) */
+        const unsigned n_eng = a->cal != NULL ? g_cal_img.hdr->n_cylinders : rw_cal_study_img.hdr.n_cylinders;
+        if (rs_cli_given(opts, "--cylinders")) {
+            if ((unsigned)a->cylinders > n_eng) {
+                return rs_cli_usage(PROG, "--cylinders %d: the calibration's engine has %u", a->cylinders, n_eng);
+            }
+            cfg->n_cyl = (uint8_t)a->cylinders;
+        } else {
+            cfg->n_cyl = (uint8_t)(n_eng < RW_APP_MAX_CYL ? n_eng : RW_APP_MAX_CYL);
+        }
     }
     if (a->name != NULL && rs_cli_given(opts, "--identity")) {
         return rs_cli_usage(PROG, "--identity and --name exclude each other");
@@ -300,7 +329,7 @@ static int record_open(const ecu_args_t *a, rw_nvm_file_t *nf, rw_svc_t *svc, co
 int main(int argc, char **argv)
 {
     static rw_app_t app; /* all firmware state, static as on the target */
-    static rw_est_model_t model; /* gas network, rings, wear table */
+    static rw_est_model_t model[RW_APP_MAX_CYL]; /* per cylinder: gas network, rings, wear table */
     static rw_app_cfg_t cfg;
     rw_socketcan_t sc;
     rw_hal_can_t can;
@@ -360,11 +389,13 @@ int main(int argc, char **argv)
         rw_socketcan_close(&sc);
         return RS_EXIT_FAIL;
     }
-    /* the estimator model with the calibration generated from the engine file at build time */
-    if (rw_est_model_init(&model, g_cal) != RW_OK || rw_est_attach(&app.est, &model) != RW_OK) {
-        fprintf(stderr, "ringwear-ecu: estimator calibration refused (rw_est_model_init)\n");
-        rw_socketcan_close(&sc);
-        return RS_EXIT_FAIL;
+    /* an estimator model per cylinder, on the one calibration */
+    for (rc = 0; rc < (int)cfg.n_cyl; ++rc) {
+        if (rw_est_model_init(&model[rc], g_cal) != RW_OK || rw_est_attach(&app.cyl[rc].est, &model[rc]) != RW_OK) {
+            fprintf(stderr, "ringwear-ecu: estimator calibration refused (rw_est_model_init)\n");
+            rw_socketcan_close(&sc);
+            return RS_EXIT_FAIL;
+        }
     }
     if (nvm != NULL) {
         rw_app_attach_svc(&app, &svc);
@@ -384,8 +415,9 @@ int main(int argc, char **argv)
     (void)sigaction(SIGTERM, &sa, NULL);
     (void)sigaction(SIGUSR1, &sa, NULL);
     if (!quiet) {
-        fprintf(stderr, "ringwear-ecu: on %s (CAN FD %s), preferred source address 0x%02X, NAME 0x%016llX, calibration %s\n",
+        fprintf(stderr, "ringwear-ecu: on %s (CAN FD %s), preferred source address 0x%02X, NAME 0x%016llX, %u cylinder%s, calibration %s\n",
                 iface, sc.fd_frames ? "on" : "off", (unsigned)cfg.sa, (unsigned long long)cfg.name,
+                (unsigned)cfg.n_cyl, cfg.n_cyl == 1u ? "" : "s",
                 a.cal != NULL ? g_cal_img.hdr->engine_name : "built-in (study_5ring.ini)");
     }
     while (!g_stop) {

@@ -197,7 +197,7 @@ static uint32_t store_count(const soak_t *s, rw_svc_cnt_t i)
 /* engine cycles the ECU has counted: credited to the record, and closed since its last poll */
 static uint64_t store_cycles_counted(soak_t *s)
 {
-    const uint64_t total = s->ecu.app.est.cycles_total;
+    const uint64_t total = s->ecu.app.cyl[0].est.cycles_total;
     return store_rec(s)->cycles + (total >= s->svc.last_cycles ? total - s->svc.last_cycles : 0u);
 }
 
@@ -248,7 +248,7 @@ static void observe_boot(soak_t *s)
     }
     s->sweep_prev = s->e_now;
     s->seen_next = s->ecu.model.wear_next;
-    s->seen_cycles = s->ecu.app.est.cycles_total;
+    s->seen_cycles = s->ecu.app.cyl[0].est.cycles_total;
     s->seen_commits = store_count(s, RW_SVC_CNT_COMMITS);
     s->seen_errors = store_count(s, RW_SVC_CNT_COMMIT_ERRORS);
     s->safe_e = s->rec_h = s->e_obs = s->e_now;
@@ -261,8 +261,8 @@ static void observe(soak_t *s)
 {
     const double h_before = s->pass_e[s->seen_next] < s->sweep_prev ? s->pass_e[s->seen_next] : s->sweep_prev;
     uint32_t n;
-    if (s->ecu.app.est.cycles_total != s->seen_cycles) { /* the record was refreshed from the table */
-        s->seen_cycles = s->ecu.app.est.cycles_total;
+    if (s->ecu.app.cyl[0].est.cycles_total != s->seen_cycles) { /* the record was refreshed from the table */
+        s->seen_cycles = s->ecu.app.cyl[0].est.cycles_total;
         s->rec_h = h_before;
     }
     n = store_count(s, RW_SVC_CNT_COMMITS);

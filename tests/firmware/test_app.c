@@ -52,6 +52,14 @@ typedef struct {
     uint8_t et1_mask;          /* ET1 carries: bit 0 the coolant, bit 1 the oil temperature (0: no ET1) */
     float et1_oil_k;           /* the oil temperature it carries [K] */
     uint32_t et1_period_ms;    /* ET1 period */
+    /* more than one cylinder (test_app_cylinders): the pressure of cylinder c (0-based) is sent
+     * while bit c of cyl_mask is set, its crank angle its own (the engine's minus c x cyl_off_raw) */
+    uint32_t cyl_mask;
+    uint32_t cyl_off_raw;
+    uint8_t ctr_c[4];
+    uint32_t n_cycle_c[4], n_ring_c[4], n_wear_c[4], n_wear_other; /* received per cylinder (index < 4) */
+    uint32_t n_diag_cyl[4];    /* DIAG frames of a cylinder's counter, per cylinder */
+    uint32_t diag_ok_c[4], diag_cycles_c[4]; /* their est_samples_ok and est_cycles */
 } rig_t;
 
 static rig_t g_rig;
@@ -104,6 +112,14 @@ static void rig_init(rig_t *r, int fd)
     r->et1_mask = 3u;
     r->et1_oil_k = 368.15f;
     r->et1_period_ms = 1000u;
+    r->cyl_mask = 1u;
+    r->cyl_off_raw = 0u;
+    for (i = 0u; i < 4u; ++i) {
+        r->ctr_c[i] = 0u;
+        r->n_cycle_c[i] = r->n_ring_c[i] = r->n_wear_c[i] = r->n_diag_cyl[i] = 0u;
+        r->diag_ok_c[i] = r->diag_cycles_c[i] = 0xFFFFFFFFu;
+    }
+    r->n_wear_other = 0u;
 }
 
 static float rig_p_pa(const rig_t *r, uint32_t raw)
@@ -115,26 +131,39 @@ static float rig_p_pa(const rig_t *r, uint32_t raw)
     return r->p_mode == 2u ? 0.0f : test_p_pa(raw);
 }
 
-static void send_pcyl_frame(rig_t *r)
+static void send_pcyl_frame_cyl(rig_t *r, uint32_t c)
 {
     rw_msg_pcyl_t m;
     rw_can_frame_t f;
     uint32_t i;
     uint32_t n = r->fd ? RW_PROTO_PCYL_FD_SLOTS : RW_PROTO_PCYL_SLOTS;
-    m.crank0_raw = (uint16_t)(r->sent_raw % 36000u);
+    /* the cylinder's own crank angle: c x cyl_off_raw behind the engine's (its firing later) */
+    const uint32_t raw = r->sent_raw + 36000u * 4u - c * r->cyl_off_raw;
+    uint8_t *ctr = c == 0u ? &r->ctr : &r->ctr_c[c & 3u];
+    m.crank0_raw = (uint16_t)(raw % 36000u);
     m.step_code = 2u;
     m.n_slots = (uint8_t)n;
-    m.counter = r->ctr;
-    m.pad_ = 0u;
+    m.counter = *ctr;
+    m.cyl = (uint8_t)c;
     r->n_pcyl++;
     for (i = 0u; i < RW_PROTO_PCYL_FD_SLOTS; ++i) {
         m.p_raw[i] = (r->bad_every != 0u && r->n_pcyl % r->bad_every == 0u)
                          ? 60000u /* 30 MPa: the estimator rejects it */
-                         : rw_proto_p_to_raw(rig_p_pa(r, r->sent_raw + 50u * i));
+                         : rw_proto_p_to_raw(rig_p_pa(r, raw + 50u * i));
     }
-    r->ctr = (uint8_t)((r->ctr + 1u) % 15u);
+    *ctr = (uint8_t)((*ctr + 1u) % 15u);
     (void)rw_proto_enc_pcyl(&m, r->fd, RW_SA_ENGINE, &f);
     (void)r->eng.send(r->eng.ctx, &f);
+}
+
+static void send_pcyl_frame(rig_t *r)
+{
+    uint32_t c;
+    for (c = 0u; c < 4u; ++c) {
+        if ((r->cyl_mask >> c) & 1u) {
+            send_pcyl_frame_cyl(r, c);
+        }
+    }
 }
 
 static void drain_engine_rx(rig_t *r)
@@ -146,6 +175,7 @@ static void drain_engine_rx(rig_t *r)
         rw_msg_diag_t d;
         rw_msg_ring_t rr;
         rw_msg_wear_t w;
+        rw_msg_cycle_t cy;
         if (RW_J1939_SA(f.id) != RW_SA_RINGWEAR || (f.flags & RW_CAN_F_EXT) == 0u) {
             continue; /* frames injected by the test reach this port too */
         }
@@ -154,13 +184,27 @@ static void drain_engine_rx(rig_t *r)
         } else if (pgn == RW_PGN_ACKM && rw_proto_dec_ack(&f, &r->ack_ctl, &r->ack_pgn, &r->ack_addr) == RW_OK) {
             r->n_ack++;
             r->ack_da = (f.id >> 8) & 0xFFu;
-        } else if (pgn == RW_PGN_CYCLE && rw_proto_dec_cycle(&f, &r->cycle) == RW_OK) {
+        } else if (rw_proto_dec_cycle(&f, &cy) == RW_OK) { /* any cylinder's */
+            r->cycle = cy;
             r->n_cycle++;
+            if (r->cycle.cyl < 4u) {
+                r->n_cycle_c[r->cycle.cyl]++;
+            }
             r->n_cycle_implausible += (r->cycle.flags & RW_CYCLE_F_IMPLAUSIBLE) != 0u;
             r->n_cycle_ooc += (r->cycle.flags & RW_CYCLE_F_OOC) != 0u;
         } else if (pgn == RW_PGN_DIAG && rw_proto_dec_diag(&f, &d) == RW_OK && d.index < RW_DIAG_N_ALL) {
             r->n_diag++;
-            r->diag[d.index] = d.value;
+            if (d.cyl == 0u || d.cyl == RW_DIAG_CYL_ECU) {
+                r->diag[d.index] = d.value; /* the ECU's and cylinder 1's */
+            }
+            if (d.cyl < 4u) {
+                r->n_diag_cyl[d.cyl]++;
+                if (d.index == (uint8_t)RW_DIAG_EST_SAMPLES_OK) {
+                    r->diag_ok_c[d.cyl] = d.value;
+                } else if (d.index == (uint8_t)RW_DIAG_EST_CYCLES) {
+                    r->diag_cycles_c[d.cyl] = d.value;
+                }
+            }
         } else if (pgn == RW_PGN_DM1 && rw_proto_dec_dm1(&f, &r->dm1) == RW_OK) {
             r->n_dm1++;
             if (r->dm1.spn == 520200u) {
@@ -174,12 +218,20 @@ static void drain_engine_rx(rig_t *r)
                 r->dm1_spn_seen[(r->dm1.spn == 190u ? 2u : (r->dm1.spn == 639u ? 4u : (r->dm1.spn & 7u)))] =
                     r->dm1.spn;
             }
-        } else if (pgn == RW_PGN_RING && rw_proto_dec_ring(&f, &rr) == RW_OK) {
+        } else if (rw_proto_dec_ring(&f, &rr) == RW_OK) {
             r->n_ring++;
+            if (rr.cyl < 4u) {
+                r->n_ring_c[rr.cyl]++;
+            }
             r->n_ring_na += !rw_isfinite_f32(rr.h_min_m) && !rw_isfinite_f32(rr.w_asp_max_n) &&
                             !rw_isfinite_f32(rr.p_fric_mean_w);
-        } else if (pgn == RW_PGN_WEAR && rw_proto_dec_wear(&f, &w) == RW_OK) {
+        } else if (rw_proto_dec_wear(&f, &w) == RW_OK) {
             r->n_wear++;
+            if (w.cyl < 4u) {
+                r->n_wear_c[w.cyl]++;
+            } else {
+                r->n_wear_other++;
+            }
         } else if (pgn == RW_PGN_ADDR_CLAIMED) {
             r->n_claim++;
         } else {
@@ -272,14 +324,14 @@ static void check_clean_run(rig_t *r, uint32_t samples_per_frame)
     frames = r->app.diag[RW_DIAG_PCYL_OK];
     RW_CHECK(frames > 0u);
     /* every sample accepted except those before the first EEC1 (t < 20 ms) */
-    RW_CHECK(r->app.est.diag.samples_ok + r->app.diag[RW_DIAG_SAMPLE_NOSPEED] == frames * samples_per_frame);
+    RW_CHECK(r->app.cyl[0].est.diag.samples_ok + r->app.diag[RW_DIAG_SAMPLE_NOSPEED] == frames * samples_per_frame);
     RW_CHECK(r->app.diag[RW_DIAG_SAMPLE_NOSPEED] <= 130u / samples_per_frame * samples_per_frame + samples_per_frame);
-    RW_CHECK(r->app.est.diag.rej_order == 0u && r->app.est.diag.rej_range == 0u && r->app.est.diag.gaps == 0u);
+    RW_CHECK(r->app.cyl[0].est.diag.rej_order == 0u && r->app.cyl[0].est.diag.rej_range == 0u && r->app.cyl[0].est.diag.gaps == 0u);
     RW_CHECK(r->app.diag[RW_DIAG_E2E_ERROR] == 0u && r->app.diag[RW_DIAG_E2E_LOST] == 0u &&
              r->app.diag[RW_DIAG_DLC_ERROR] == 0u && r->app.diag[RW_DIAG_UNKNOWN] == 0u);
     RW_CHECK(r->app.state == RW_STATE_RUNNING && r->app.faults_active == 0u);
     /* 17 completed cycles, each reported once; the peak is where the test trace peaks */
-    RW_CHECK(r->app.est.diag.cycles == 17u && r->n_cycle == 17u && r->cycle.cycle == 17u);
+    RW_CHECK(r->app.cyl[0].est.diag.cycles == 17u && r->n_cycle == 17u && r->cycle.cycle == 17u);
     RW_CHECK_NEAR(rw_proto_crank_from_raw(r->cycle.p_max_crank_raw), 368.0, 1.0, 0.0);
     RW_CHECK_NEAR(rw_proto_p_from_raw(r->cycle.p_max_raw), 13.32e6, 20e3, 0.0);
     RW_CHECK(r->cycle.flags == 0u); /* the first cycle was incomplete; the last is not */
@@ -315,7 +367,7 @@ static void send_raw_pcyl(rig_t *r, uint8_t counter, uint32_t crank_raw, int cor
     m.step_code = 2u;
     m.n_slots = 2u;
     m.counter = counter;
-    m.pad_ = 0u;
+    m.cyl = 0u;
     for (i = 0u; i < RW_PROTO_PCYL_FD_SLOTS; ++i) {
         m.p_raw[i] = 60000u; /* 30 MPa: out of the estimator's range if it ever got through */
     }
@@ -339,8 +391,8 @@ static void test_app_counts_every_fault(void)
     RW_CHECK(rw_app_init(a, &r->cfg, &r->ecu, &r->time) == RW_OK);
     rig_claim(r);
     rig_run(r, 500u);
-    last = a->est.last_deg;
-    ok0 = a->est.diag.samples_ok;
+    last = a->cyl[0].est.last_deg;
+    ok0 = a->cyl[0].est.diag.samples_ok;
     /* between two polls: bad CRC, repeated counter, counter jump, wrong DLC, foreign SA, junk id */
     send_raw_pcyl(r, (uint8_t)((r->ctr + 1u) % 15u), r->sent_raw, 1, 8u);
     send_raw_pcyl(r, (uint8_t)((r->ctr + 14u) % 15u), r->sent_raw, 0, 8u); /* = last counter */
@@ -364,22 +416,22 @@ static void test_app_counts_every_fault(void)
     RW_CHECK(a->diag[RW_DIAG_FOREIGN_SA] == 1u);
     RW_CHECK(a->diag[RW_DIAG_UNKNOWN] == 0u); /* the 11-bit frame never passed the HAL filters */
     /* none of them reached the estimator */
-    RW_CHECK(a->est.last_deg == last && a->est.diag.samples_ok == ok0 && a->est.diag.rej_range == 0u);
+    RW_CHECK(a->cyl[0].est.last_deg == last && a->cyl[0].est.diag.samples_ok == ok0 && a->cyl[0].est.diag.rej_range == 0u);
     RW_CHECK((a->faults_active & (1u << RW_FAULT_PCYL_E2E)) != 0u);
     /* the checker resynchronised on the jump: the player's next counter is one more jump, then OK */
     rig_run(r, 100u);
     RW_CHECK(a->diag[RW_DIAG_E2E_WRONG_SEQ] == 2u);
-    RW_CHECK(a->est.diag.samples_ok > ok0);
+    RW_CHECK(a->cyl[0].est.diag.samples_ok > ok0);
 
     /* stale pressure: the sender stops for 200 ms while EEC1 continues */
     r->send_pcyl = 0u;
     rig_run(r, 200u);
-    RW_CHECK(a->diag[RW_DIAG_PCYL_STALE] == 1u && a->pcyl_stale && a->state == RW_STATE_WAIT_INPUT);
+    RW_CHECK(a->diag[RW_DIAG_PCYL_STALE] == 1u && a->cyl[0].pcyl_stale && a->state == RW_STATE_WAIT_INPUT);
     RW_CHECK((a->faults_active & (1u << RW_FAULT_PCYL_STALE)) != 0u);
     r->send_pcyl = 1u;
     rig_run(r, 100u);
-    RW_CHECK(!a->pcyl_stale && a->est.diag.gaps == 0u); /* resync: the jump is not a gap */
-    RW_CHECK(a->est.diag.rej_order == 0u);
+    RW_CHECK(!a->cyl[0].pcyl_stale && a->cyl[0].est.diag.gaps == 0u); /* resync: the jump is not a gap */
+    RW_CHECK(a->cyl[0].est.diag.rej_order == 0u);
 
     /* error frames */
     rw_loopback_inject_error(&r->bus, RW_CAN_ERR_CRTL, RW_CAN_ERR_CRTL_RX_OVERFLOW);
@@ -421,7 +473,7 @@ static void test_app_counts_every_fault(void)
     /* the DM1 rotation showed the faults that were active, with the amber lamp */
     RW_CHECK(r->n_dm1 >= 3u);
     RW_CHECK(a->state == RW_STATE_RUNNING || a->state == RW_STATE_DEGRADED);
-    RW_CHECK(a->est.diag.rej_range == 0u && a->est.diag.rej_nan == 0u); /* no bad value got through */
+    RW_CHECK(a->cyl[0].est.diag.rej_range == 0u && a->cyl[0].est.diag.rej_nan == 0u); /* no bad value got through */
     RW_CHECK(r->n_bad == 0u);
 }
 
@@ -464,23 +516,23 @@ static void test_app_requests(void)
 
 static void test_app_outputs_hook(void)
 {
-    /* the outputs hook with a stand-in estimator result: what the app sends once app->out is valid */
+    /* the outputs hook with a stand-in estimator result: what the app sends once app->cyl[0].out is valid */
     rig_t *r = &g_rig;
     uint32_t i;
     rig_init(r, 0);
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
     rig_claim(r);
-    r->app.out.valid = 1u;
-    r->app.out.n_rings = 5u;
-    r->app.out.n_liner_bins = 10u;
+    r->app.cyl[0].out.valid = 1u;
+    r->app.cyl[0].out.n_rings = 5u;
+    r->app.cyl[0].out.n_liner_bins = 10u;
     for (i = 0u; i < 5u; ++i) {
-        r->app.out.ring[i].h_min_m = 1e-6f * (float)(i + 1u);
-        r->app.out.ring[i].w_asp_max_n = 100.0f;
-        r->app.out.ring[i].p_fric_mean_w = 50.0f;
-        r->app.out.ring_wear_pm[i] = i;
+        r->app.cyl[0].out.ring[i].h_min_m = 1e-6f * (float)(i + 1u);
+        r->app.cyl[0].out.ring[i].w_asp_max_n = 100.0f;
+        r->app.cyl[0].out.ring[i].p_fric_mean_w = 50.0f;
+        r->app.cyl[0].out.ring_wear_pm[i] = i;
     }
     for (i = 0u; i < 10u; ++i) {
-        r->app.out.liner_wear_pm[i] = 1000u * i;
+        r->app.cyl[0].out.liner_wear_pm[i] = 1000u * i;
     }
     rig_run(r, 1600u); /* 13 completed cycles, 16 wear periods */
     RW_CHECK(r->n_ring == 5u * 13u);
@@ -511,7 +563,7 @@ static void test_app_time_check(void)
     /* 10x faster than real time: 3 s of clock carry 262 cycles of crank; at most the 26 real
      * cycles and the 100 ms slack may count */
     time_run(r, 10u * RAW_PER_MS, 1050.0f, 0u, 3000u);
-    cyc = (uint32_t)r->app.est.cycles_total;
+    cyc = (uint32_t)r->app.cyl[0].est.cycles_total;
     rw_test_note("time_check_10x_cycles_counted", (double)cyc);
     rw_test_note("time_check_10x_samples_dropped", (double)r->app.diag[RW_DIAG_SAMPLE_TIME]);
     RW_CHECK(cyc <= 28u && r->app.diag[RW_DIAG_SAMPLE_TIME] > 10000u);
@@ -520,18 +572,18 @@ static void test_app_time_check(void)
     /* the crank at half the speed EEC1 reports (a wrong speed signal): nothing counts after the
      * first slack */
     time_run(r, RAW_PER_MS / 2u, 1050.0f, 0u, 3000u);
-    rw_test_note("time_check_half_speed_cycles_counted", (double)r->app.est.cycles_total);
-    RW_CHECK(r->app.est.cycles_total <= 1u && r->app.diag[RW_DIAG_SAMPLE_TIME] > 0u);
+    rw_test_note("time_check_half_speed_cycles_counted", (double)r->app.cyl[0].est.cycles_total);
+    RW_CHECK(r->app.cyl[0].est.cycles_total <= 1u && r->app.diag[RW_DIAG_SAMPLE_TIME] > 0u);
     /* real time with frames in 40 ms bursts, and with EEC1 5 % high: every sample passes */
     time_run(r, RAW_PER_MS, 1050.0f, 40u, 3000u);
-    RW_CHECK(r->app.diag[RW_DIAG_SAMPLE_TIME] == 0u && r->app.est.cycles_total >= 25u);
+    RW_CHECK(r->app.diag[RW_DIAG_SAMPLE_TIME] == 0u && r->app.cyl[0].est.cycles_total >= 25u);
     time_run(r, RAW_PER_MS, 1102.5f, 0u, 3000u);
-    RW_CHECK(r->app.diag[RW_DIAG_SAMPLE_TIME] == 0u && r->app.est.cycles_total >= 25u &&
+    RW_CHECK(r->app.diag[RW_DIAG_SAMPLE_TIME] == 0u && r->app.cyl[0].est.cycles_total >= 25u &&
              (r->app.faults_active & (1u << RW_FAULT_TIME)) == 0u);
     /* 1.5x: the phase runs out of slack after 0.2 s, then at most the real rate counts */
     time_run(r, 3u * RAW_PER_MS / 2u, 1050.0f, 0u, 3000u);
-    rw_test_note("time_check_1.5x_cycles_counted", (double)r->app.est.cycles_total);
-    RW_CHECK(r->app.est.cycles_total <= 29u && r->app.diag[RW_DIAG_SAMPLE_TIME] > 0u);
+    rw_test_note("time_check_1.5x_cycles_counted", (double)r->app.cyl[0].est.cycles_total);
+    RW_CHECK(r->app.cyl[0].est.cycles_total <= 29u && r->app.diag[RW_DIAG_SAMPLE_TIME] > 0u);
     /* samples the estimator rejects (every 4th frame out of range) do not end a probation: at
      * 10x nothing counts either (before: a rejected sample restarted the check as a new stream) */
     rig_init(r, 0);
@@ -540,13 +592,13 @@ static void test_app_time_check(void)
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
     rig_claim(r);
     rig_run(r, 3000u);
-    rw_test_note("time_check_10x_with_rejects_cycles_counted", (double)r->app.est.cycles_total);
-    RW_CHECK(r->app.est.cycles_total <= 2u && r->app.est.diag.rej_range > 0u);
+    rw_test_note("time_check_10x_with_rejects_cycles_counted", (double)r->app.cyl[0].est.cycles_total);
+    RW_CHECK(r->app.cyl[0].est.cycles_total <= 2u && r->app.cyl[0].est.diag.rej_range > 0u);
     /* and in real time they cost nothing but themselves */
     time_run(r, RAW_PER_MS, 1050.0f, 0u, 10u);
     r->bad_every = 4u;
     rig_run(r, 2990u);
-    RW_CHECK(r->app.diag[RW_DIAG_SAMPLE_TIME] == 0u && r->app.est.cycles_total >= 25u);
+    RW_CHECK(r->app.diag[RW_DIAG_SAMPLE_TIME] == 0u && r->app.cyl[0].est.cycles_total >= 25u);
     /* a flood that pauses for a pressure timeout (60 ms) now and then gains nothing by it: the
      * stream after a timeout starts on probation (before: each burst started afresh) */
     rig_init(r, 0);
@@ -562,8 +614,8 @@ static void test_app_time_check(void)
             rig_run(r, 60u);
         }
     }
-    rw_test_note("time_check_paused_flood_cycles_counted", (double)r->app.est.cycles_total);
-    RW_CHECK(r->app.est.cycles_total <= 2u && r->app.diag[RW_DIAG_PCYL_STALE] >= 25u);
+    rw_test_note("time_check_paused_flood_cycles_counted", (double)r->app.cyl[0].est.cycles_total);
+    RW_CHECK(r->app.cyl[0].est.cycles_total <= 2u && r->app.diag[RW_DIAG_PCYL_STALE] >= 25u);
     /* bench mode is not in the product's build */
     RW_CHECK(rw_app_bench_test(&r->app, 60u) == RW_E_CONFIG);
 }
@@ -589,23 +641,23 @@ static void test_app_random_pcyl_flood(void)
         m.step_code = (uint8_t)(1u + (rng >> 20) % 3u);
         m.n_slots = 2u;
         m.counter = (uint8_t)((rng >> 8) % 15u);
-        m.pad_ = 0u;
+        m.cyl = 0u;
         m.p_raw[0] = m.p_raw[1] = (uint16_t)(240u + (rng >> 16) % 20000u);
         (void)rw_proto_enc_pcyl(&m, 0, RW_SA_ENGINE, &f);
         rw_loopback_inject(&r->bus, &f);
         rig_run(r, 1u);
     }
-    rw_test_note("random_flood_cycles_counted", (double)r->app.est.cycles_total);
+    rw_test_note("random_flood_cycles_counted", (double)r->app.cyl[0].est.cycles_total);
     rw_test_note("random_flood_samples_dropped", (double)r->app.diag[RW_DIAG_SAMPLE_TIME]);
     /* 3 s of a 1050 rpm engine: 26 cycles.  Under the flood the real stream stays on probation
      * (fewer count, never more: the attack is visible as DM1 SPN 520199, not as wear) */
-    RW_CHECK(r->app.est.cycles_total <= 27u && r->app.diag[RW_DIAG_SAMPLE_TIME] > 0u);
+    RW_CHECK(r->app.cyl[0].est.cycles_total <= 27u && r->app.diag[RW_DIAG_SAMPLE_TIME] > 0u);
     /* the flood ends: the stream earns again after its probation (0.4 s), 2 s = 17.5 cycles */
     {
-        const uint64_t c0 = r->app.est.cycles_total;
+        const uint64_t c0 = r->app.cyl[0].est.cycles_total;
         rig_run(r, 2000u);
-        rw_test_note("after_flood_cycles_in_2s", (double)(r->app.est.cycles_total - c0));
-        RW_CHECK(r->app.est.cycles_total - c0 >= 13u && r->app.est.cycles_total - c0 <= 18u);
+        rw_test_note("after_flood_cycles_in_2s", (double)(r->app.cyl[0].est.cycles_total - c0));
+        RW_CHECK(r->app.cyl[0].est.cycles_total - c0 >= 13u && r->app.cyl[0].est.cycles_total - c0 <= 18u);
     }
 }
 
@@ -617,6 +669,88 @@ static void test_app_random_pcyl_flood(void)
 extern rw_est_model_t rw_test_model; /* test_est_model.c: one model for the suites */
 #define g_app_model rw_test_model
 
+#if RW_APP_MAX_CYL >= 3u
+static rw_est_model_t g_cyl_model[3];
+
+/* Three cylinders on one calibration (issue 17): cylinders 1 and 3 send pressure, each with its own
+ * crank angle (cylinder 3 fires 240 deg after cylinder 1), counter and PGN; cylinder 2 sends none. */
+static void test_app_cylinders(void)
+{
+    rig_t *r = &g_rig;
+    rw_can_frame_t f;
+    uint32_t c, k, n0, u0;
+    rig_init(r, 0);
+    r->cfg.n_cyl = 3u;
+    r->p_mode = 1u;           /* the study cycle */
+    r->cyl_mask = 0x5u;       /* cylinders 1 and 3 */
+    r->cyl_off_raw = 6000u;   /* 120 deg per cylinder index */
+    RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
+    for (c = 0u; c < 3u; ++c) {
+        RW_CHECK(rw_est_model_init(&g_cyl_model[c], &rw_cal_study) == RW_OK);
+        RW_CHECK(rw_est_attach(&r->app.cyl[c].est, &g_cyl_model[c]) == RW_OK);
+    }
+    rig_claim(r);
+    rig_run(r, 3000u); /* 26 cycles */
+    /* each fed cylinder: its own cycles, RING frames and estimator; the silent one none and a fault */
+    RW_CHECK(r->n_cycle_c[0] >= 24u && r->n_cycle_c[2] >= 24u && r->n_cycle_c[1] == 0u && r->n_cycle_c[3] == 0u);
+    RW_CHECK(r->n_ring_c[0] == 5u * r->n_cycle_c[0] && r->n_ring_c[2] == 5u * r->n_cycle_c[2] && r->n_ring_c[1] == 0u);
+    RW_CHECK(r->app.cyl[0].out.valid && r->app.cyl[2].out.valid && !r->app.cyl[1].out.valid);
+    RW_CHECK(r->app.cyl[0].est.diag.samples_ok > 10000u && r->app.cyl[2].est.diag.samples_ok > 10000u &&
+             r->app.cyl[1].est.diag.samples_ok == 0u);
+    RW_CHECK((r->app.cyl[1].faults_active & (1u << RW_FAULT_PCYL_STALE)) != 0u &&
+             (r->app.cyl[0].faults_active & (1u << RW_FAULT_PCYL_STALE)) == 0u &&
+             (r->app.cyl[2].faults_active & (1u << RW_FAULT_PCYL_STALE)) == 0u);
+    RW_CHECK((r->app.faults_active & (1u << RW_FAULT_PCYL_STALE)) != 0u && r->app.state == RW_STATE_DEGRADED);
+    RW_CHECK((r->status.flags & RW_STATUS_F_PCYL_FRESH) == 0u); /* not every cylinder's pressure */
+    /* every stream in sequence: no E2E fault (each cylinder's counter and data ID its own) */
+    RW_CHECK(r->app.diag[RW_DIAG_E2E_ERROR] + r->app.diag[RW_DIAG_E2E_WRONG_SEQ] + r->app.diag[RW_DIAG_E2E_REPEATED] == 0u);
+    /* the same engine cycle in two cylinders, one calibration: the same results (each started at its
+     * own crank angle; after 24 cycles the periodic state) */
+    for (k = 0u; k < RW_APP_MAX_RINGS; ++k) {
+        RW_CHECK_NEAR(r->app.cyl[2].out.ring[k].h_min_m, r->app.cyl[0].out.ring[k].h_min_m, 2e-9, 1e-3);
+        RW_CHECK_NEAR(r->app.cyl[2].out.ring[k].p_fric_mean_w, r->app.cyl[0].out.ring[k].p_fric_mean_w, 0.5, 2e-3);
+    }
+    /* cylinder 4's pressure: not estimated here (n_cyl 3), counted unknown and nothing else */
+    u0 = r->app.diag[RW_DIAG_UNKNOWN];
+    n0 = r->app.diag[RW_DIAG_PCYL_OK];
+    r->cyl_mask = 0x8u;
+    rig_run(r, 20u);
+    RW_CHECK(r->app.diag[RW_DIAG_UNKNOWN] > u0 && r->app.diag[RW_DIAG_PCYL_OK] == n0);
+    r->cyl_mask = 0x5u;
+    rig_run(r, 20u);
+    /* the DIAG table as a burst: the ECU's counters once, the estimator's and the plausibility's for
+     * every cylinder (DIAG byte 3 its index) */
+    n0 = r->n_diag;
+    for (c = 0u; c < 4u; ++c) {
+        r->n_diag_cyl[c] = 0u;
+    }
+    (void)rw_proto_enc_request(RW_PGN_DIAG, RW_SA_RINGWEAR, 0xF9u, &f);
+    (void)r->eng.send(r->eng.ctx, &f);
+    rig_run(r, 200u);
+    RW_CHECK(r->n_diag - n0 >= (uint32_t)RW_DIAG_N_APP + 3u * 33u);
+    RW_CHECK(r->n_diag_cyl[0] >= 33u && r->n_diag_cyl[1] >= 33u && r->n_diag_cyl[2] >= 33u && r->n_diag_cyl[3] == 0u);
+    RW_CHECK(r->diag_ok_c[0] > 10000u && r->diag_ok_c[2] > 10000u && r->diag_ok_c[1] == 0u);
+    RW_CHECK(r->diag_cycles_c[2] >= 24u && r->diag_cycles_c[2] + 2u >= rw_app_diag_value_cyl(&r->app, 2u, RW_DIAG_EST_CYCLES) &&
+             r->diag_cycles_c[1] == 0u);
+    /* a request for cylinder 3's WEAR: its table (64 liner bins + 5 rings) as a burst, nobody else's */
+    for (c = 0u; c < 4u; ++c) {
+        r->n_wear_c[c] = 0u;
+    }
+    r->cfg.wear_period_us = 10000000u; /* (config is borrowed: the periodic schedule out of the way) */
+    (void)rw_proto_enc_request(RW_PGN_CYL(RW_PGN_WEAR_BASE, 2u), RW_SA_RINGWEAR, 0xF9u, &f);
+    (void)r->eng.send(r->eng.ctx, &f);
+    rig_run(r, 200u);
+    RW_CHECK(r->n_wear_c[2] >= RW_APP_MAX_WEAR_BINS + RW_APP_MAX_RINGS && r->n_wear_c[0] <= 1u && r->n_wear_c[1] == 0u);
+    /* cylinder 2 has no table: its request is answered by nothing (not a NACK: the PGN is served) */
+    n0 = r->n_wear;
+    k = r->n_ack;
+    (void)rw_proto_enc_request(RW_PGN_CYL(RW_PGN_WEAR_BASE, 1u), RW_SA_RINGWEAR, 0xF9u, &f);
+    (void)r->eng.send(r->eng.ctx, &f);
+    rig_run(r, 50u);
+    RW_CHECK(r->n_wear_c[1] == 0u && r->n_ack == k && r->n_wear - n0 <= 1u);
+}
+#endif
+
 static void test_app_dead_sensor_dm1(void)
 {
     rig_t *r = &g_rig;
@@ -626,7 +760,7 @@ static void test_app_dead_sensor_dm1(void)
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
     rig_claim(r);
     RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
-    RW_CHECK(rw_est_attach(&r->app.est, &g_app_model) == RW_OK);
+    RW_CHECK(rw_est_attach(&r->app.cyl[0].est, &g_app_model) == RW_OK);
     rig_run(r, 2000u); /* 17 cycles: START, SETTLE x3, then plausible */
     RW_CHECK(g_app_model.plaus.flags == 0u && (r->app.faults_active & ~((1u << RW_FAULT_PCYL_DEAD) - 1u)) == 0u);
     RW_CHECK(r->n_ring == 5u * 17u && r->n_ring_na == 5u * 4u); /* the first four cycles: not available */
@@ -662,7 +796,7 @@ static void test_app_gain_needs_ic1(void)
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
     rig_claim(r);
     RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
-    RW_CHECK(rw_est_attach(&r->app.est, &g_app_model) == RW_OK);
+    RW_CHECK(rw_est_attach(&r->app.cyl[0].est, &g_app_model) == RW_OK);
     rig_run(r, 1500u);
     RW_CHECK(g_app_model.plaus.flags == RW_PLAUS_F_OOC && (r->app.faults_active & cal_bit) == 0u);
     r->ic1_boost_pa = 230e3f;
@@ -692,7 +826,7 @@ static void test_app_out_of_calibration_dm1(void)
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
     rig_claim(r);
     RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
-    RW_CHECK(rw_est_attach(&r->app.est, &g_app_model) == RW_OK);
+    RW_CHECK(rw_est_attach(&r->app.cyl[0].est, &g_app_model) == RW_OK);
     rig_run(r, 1500u); /* 15 cycles */
     RW_CHECK(g_app_model.plaus.flags == RW_PLAUS_F_OOC && (r->app.faults_active & hi) != 0u &&
              (r->app.faults_active & lo) == 0u);
@@ -749,7 +883,7 @@ static void test_app_et1_stale_dtcs(void)
     RW_CHECK(rw_app_init(a, &r->cfg, &r->ecu, &r->time) == RW_OK);
     rig_claim(r);
     RW_CHECK(rw_est_model_init(&g_app_model, &rw_cal_study) == RW_OK);
-    RW_CHECK(rw_est_attach(&a->est, &g_app_model) == RW_OK);
+    RW_CHECK(rw_est_attach(&a->cyl[0].est, &g_app_model) == RW_OK);
     rig_run(r, 1000u);
     RW_CHECK((a->faults_active & (cool_bit | oil_bit)) == 0u && a->diag[RW_DIAG_ET1_STALE] == 0u);
     RW_CHECK_NEAR(g_app_model.lt.t_coolant_in_k, 358.15f, 0.5, 0.0);
@@ -798,10 +932,10 @@ static void test_app_et1_stale_dtcs(void)
      * next update (rw_est_lt_pause; consumed there) */
     r->send_pcyl = 0u;
     rig_run(r, 2000u);
-    RW_CHECK(a->pcyl_lost && g_app_model.lt.pause_s == 0.0f);
+    RW_CHECK(a->cyl[0].pcyl_lost && g_app_model.lt.pause_s == 0.0f);
     r->send_pcyl = 1u;
     rig_run(r, 2u);
-    RW_CHECK(!a->pcyl_lost);
+    RW_CHECK(!a->cyl[0].pcyl_lost);
     RW_CHECK_NEAR(g_app_model.lt.pause_s, 2.0, 0.02, 0.0);
     rig_run(r, 600u); /* the first update after the restart (the cycles after a resync: ~0.45 s) */
     RW_CHECK(g_app_model.lt.pause_s == 0.0f);
@@ -959,6 +1093,9 @@ void rw_tests_app(void)
     RW_RUN(test_app_outputs_hook);
     RW_RUN(test_app_time_check);
     RW_RUN(test_app_random_pcyl_flood);
+#if RW_APP_MAX_CYL >= 3u
+    RW_RUN(test_app_cylinders);
+#endif
     RW_RUN(test_app_dead_sensor_dm1);
     RW_RUN(test_app_gain_needs_ic1);
     RW_RUN(test_app_out_of_calibration_dm1);

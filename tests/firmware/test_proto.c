@@ -77,7 +77,7 @@ static void test_crc8_table_matches_bitwise(void)
 
 static void test_j1939_ids(void)
 {
-    RW_CHECK(RW_J1939_ID(RW_PRIO_PCYL, RW_PGN_PCYL, RW_SA_ENGINE) == 0x08FF1000u);
+    RW_CHECK(RW_J1939_ID(RW_PRIO_PCYL, RW_PGN_PCYL, RW_SA_ENGINE) == 0x08FF4000u);
     RW_CHECK(RW_J1939_ID(RW_PRIO_EEC1, RW_PGN_EEC1, 0u) == 0x0CF00400u);
     RW_CHECK(RW_J1939_ID(RW_PRIO_ET1, RW_PGN_ET1, 0u) == 0x18FEEE00u);
     RW_CHECK(RW_J1939_ID(RW_PRIO_OUT, RW_PGN_DM1, RW_SA_RINGWEAR) == 0x18FECAA0u);
@@ -89,8 +89,9 @@ static void test_j1939_ids(void)
 
 static void test_pcyl_classic_vector(void)
 {
-    /* crank 359.00 deg (17950), step 1 deg (code 2), counter 5, 13.30 / 13.25 MPa */
-    static const uint8_t want[8] = {0xC8, 0x25, 0x1E, 0x46, 0xE8, 0x67, 0x84, 0x67};
+    /* crank 359.00 deg (17950), step 1 deg (code 2), counter 5, 13.30 / 13.25 MPa; the CRC over data ID
+     * 0xFF40 (cylinder 1) computed independently (a bitwise CRC-8/SAE-J1850 in Python) */
+    static const uint8_t want[8] = {0xAE, 0x25, 0x1E, 0x46, 0xE8, 0x67, 0x84, 0x67};
     rw_msg_pcyl_t m;
     rw_msg_pcyl_t d;
     rw_can_frame_t f;
@@ -102,13 +103,27 @@ static void test_pcyl_classic_vector(void)
     m.step_code = 2u;
     m.n_slots = 2u;
     m.counter = 5u;
-    m.pad_ = 0u;
+    m.cyl = 0u;
     m.p_raw[0] = rw_proto_p_to_raw(13.3e6f);
     m.p_raw[1] = rw_proto_p_to_raw(13.25e6f);
     RW_CHECK(rw_proto_enc_pcyl(&m, 0, RW_SA_ENGINE, &f) == RW_OK);
-    RW_CHECK(f.id == 0x08FF1000u && f.flags == RW_CAN_F_EXT && f.len == 8u);
+    RW_CHECK(f.id == 0x08FF4000u && f.flags == RW_CAN_F_EXT && f.len == 8u);
     RW_CHECK(bytes_eq(f.data, want, 8u));
-    RW_CHECK(rw_proto_dec_pcyl(&f, &d) == RW_OK);
+    RW_CHECK(rw_proto_dec_pcyl(&f, &d) == RW_OK && d.cyl == 0u);
+    {
+        /* cylinder 8: PGN 0xFF47, its own data ID (cylinder 1's frame under it fails the CRC) */
+        rw_can_frame_t g;
+        rw_msg_pcyl_t d8;
+        rw_can_frame_copy(&g, &f);
+        g.id = 0x08FF4700u;
+        RW_CHECK(rw_proto_dec_pcyl(&g, &d8) == RW_E_CORRUPT);
+        m.cyl = 7u;
+        RW_CHECK(rw_proto_enc_pcyl(&m, 0, RW_SA_ENGINE, &g) == RW_OK && g.id == 0x08FF4700u);
+        RW_CHECK(rw_proto_dec_pcyl(&g, &d8) == RW_OK && d8.cyl == 7u && d8.p_raw[0] == d.p_raw[0]);
+        m.cyl = (uint8_t)RW_PROTO_MAX_CYL;
+        RW_CHECK(rw_proto_enc_pcyl(&m, 0, RW_SA_ENGINE, &g) == RW_E_RANGE);
+        m.cyl = 0u;
+    }
     RW_CHECK(d.crank0_raw == 17950u && d.step_code == 2u && d.n_slots == 2u && d.counter == 5u);
     RW_CHECK_NEAR(rw_proto_p_from_raw(d.p_raw[0]), 13.3e6, 0.0, 1e-7);
     RW_CHECK_NEAR(rw_msg_pcyl_crank_deg(&d, 0u), 359.0, 1e-3, 0.0);
@@ -118,7 +133,7 @@ static void test_pcyl_classic_vector(void)
 static void test_pcyl_fd_vector_and_wrap(void)
 {
     /* crank 719.80 deg (35990), step 1 deg, counter 14, samples raw 200..229 */
-    static const uint8_t want_head[6] = {0xE7, 0x2E, 0x96, 0x8C, 0xC8, 0x00};
+    static const uint8_t want_head[6] = {0xEA, 0x2E, 0x96, 0x8C, 0xC8, 0x00};
     static const uint8_t want_tail[2] = {0xE5, 0x00};
     rw_msg_pcyl_t m;
     rw_msg_pcyl_t d;
@@ -128,12 +143,12 @@ static void test_pcyl_fd_vector_and_wrap(void)
     m.step_code = 2u;
     m.n_slots = 30u;
     m.counter = 14u;
-    m.pad_ = 0u;
+    m.cyl = 0u;
     for (i = 0u; i < RW_PROTO_PCYL_FD_SLOTS; ++i) {
         m.p_raw[i] = (uint16_t)(200u + i);
     }
     RW_CHECK(rw_proto_enc_pcyl(&m, 1, RW_SA_ENGINE, &f) == RW_OK);
-    RW_CHECK(f.id == 0x08FF1100u && f.len == 64u && f.flags == (RW_CAN_F_EXT | RW_CAN_F_FD | RW_CAN_F_BRS));
+    RW_CHECK(f.id == 0x08FF6000u && f.len == 64u && f.flags == (RW_CAN_F_EXT | RW_CAN_F_FD | RW_CAN_F_BRS));
     RW_CHECK(bytes_eq(f.data, want_head, 6u) && bytes_eq(&f.data[62], want_tail, 2u));
     RW_CHECK(rw_proto_dec_pcyl(&f, &d) == RW_OK);
     RW_CHECK(d.n_slots == 30u && d.p_raw[29] == 229u);
@@ -152,7 +167,7 @@ static void test_pcyl_rejects_bad_frames(void)
     m.step_code = 2u;
     m.n_slots = 1u;
     m.counter = 0u;
-    m.pad_ = 0u;
+    m.cyl = 0u;
     for (i = 0u; i < RW_PROTO_PCYL_FD_SLOTS; ++i) {
         m.p_raw[i] = 1000u;
     }
@@ -262,13 +277,13 @@ static void test_outputs_round_trip(void)
     rw_can_frame_t f;
     rw_msg_status_t s = {5000u, 8400u, 2u, 0x07u, 0u, 3u};
     rw_msg_status_t ds;
-    rw_msg_ring_t r = {1.25e-6f, 3000.0f, 1500.0f, 2u, 9u, {0u, 0u}};
+    rw_msg_ring_t r = {1.25e-6f, 3000.0f, 1500.0f, 2u, 9u, 0u, 0u};
     rw_msg_ring_t dr;
-    rw_msg_wear_t w = {123456789u, RW_WEAR_TABLE_LINER, 3u, 40u, 1u};
+    rw_msg_wear_t w = {123456789u, RW_WEAR_TABLE_LINER, 3u, 40u, 1u, 5u, {0u, 0u, 0u}};
     rw_msg_wear_t dw;
-    rw_msg_cycle_t c = {77u, 26600u, 18100u, RW_CYCLE_F_INCOMPLETE, 4u};
+    rw_msg_cycle_t c = {77u, 26600u, 18100u, RW_CYCLE_F_INCOMPLETE, 4u, 19u, 0u};
     rw_msg_cycle_t dc;
-    rw_msg_diag_t g = {0xDEADBEEFu, 37u, 12u, {0u, 0u}};
+    rw_msg_diag_t g = {0xDEADBEEFu, 37u, 12u, 3u, 0u};
     rw_msg_diag_t dg;
     rw_msg_dm1_t m = {520193u, 19u, 3u, RW_DM1_AWL_ON, 0u};
     rw_msg_dm1_t dm;
@@ -281,9 +296,10 @@ static void test_outputs_round_trip(void)
     RW_CHECK(rw_proto_dec_status(&f, &ds) == RW_OK && ds.crank_raw == 5000u && ds.speed_raw == 8400u &&
              ds.state == 2u && ds.flags == 7u && ds.counter == 3u);
     RW_CHECK(rw_proto_enc_ring(&r, RW_SA_RINGWEAR, &f) == RW_OK);
+    RW_CHECK(f.id == 0x18FF80A0u); /* cylinder 1: the block's first PGN */
     /* (1.25 um + 100 um offset) / 0.01 um = 10125 = 0x278D, little endian */
     RW_CHECK(f.data[2] == 0x8Du && f.data[3] == 0x27u);
-    RW_CHECK(rw_proto_dec_ring(&f, &dr) == RW_OK && dr.ring == 2u && dr.counter == 9u);
+    RW_CHECK(rw_proto_dec_ring(&f, &dr) == RW_OK && dr.ring == 2u && dr.counter == 9u && dr.cyl == 0u);
     RW_CHECK_NEAR(dr.h_min_m, 1.25e-6, 1e-9, 0.0);
     {
         /* a negative nominal film (heavy mixed lubrication) survives the frame */
@@ -296,15 +312,29 @@ static void test_outputs_round_trip(void)
     RW_CHECK_NEAR(dr.w_asp_max_n, 3000.0, 1.0, 0.0);
     RW_CHECK_NEAR(dr.p_fric_mean_w, 1500.0, 0.5, 0.0);
     RW_CHECK(rw_proto_enc_wear(&w, RW_SA_RINGWEAR, &f) == RW_OK);
+    RW_CHECK(f.id == 0x18FFA5A0u); /* cylinder 6's WEAR */
     RW_CHECK(rw_proto_dec_wear(&f, &dw) == RW_OK && dw.wear_raw == 123456789u && dw.index == 3u &&
-             dw.size == 40u && dw.table == 0u);
+             dw.size == 40u && dw.table == 0u && dw.cyl == 5u);
+    {
+        /* cylinder 6's frame under cylinder 7's PGN fails the CRC (each cylinder its own data ID) */
+        rw_can_frame_t g7;
+        rw_can_frame_copy(&g7, &f);
+        g7.id = 0x18FFA6A0u;
+        RW_CHECK(rw_proto_dec_wear(&g7, &dw) == RW_E_CORRUPT);
+        g7.id = 0x18FFB4A0u; /* cylinder 21: beyond the protocol's 20 */
+        RW_CHECK(rw_proto_dec_wear(&g7, &dw) == RW_E_RANGE);
+        w.cyl = (uint8_t)RW_PROTO_MAX_CYL;
+        RW_CHECK(rw_proto_enc_wear(&w, RW_SA_RINGWEAR, &g7) == RW_E_RANGE);
+        w.cyl = 5u;
+    }
     w.index = 40u;
     RW_CHECK(rw_proto_enc_wear(&w, RW_SA_RINGWEAR, &f) == RW_E_RANGE);
     RW_CHECK(rw_proto_enc_cycle(&c, RW_SA_RINGWEAR, &f) == RW_OK);
+    RW_CHECK(f.id == 0x18FFD3A0u); /* cylinder 20's CYCLE */
     RW_CHECK(rw_proto_dec_cycle(&f, &dc) == RW_OK && dc.cycle == 77u && dc.p_max_raw == 26600u &&
-             dc.p_max_crank_raw == 18100u && dc.flags == 1u && dc.counter == 4u);
+             dc.p_max_crank_raw == 18100u && dc.flags == 1u && dc.counter == 4u && dc.cyl == 19u);
     RW_CHECK(rw_proto_enc_diag(&g, RW_SA_RINGWEAR, &f) == RW_OK);
-    RW_CHECK(rw_proto_dec_diag(&f, &dg) == RW_OK && dg.value == 0xDEADBEEFu && dg.index == 37u);
+    RW_CHECK(rw_proto_dec_diag(&f, &dg) == RW_OK && dg.value == 0xDEADBEEFu && dg.index == 37u && dg.cyl == 3u);
     f.data[6] ^= 1u;
     RW_CHECK(rw_proto_dec_diag(&f, &dg) == RW_E_CORRUPT);
     RW_CHECK(rw_proto_enc_dm1(&m, RW_SA_RINGWEAR, &f) == RW_OK);

@@ -943,7 +943,7 @@ static uint32_t life_run(uint32_t n)
     const uint32_t commits0 = g_svc.nvm.diag.commits;
     for (c = 0u; c < n; ++c) {
         for (j = 0u; j < 4u; ++j) {
-            (void)rw_est_push_sample(&g_app.est, deg[j], 2.0e5f, 1050.0f);
+            (void)rw_est_push_sample(&g_app.cyl[0].est, deg[j], 2.0e5f, 1050.0f);
             rw_loopback_advance_us(&g_bus, 28000u);
             (void)rw_app_poll(&g_app);
         }
@@ -955,15 +955,15 @@ static void test_svc_commit_beyond_65535_cycles(void)
 {
     RW_CHECK(life_boot());
     RW_CHECK(life_run(9u) == 2u); /* 8 completed cycles (the first starts at 10 deg), a commit every 4 */
-    g_app.est.diag.cycles = 65530u;
-    g_app.est.cycles_total = 65530u;
+    g_app.cyl[0].est.diag.cycles = 65530u;
+    g_app.cyl[0].est.cycles_total = 65530u;
     (void)life_run(1u);
     RW_CHECK(life_run(40u) == 10u); /* across 65 535 */
-    RW_CHECK(g_app.est.diag.cycles == 65535u && g_app.est.cycles_total == 65571u);
-    g_app.est.cycles_total = 0xFFFFFFF0u; /* a 32-bit count would wrap after 15.5 years at 1050 rpm */
+    RW_CHECK(g_app.cyl[0].est.diag.cycles == 65535u && g_app.cyl[0].est.cycles_total == 65571u);
+    g_app.cyl[0].est.cycles_total = 0xFFFFFFF0u; /* a 32-bit count would wrap after 15.5 years at 1050 rpm */
     (void)life_run(1u);
     RW_CHECK(life_run(40u) == 10u);
-    RW_CHECK(g_app.est.cycles_total > 0x100000000u);
+    RW_CHECK(g_app.cyl[0].est.cycles_total > 0x100000000u);
 }
 
 /* a count below the last one seen (estimator re-initialised) resynchronises without credit */
@@ -1003,7 +1003,7 @@ static void fast_play(rw_hal_can_t *tool, uint32_t ms, uint32_t *pos_raw, uint8_
             m.step_code = 2u;
             m.n_slots = 2u;
             m.counter = *ctr;
-            m.pad_ = 0u;
+            m.cyl = 0u;
             m.p_raw[0] = m.p_raw[1] = 400u; /* 0.2 MPa */
             *ctr = (uint8_t)((*ctr + 1u) % 15u);
             *pos_raw += 100u;
@@ -1030,8 +1030,8 @@ static void test_svc_bench_mode(void)
     setup();
     RW_CHECK(app_boot(&tool));
     fast_play(&tool, 1000u, &pos, &ctr); /* 8.75 real cycles, 87.5 played */
-    rw_test_note("bench_off_cycles_in_1s_at_10x", (double)g_app.est.cycles_total);
-    RW_CHECK(g_app.est.cycles_total <= 2u && g_app.diag[RW_DIAG_SAMPLE_TIME] > 0u);
+    rw_test_note("bench_off_cycles_in_1s_at_10x", (double)g_app.cyl[0].est.cycles_total);
+    RW_CHECK(g_app.cyl[0].est.cycles_total <= 2u && g_app.diag[RW_DIAG_SAMPLE_TIME] > 0u);
     /* a wrong key does not switch it on; the right one does, for 60 s; it is logged */
     RW_CHECK(exchange(&t, g_bad_key, RW_SVC_OP_BENCH, 0u, 60u) == RW_SVC_R_BAD_MAC && !rw_svc_bench(&g_svc, g_now));
     advance_ms(g_cfg.delay_max_us / MS + 1u);
@@ -1039,15 +1039,15 @@ static void test_svc_bench_mode(void)
     RW_CHECK(exchange(&t, g_key, RW_SVC_OP_BENCH, 0u, 60u) == RW_SVC_R_OK && rw_svc_bench(&g_svc, g_now));
     RW_CHECK(ev_at(0)->kind == RW_EV_SERVICE && ev_at(0)->code == RW_SVC_OP_BENCH && ev_at(0)->value == 60u);
     rw_loopback_advance_us(&g_bus, g_now - g_bus.now_us);
-    c0 = g_app.est.cycles_total;
+    c0 = g_app.cyl[0].est.cycles_total;
     fast_play(&tool, 1000u, &pos, &ctr);
-    rw_test_note("bench_on_cycles_in_1s_at_10x", (double)(g_app.est.cycles_total - c0));
-    RW_CHECK(g_app.est.cycles_total - c0 >= 80u && g_app.diag[RW_DIAG_SAMPLE_BENCH] > 10000u);
+    rw_test_note("bench_on_cycles_in_1s_at_10x", (double)(g_app.cyl[0].est.cycles_total - c0));
+    RW_CHECK(g_app.cyl[0].est.cycles_total - c0 >= 80u && g_app.diag[RW_DIAG_SAMPLE_BENCH] > 10000u);
     /* a power-up ends it (RAM only) */
     RW_CHECK(svc_boot(g_key, 32u) == RW_OK && !rw_svc_bench(&g_svc, g_now));
     RW_CHECK(app_boot(&tool));
     fast_play(&tool, 1000u, &pos, &ctr);
-    RW_CHECK(g_app.est.cycles_total <= 2u && g_app.diag[RW_DIAG_SAMPLE_BENCH] == 0u);
+    RW_CHECK(g_app.cyl[0].est.cycles_total <= 2u && g_app.diag[RW_DIAG_SAMPLE_BENCH] == 0u);
     /* and it expires */
     advance_ms(20u);
     RW_CHECK(exchange(&t, g_key, RW_SVC_OP_BENCH, 0u, 1u) == RW_SVC_R_OK && rw_svc_bench(&g_svc, g_now));

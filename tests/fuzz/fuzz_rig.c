@@ -238,7 +238,7 @@ static rw_status_t fz_boot(fz_rig_t *r, uint8_t opts)
     ent.fill = (opts & FZ_R_NO_ENTROPY) != 0u ? NULL : fz_entropy;
     FZ_REQUIRE(rw_app_init(&r->app, &r->app_cfg, &r->ecu_can, &r->tm) == RW_OK, "rw_app_init");
     /* the estimator model first: rw_app_attach_svc takes the model's table as the wear base */
-    FZ_REQUIRE(rw_est_model_init(&r->model, &rw_cal_study) == RW_OK && rw_est_attach(&r->app.est, &r->model) == RW_OK,
+    FZ_REQUIRE(rw_est_model_init(&r->model, &rw_cal_study) == RW_OK && rw_est_attach(&r->app.cyl[0].est, &r->model) == RW_OK,
                "estimator model attached");
     st = rw_svc_init(&r->svc, &r->svc_cfg, &r->nvm, no_key ? NULL : fz_key, no_key ? 0u : (uint32_t)sizeof fz_key, &ent,
                      r->bus.now_us);
@@ -299,8 +299,8 @@ static void fz_check_est(fz_rig_t *r)
     const rw_app_t *a = &r->app;
     uint32_t k;
     /* whatever came in, the input stage only ever holds validated samples */
-    FZ_REQUIRE(!a->est.have_last || (a->est.last_deg >= 0.0f && a->est.last_deg < 720.0f), "estimator crank angle");
-    FZ_REQUIRE(a->est.p_cyl_pa >= 0.0f && a->est.p_cyl_pa <= r->app_cfg.est.p_max_pa, "estimator pressure");
+    FZ_REQUIRE(!a->cyl[0].est.have_last || (a->cyl[0].est.last_deg >= 0.0f && a->cyl[0].est.last_deg < 720.0f), "estimator crank angle");
+    FZ_REQUIRE(a->cyl[0].est.p_cyl_pa >= 0.0f && a->cyl[0].est.p_cyl_pa <= r->app_cfg.est.p_max_pa, "estimator pressure");
     for (k = 0u; k < RW_CAL_RINGS; ++k) {
         const rw_ring_out_t *o = &m->out[k];
         const rw_est_ring_cycle_t *c = &rw_est_cycle(m)[k];
@@ -321,9 +321,9 @@ static void fz_check_est(fz_rig_t *r)
         FZ_REQUIRE(m->wear.liner_lsb[k] >= r->est_liner_prev[k], "estimator liner wear only grows");
         r->est_liner_prev[k] = m->wear.liner_lsb[k];
     }
-    if (a->out.valid) {
-        for (k = 0u; k < a->out.n_rings && k < RW_APP_MAX_RINGS; ++k) {
-            const rw_msg_ring_t *q = &a->out.ring[k];
+    if (a->cyl[0].out.valid) {
+        for (k = 0u; k < a->cyl[0].out.n_rings && k < RW_APP_MAX_RINGS; ++k) {
+            const rw_msg_ring_t *q = &a->cyl[0].out.ring[k];
             /* finite, or all not available (NaN) after a cycle the plausibility flagged */
             const int na = q->h_min_m != q->h_min_m && q->w_asp_max_n != q->w_asp_max_n &&
                            q->p_fric_mean_w != q->p_fric_mean_w && m->plaus.flags != 0u;
@@ -373,7 +373,7 @@ static void fz_check_counters(const fz_rig_t *r)
     FZ_REQUIRE(!s->locked || rec->auth_fail_run >= s->cfg->lockout_after, "lockout only after lockout_after failures");
     FZ_REQUIRE(s->key_len == 0u || rec->auth_fail_total - r->fail_total_at_boot >= s->cnt[RW_SVC_CNT_NO_CHALLENGE],
                "every response without a challenge is a counted failure");
-    FZ_REQUIRE(rec->cycles == r->cycles_at_boot + r->app.est.cycles_total, "cycles credited");
+    FZ_REQUIRE(rec->cycles == r->cycles_at_boot + r->app.cyl[0].est.cycles_total, "cycles credited");
 }
 
 /* no service operation since the last poll: nothing in the record may go back */
@@ -814,12 +814,12 @@ static void fz_shutdown_check(fz_rig_t *r)
 {
     static rw_wear_rec_t back;
     rw_status_t st;
-    if (r->app.est.diag.samples_ok > 0u) { /* the deferred wear (the flush is ~1e6 instructions) */
+    if (r->app.cyl[0].est.diag.samples_ok > 0u) { /* the deferred wear (the flush is ~1e6 instructions) */
         rw_app_shutdown(&r->app);
         fz_check(r);
     }
-    g_stats.samples_ok += r->app.est.diag.samples_ok;
-    g_stats.cycles += r->app.est.cycles_total;
+    g_stats.samples_ok += r->app.cyl[0].est.diag.samples_ok;
+    g_stats.cycles += r->app.cyl[0].est.cycles_total;
     st = rw_svc_shutdown(&r->svc);
     fz_track_nvm(r);
     if (r->boot_unread) { /* a power-up that could not read the flash commits nothing at all */
@@ -862,8 +862,8 @@ void fz_rig_reboot(uint8_t opts, uint32_t dt_ms)
     rw_status_t st;
     int have;
     if ((opts & FZ_R_HARD) != 0u) { /* no shutdown: what was not committed is lost */
-        g_stats.samples_ok += r->app.est.diag.samples_ok;
-        g_stats.cycles += r->app.est.cycles_total;
+        g_stats.samples_ok += r->app.cyl[0].est.diag.samples_ok;
+        g_stats.cycles += r->app.cyl[0].est.cycles_total;
         /* the flash stays off over the power-up: it must keep its record (README "Findings") */
         if ((opts & FZ_R_FLASH_OFF) != 0u && r->cut_armed && !r->ram.powered) {
             fz_boot_unreadable(r, opts, dt_ms);

@@ -118,11 +118,11 @@ def main(argv):
         last[msg['name']] = sig
         if msg['name'] == 'STATUS':
             status_speeds.append(sig['STATUS_EngineSpeed'][1])
-        elif msg['name'] == 'CYCLE':
+        elif msg['name'] == 'CYCLE_C1':
             peaks.append((sig['CYCLE_PeakPressure'][1], sig['CYCLE_PeakCrank'][1]))
         elif msg['name'] == 'DIAG':
             for n, (raw, _) in sig.items():
-                if n not in ('DIAG_CRC', 'DIAG_Counter', 'DIAG_Index'):
+                if n not in ('DIAG_CRC', 'DIAG_Counter', 'DIAG_Index', 'DIAG_Cylinder'):
                     diag.setdefault(n[len('DIAG_'):], set()).add(raw)
     npass = 0
     nfail = 0

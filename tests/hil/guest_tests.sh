@@ -136,7 +136,7 @@ CHUNK=64
 ecu_start() { # ecu_start NAME [ECU OPTIONS...]: returns once the ECU sends (its socket bound, filters set)
     _n=$1
     shift
-    "$BIN/ringwear-ecu" --can "$IF" --quiet "$@" > "$OUT/$_n.ecu" 2>&1 &
+    "$BIN/ringwear-ecu" --can "$IF" --quiet --cylinders "${ECU_CYL:-1}" "$@" > "$OUT/$_n.ecu" 2>&1 &
     ECU_PID=$!
     timeout 60 candump -n 1 "$IF,10FF23A0:1FFFFFFF" > /dev/null 2>&1 || warn "ecu $_n: no STATUS frame within 60 s"
 }
@@ -145,7 +145,7 @@ ecu_start() { # ecu_start NAME [ECU OPTIONS...]: returns once the ECU sends (its
 ecu_start_bench() { # ecu_start_bench NAME [ECU OPTIONS...]
     _n=$1
     shift
-    "$BIN/ringwear-ecu-bench" --can "$IF" --quiet --bench 86400 "$@" > "$OUT/$_n.ecu" 2>&1 &
+    "$BIN/ringwear-ecu-bench" --can "$IF" --quiet --cylinders "${ECU_CYL:-1}" --bench 86400 "$@" > "$OUT/$_n.ecu" 2>&1 &
     ECU_PID=$!
     timeout 60 candump -n 1 "$IF,10FF23A0:1FFFFFFF" > /dev/null 2>&1 || warn "ecu $_n: no STATUS frame within 60 s"
 }
@@ -196,13 +196,13 @@ ecu_stop
 ecu_start_bench play $LOSSLESS
 dump_start "$OUT/ecu_out.log" -r 16777216 -L "$IF,000000A0:000000FF"
 CD1=$DUMP_PID
-dump_start "$OUT/player.log" -r 16777216 -L "$IF,08FF1000:1FFFFFFF,0CF00400:1FFFFFFF,18FEEE00:1FFFFFFF"
+dump_start "$OUT/player.log" -r 16777216 -L "$IF,08FF4000:1FFFFFFF,0CF00400:1FFFFFFF,18FEEE00:1FFFFFFF"
 CD2=$DUMP_PID
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 20 --rate ecu --log "$OUT/play1.candump" > "$OUT/play1.txt" 2>&1
 "$BIN/rw_hil" diag --can "$IF" > "$OUT/diag1.txt"
 ecu_stop
 dump_stop $CD1 "$OUT/ecu_out.log" "1FFFFFA0#$MARK"
-dump_stop $CD2 "$OUT/player.log" "08FF1000#$MARK"
+dump_stop $CD2 "$OUT/player.log" "08FF4000#$MARK"
 pdrop=$DUMP_DROPPED
 cat "$OUT/play1.txt"
 ok_if play-classic-cycles '[ "$(val $OUT/play1.txt est_cycles)" -eq 19 ]' "est_cycles=$(val $OUT/play1.txt est_cycles)"
@@ -313,16 +313,16 @@ ok_if time-check-no-cycles-faster-than-real-time '[ "$(val $OUT/play_tc.txt est_
 
 # ---- 6. throughput: one sample per degree in classic frames (3150 frames/s at 1050 rpm in real time)
 ecu_start tp_play
-dump_start "$OUT/tp.log" -r 16777216 -L "$IF,08FF1000:1FFFFFFF,0CF00400:1FFFFFFF"
+dump_start "$OUT/tp.log" -r 16777216 -L "$IF,08FF4000:1FFFFFFF,0CF00400:1FFFFFFF"
 CD=$DUMP_PID
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 40 --schedule full --rate max > "$OUT/tp_play.txt" 2>&1
 ecu_stop
-dump_stop $CD "$OUT/tp.log" "08FF1000#$MARK"
-figure throughput_recorded "candump recorded $(grep -c '08FF1000#' "$OUT/tp.log") pressure frames, dropped $DUMP_DROPPED"
+dump_stop $CD "$OUT/tp.log" "08FF4000#$MARK"
+figure throughput_recorded "candump recorded $(grep -c '08FF4000#' "$OUT/tp.log") pressure frames, dropped $DUMP_DROPPED"
 figure throughput_player "$(grep '^play duration_s' "$OUT/tp_play.txt"), ECU accepted $(val $OUT/tp_play.txt pcyl_ok) of $(field $OUT/tp_play.txt 'play sent' pcyl), rx_overflow $(val $OUT/tp_play.txt rx_overflow)"
 # canplayer -t: the recorded frames back to back, faster than the bus player can make them
 ecu_start tp_canplayer
-n=$(grep -c '08FF1000#' "$OUT/tp.log")
+n=$(grep -c '08FF4000#' "$OUT/tp.log")
 t0=$(now_ms)
 canplayer -t -I "$OUT/tp.log"
 t1=$(now_ms)
@@ -377,8 +377,8 @@ ecu_start_bench flood $LOSSLESS
 "$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 30 --rate ecu > "$OUT/flood_play.txt" 2>&1 &
 PL=$!
 wait_until 60 'has_socket $PL' || warn "flood: the player opened no socket within 60 s"
-cangen "$IF" -g 0 -p 10 -e -I 08FF1000 -L 8 -D r -n 5000
-cangen "$IF" -g 0 -p 10 -e -I 08FF1000 -L r -D r -n 2000
+cangen "$IF" -g 0 -p 10 -e -I 08FF4000 -L 8 -D r -n 5000
+cangen "$IF" -g 0 -p 10 -e -I 08FF4000 -L r -D r -n 2000
 cangen "$IF" -g 0 -p 10 -e -I 0CF004AA -L 8 -D r -n 2000    # EEC1 from a foreign node
 wait $PL
 t0=$(now_ms)
@@ -419,7 +419,7 @@ figure flood_counted "$(tr '\n' ' ' < "$F")"
 candump -L "$IF,18EE0000:03FF0000" > "$OUT/claims.log" 2>&1 &
 CLAIMS=$!
 ecu_start ac_a --identity 1
-"$BIN/ringwear-ecu" --can "$IF" --quiet --identity 2 > "$OUT/ac_b.ecu" 2>&1 &
+"$BIN/ringwear-ecu" --can "$IF" --quiet --cylinders 1 --identity 2 > "$OUT/ac_b.ecu" 2>&1 &
 B_PID=$!
 timeout 20 candump -n 1 "$IF,10FF23A1:1FFFFFFF" > /dev/null 2>&1 && b_moved=1 || b_moved=0
 timeout 20 candump -n 2 "$IF,10FF23A0:1FFFFFFF" > /dev/null 2>&1 && a_kept=1 || a_kept=0

@@ -171,10 +171,10 @@ static void test_noise_counters_on_diag(void)
 {
     static rw_app_t app;
     nz_setup();
-    app.est.model = NULL;
+    app.cyl[0].est.model = NULL;
     RW_CHECK(rw_app_diag_value(&app, RW_DIAG_EST_RING_NOCONV) == 0u);
     g_m.diag.ring_clamp = 0xFFFFu; /* saturated */
-    app.est.model = &g_m;
+    app.cyl[0].est.model = &g_m;
     RW_CHECK(rw_app_diag_value(&app, RW_DIAG_EST_RING_NOCONV) == g_noisy_nooff.diag_noconv);
     RW_CHECK(rw_app_diag_value(&app, RW_DIAG_EST_RING_CLAMP) == 0xFFFFu);
     RW_CHECK(rw_app_diag_name(RW_DIAG_EST_RING_NOCONV) != NULL && rw_app_diag_name(RW_DIAG_EST_RING_CLAMP) != NULL);

@@ -337,7 +337,7 @@ static void test_candump_late_frame(void)
     t = to_candump(&a, 0);
     q = t;
     for (k = 0; k < 12 && q != NULL; ++k) { /* the 10th pressure frame */
-        q = strstr(q + 1, " vcan0 08FF1000#");
+        q = strstr(q + 1, " vcan0 08FF4000#");
     }
     if (q != NULL) {
         char *ts = q;
@@ -397,7 +397,7 @@ static void test_candump_syntax_variants(void)
     (void)rs_candump_format(lp, sizeof lp, 5001000u, "can0", &fp);
     (void)rs_candump_format(lq, sizeof lq, 5002000u, "can0", &fq);
     RW_CHECK(strcmp(le, "(0000000005.000000) can0 0CF00400#FFFFFF401FFFFFFF") == 0);
-    RW_CHECK(strstr(lq, "08FF1100##1") != NULL);
+    RW_CHECK(strstr(lq, "08FF6000##1") != NULL);
     /* lower case, dots between bytes, nanoseconds, FD flags 5 (FDF | BRS), the direction field */
     for (s = lp; *s != '\0'; ++s) {
         *s = (char)(*s >= 'A' && *s <= 'F' ? *s - 'A' + 'a' : *s);
@@ -454,7 +454,7 @@ static void test_candump_errors_and_skips(void)
     expect_candump_error("(1.5) can0 0CF0040#FF\n", 1, "identifier of 3 or 8 hex digits");
     expect_candump_error("(1.5) can0 0CF00400#FFF\n", 1, "data bytes");
     expect_candump_error("(1.5) can0 0CF00400#FFFFFF401FFFFFFF00\n", 1, "0..8 data bytes");
-    expect_candump_error("(1.5) can0 08FF1100##1FF\n", 1, "PCYL_FD frame: wrong length or flags");
+    expect_candump_error("(1.5) can0 08FF6000##1FF\n", 1, "PCYL_FD frame: wrong length or flags");
     expect_candump_error("(1.5) can0 0CF00400#FFFFFF401FFFFFFF\n(1.6) can0 0CF00400#FF\n", 2, "EEC1 frame: wrong length");
     small_log(&a, 40, -1);
     t = to_candump(&a, 0);
@@ -463,7 +463,7 @@ static void test_candump_errors_and_skips(void)
     bad = (char *)malloc(n + 1);
     memcpy(bad, t, n + 1);
     l3 = strchr(strchr(bad, '\n') + 1, '\n') + 1;
-    RW_CHECK(strstr(l3, "08FF1000#") == strchr(l3, '#') - 8);
+    RW_CHECK(strstr(l3, "08FF4000#") == strchr(l3, '#') - 8);
     {
         char *d = strchr(l3, '#') + 1;
         d[0] = d[0] == '0' ? '1' : '0';

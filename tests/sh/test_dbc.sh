@@ -17,6 +17,14 @@ lib_tmp
 n_exp=$(grep -E '^ SG_ ' "$DBC" | grep -cE '[0-9.][eE][-+]?[0-9]')
 ok_if "DBC: numbers in plain decimals" '[ "$n_exp" -eq 0 ]' "$n_exp signal lines in exponent notation"
 
+# the file is the template's expansion (host_sim/tools/gen_dbc.py: every per-cylinder message once
+# per cylinder); `make dbc` rewrites it
+if [ "$DBC" = ringwear.dbc ]; then
+    python3 host_sim/tools/gen_dbc.py host_sim/tools/ringwear.dbc.in "$T/gen.dbc" 20
+    ok_if "DBC: ringwear.dbc is host_sim/tools/ringwear.dbc.in expanded (make dbc)" 'cmp -s "$T/gen.dbc" ringwear.dbc' \
+        "$(diff "$T/gen.dbc" ringwear.dbc | head -3)"
+fi
+
 # 2. candied
 NPM_DIR="$BUILD/npm"
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
@@ -95,9 +103,19 @@ for name, w in want.items():
                 errs.append("%s.%s %s: candied %r, the file %r" % (name, sn, k, a, b))
 # the not-available raw values of docs/PROTOCOL.md, as the tools see them (VAL_ tables): a value
 # table a tool shows instead of 0xFFFF x factor (STATUS_Crank 0xFFFF is not 1310.7 deg)
-na = {"PCYL": ["PCYL_Crank0", "PCYL_P0", "PCYL_P1"], "PCYL_FD": ["PCYLFD_Crank0"] + ["PCYLFD_P%d" % k for k in range(30)],
-      "RING": ["RING_%s_R%d" % (q, r) for r in range(1, 6) for q in ("MinFilm", "PeakAsperityLoad", "MeanFrictionPower")],
-      "STATUS": ["STATUS_Crank"]}
+NCYL = 20  # RW_PROTO_MAX_CYL: every per-cylinder message once per cylinder (docs/PROTOCOL.md "Cylinders")
+na = {"STATUS": ["STATUS_Crank"]}
+for c in range(1, NCYL + 1):
+    na["PCYL_C%d" % c] = ["PCYL_Crank0", "PCYL_P0", "PCYL_P1"]
+    na["PCYL_FD_C%d" % c] = ["PCYLFD_Crank0"] + ["PCYLFD_P%d" % k for k in range(30)]
+    na["RING_C%d" % c] = ["RING_%s_R%d" % (q, r) for r in range(1, 6) for q in ("MinFilm", "PeakAsperityLoad", "MeanFrictionPower")]
+# each cylinder's message on its own identifier: cylinder 1's + (c - 1) x 256 (the PGN's PS byte)
+for base, first in (("PCYL", 0x88FF4000), ("PCYL_FD", 0x88FF6000), ("RING", 0x98FF80A0), ("WEAR", 0x98FFA0A0),
+                    ("CYCLE", 0x98FFC0A0)):
+    for c in range(1, NCYL + 1):
+        got = cj.get("%s_C%d" % (base, c), {}).get("id")
+        if got is None or (int(got) | 0x80000000) != first + (c - 1) * 256:
+            errs.append("%s_C%d: id %r, want 0x%08X" % (base, c, got, first + (c - 1) * 256))
 n_na = 0
 for msg, names in na.items():
     for sn in names:
@@ -107,20 +125,23 @@ for msg, names in na.items():
         else:
             n_na += 1
 # the units tools show: pressures kPa, films and wear depths um (the codec's SI scaled)
-for msg, sn, unit in (("PCYL", "PCYL_P0", "kPa"), ("CYCLE", "CYCLE_PeakPressure", "kPa"), ("RING", "RING_MinFilm_R1", "um"),
-                      ("WEAR", "WEAR_Depth", "um")):
+for msg, sn, unit in (("PCYL_C1", "PCYL_P0", "kPa"), ("CYCLE_C7", "CYCLE_PeakPressure", "kPa"), ("RING_C20", "RING_MinFilm_R1", "um"),
+                      ("WEAR_C3", "WEAR_Depth", "um")):
     got = cj.get(msg, {}).get("signals", {}).get(sn, {}).get("unit")
     if got != unit:
         errs.append("%s.%s unit %r, want %r" % (msg, sn, got, unit))
-if abs(cj.get("RING", {}).get("signals", {}).get("RING_MinFilm_R5", {}).get("factor", 0) - 0.01) > 1e-15:
+if abs(cj.get("RING_C1", {}).get("signals", {}).get("RING_MinFilm_R5", {}).get("factor", 0) - 0.01) > 1e-15:
     errs.append("RING_MinFilm_R5: not 0.01 um/bit")
 # RING multiplexed by the ring index: the index the multiplexer, each ring's signals on their value
-rs = cj.get("RING", {}).get("signals", {})
-if not rs.get("RING_Index", {}).get("multiplexer"):
-    errs.append("RING_Index: not the multiplexer")
-for r in range(1, 6):
-    if rs.get("RING_MinFilm_R%d" % r, {}).get("multiplex") != "m%d" % (r - 1):
-        errs.append("RING_MinFilm_R%d: multiplexed on %r, want %d" % (r, rs.get("RING_MinFilm_R%d" % r, {}).get("multiplex"), r - 1))
+for c in range(1, NCYL + 1):
+    rs = cj.get("RING_C%d" % c, {}).get("signals", {})
+    if not rs.get("RING_Index", {}).get("multiplexer"):
+        errs.append("RING_C%d.RING_Index: not the multiplexer" % c)
+    for r in range(1, 6):
+        if rs.get("RING_MinFilm_R%d" % r, {}).get("multiplex") != "m%d" % (r - 1):
+            errs.append("RING_C%d.RING_MinFilm_R%d: multiplexed on %r, want %d" % (c, r, rs.get("RING_MinFilm_R%d" % r, {}).get("multiplex"), r - 1))
+if cj.get("DIAG", {}).get("signals", {}).get("DIAG_Cylinder", {}).get("values", {}).get("255") is None:
+    errs.append("DIAG_Cylinder: no value table entry for 255 (the ECU's counters)")
 # the active-fault count reaches every fault kind of the application
 nf = [int(m.group(1)) for m in re.finditer(r"RW_FAULT_N = (\d+)", open("firmware/app/rw_app.h").read())]
 af = cj.get("STATUS", {}).get("signals", {}).get("STATUS_ActiveFaults", {})
@@ -173,9 +194,9 @@ for (const line of fs.readFileSync(process.argv[3], 'utf8').split('\n')) {
         v[sn] = bs.value;
     }
     let key = msg.name;
-    if (msg.name === 'RING') key += v.RING_Index;
-    if (msg.name === 'DIAG') key += ':' + v.DIAG_Index;
-    if (msg.name === 'WEAR') key += v.WEAR_Table + ':' + v.WEAR_Index;
+    if (msg.name.startsWith('RING_C')) key += ':' + v.RING_Index;
+    if (msg.name === 'DIAG') key += ':' + v.DIAG_Index + ':' + v.DIAG_Cylinder;
+    if (msg.name.startsWith('WEAR_C')) key += ':' + v.WEAR_Table + ':' + v.WEAR_Index;
     last[key] = v;
 }
 console.log(JSON.stringify({ frames: n, unknown: unknown, last: last }));
@@ -190,9 +211,13 @@ def near(a, b, lsb):
 if d["frames"] == 0 or d["unknown"] != 0:
     errs.append("%d frames of the monitor, %d unknown to the DBC" % (d["frames"], d["unknown"]))
 for f in play:
+    # a line of cylinder c: "play cyl C ..." (without: cylinder 1, and the ECU's own)
+    cyl = 1
+    if f[:2] == ["play", "cyl"]:
+        cyl, f = int(f[2]), ["play"] + f[3:]
     if f[:2] == ["play", "ring"]:
         k = int(f[2])
-        v = last.get("RING%d" % (k - 1), {})
+        v = last.get("RING_C%d:%d" % (cyl, k - 1), {})
         for sig, val, lsb in (("MinFilm", float(f[4]) * 1e6, 0.01), ("PeakAsperityLoad", float(f[6]), 2.0),
                               ("MeanFrictionPower", float(f[8]), 1.0)):
             got = v.get("RING_%s_R%d" % (sig, k))
@@ -201,12 +226,14 @@ for f in play:
                 errs.append("ring %d %s: candied %r, the ECU %r" % (k, sig, got, val))
     elif f[:2] == ["play", "diag"] and len(f) == 4:
         # the last DIAG frame of this counter's index (the only one that carries DIAG_<name>)
-        vals = [v["DIAG_" + f[2]] for key, v in last.items() if key.startswith("DIAG:") and ("DIAG_" + f[2]) in v]
+        # (a cylinder's counters: DIAG_Cylinder its index; the ECU's: 255)
+        vals = [v["DIAG_" + f[2]] for key, v in last.items() if key.startswith("DIAG:") and ("DIAG_" + f[2]) in v and
+                int(v.get("DIAG_Cylinder", -1)) in (cyl - 1, 255)]
         n += 1
         if len(vals) != 1 or int(vals[0]) != int(f[3]):
             errs.append("diag %s: candied %r, the ECU %s" % (f[2], vals, f[3]))
     elif f[:2] == ["play", "cycle"]:
-        v = last.get("CYCLE", {})
+        v = last.get("CYCLE_C%d" % cyl, {})
         for sig, val, lsb in (("CYCLE_Number", float(f[3]), 1.0), ("CYCLE_PeakPressure", float(f[5]) / 1e3, 0.5),
                               ("CYCLE_PeakCrank", float(f[7]), 0.02)):
             n += 1
@@ -222,7 +249,7 @@ for f in play:
         # the wear table (PROTOCOL.md WEAR: table 0 liner bins from 0, 1 ring totals; play's ring
         # numbers from 1): the last entry of each, depth [um] against the ECU's [pm]
         tab, idx = (0, int(f[3])) if f[2] == "liner" else (1, int(f[3]) - 1)
-        v = last.get("WEAR%d:%d" % (tab, idx), {})
+        v = last.get("WEAR_C%d:%d:%d" % (cyl, tab, idx), {})
         n += 1
         if v.get("WEAR_Depth") is None or not near(v["WEAR_Depth"] * 1e6, float(f[5]), 1.0):
             errs.append("wear %s %s: candied %r um, the ECU %s pm" % (f[2], f[3], v.get("WEAR_Depth"), f[5]))

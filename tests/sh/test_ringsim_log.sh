@@ -66,7 +66,7 @@ for lay in classic fd; do
     "$RS" log --engine "$ENGINE" --scenario nanrun --cycles 4 --format candump $fdopt --epoch-s $EPOCH \
         --iface vcan0 --out "$T/$lay.log" 2>/dev/null
     n=$(wc -l <"$T/$lay.log")
-    npcyl=$(grep -c " vcan0 08FF1[01]00#" "$T/$lay.log")
+    npcyl=$(grep -c " vcan0 08FF[46]000#" "$T/$lay.log")
     nodd=$(grep -cvE '^\(1700000000\.[0-9]{6}\) vcan0 [0-9A-F]{8}#(#1)?[0-9A-F]+$' "$T/$lay.log")
     first=$(head -1 "$T/$lay.log" | grep -c '^(1700000000.000000) vcan0 0CF00400#')
     ok_if "$lay: candump -L lines" "[ $n -gt 100 ] && [ $nodd -eq 0 ] && [ $first -eq 1 ]" \
@@ -80,7 +80,7 @@ for lay in classic fd; do
     # log2long: the id and the payload of each frame as can-utils' parser reads them
     log2long <"$T/$lay.log" >"$T/$lay.long" 2>/dev/null
     nlong=$(wc -l <"$T/$lay.long")
-    nlp=$(grep -c ' 08FF1[01]00 ' "$T/$lay.long")
+    nlp=$(grep -c ' 08FF[46]000 ' "$T/$lay.long")
     ok_if "$lay: log2long takes every frame" "[ $nlong -eq $n ] && [ $nlp -eq $npcyl ]" "$nlong lines, $nlp pressure frames"
     # asc2log: the ASC back to a candump -L log written by can-utils (its own time base: now), read by
     # rs_log: the same samples as our log's, times shifted by one constant
