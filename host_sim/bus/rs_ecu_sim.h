@@ -24,15 +24,16 @@
 typedef struct {
     rw_app_cfg_t cfg;      /**< the configuration (borrowed by app) */
     rw_app_t app;
-    rw_est_model_t model;  /**< attached to app.cyl[0].est */
+    rw_est_model_t model[RW_APP_MAX_CYL]; /**< model[i] attached to app.cyl[i].est, i < cfg.n_cyl */
 } rs_ecu_sim_t;
 
 /**
  * Boot the ECU on can and tm: reset *e, the defaults, timeouts_ms = {pressure, EEC1, ET1} [ms]
- * when not NULL, self-test, rw_app_init, the model attached.  0, or -1 when the self-test, the
- * configuration or the calibration was refused.
+ * when not NULL, n_cyl cylinders (1..RW_APP_MAX_CYL), self-test, rw_app_init, a model attached
+ * to every cylinder.  0, or -1 when the self-test, the configuration or the calibration was
+ * refused.
  */
 int rs_ecu_sim_boot(rs_ecu_sim_t *e, const rw_hal_can_t *can, const rw_hal_time_t *tm,
-                    const unsigned long *timeouts_ms);
+                    const unsigned long *timeouts_ms, unsigned n_cyl);
 
 #endif /* RS_ECU_SIM_H */

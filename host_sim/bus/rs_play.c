@@ -59,6 +59,15 @@ typedef struct {
     rw_msg_dm1_t dm1;
     uint32_t diag[RW_DIAG_N_ALL];
     uint8_t diag_seen[RW_DIAG_N_ALL];
+    /* cylinders 2..N (index 1..): their own counters, cycle, rings and wear table (cylinder 1's above) */
+    unsigned n_cyl;
+    uint32_t cdiag[RW_PROTO_MAX_CYL][RW_DIAG_N_ALL];
+    uint8_t cdiag_seen[RW_PROTO_MAX_CYL][RW_DIAG_N_ALL];
+    rw_msg_cycle_t ccycle[RW_PROTO_MAX_CYL];
+    rw_msg_ring_t cring[RW_PROTO_MAX_CYL][RW_APP_MAX_RINGS];
+    uint8_t cring_seen[RW_PROTO_MAX_CYL][RW_APP_MAX_RINGS];
+    uint32_t cwear_liner[RW_PROTO_MAX_CYL][256], cwear_ring[RW_PROTO_MAX_CYL][RW_APP_MAX_RINGS];
+    uint8_t cwear_liner_seen[RW_PROTO_MAX_CYL][256], cwear_ring_seen[RW_PROTO_MAX_CYL][RW_APP_MAX_RINGS];
     /* latency: the pressure frame that completes a cycle -> the ECU's CYCLE frame */
     uint64_t wrap_sent_us;
     int wrap_pending;
@@ -120,8 +129,13 @@ static void handle_rx(play_t *p, const rw_can_frame_t *f)
         } else {
             p->rx_bad++;
         }
-    } else if (pgn == RW_PGN_CYCLE) {
-        if (rw_proto_dec_cycle(f, &p->cycle) == RW_OK) {
+    } else if ((pgn & ~RW_PGN_CYL_MASK) == RW_PGN_CYCLE_BASE) {
+        rw_msg_cycle_t cy;
+        if (rw_proto_dec_cycle(f, &cy) == RW_OK) {
+            p->ccycle[cy.cyl] = cy;
+            if (cy.cyl == 0u) {
+                p->cycle = cy;
+            }
             p->rx_cycle++;
             if (p->wrap_pending && f->t_us >= p->wrap_sent_us) {
                 double l = (double)(f->t_us - p->wrap_sent_us);
@@ -140,10 +154,16 @@ static void handle_rx(play_t *p, const rw_can_frame_t *f)
         }
     } else if (pgn == RW_PGN_DIAG) {
         if (rw_proto_dec_diag(f, &d) == RW_OK && d.index < RW_DIAG_N_ALL &&
-            (d.cyl == 0u || d.cyl == RW_DIAG_CYL_ECU)) { /* the ECU's and cylinder 1's */
+            (d.cyl < RW_PROTO_MAX_CYL || d.cyl == RW_DIAG_CYL_ECU)) {
             p->rx_diag++;
-            p->diag[d.index] = d.value;
-            p->diag_seen[d.index] = 1;
+            if (d.cyl == 0u || d.cyl == RW_DIAG_CYL_ECU) { /* the ECU's and cylinder 1's */
+                p->diag[d.index] = d.value;
+                p->diag_seen[d.index] = 1;
+            }
+            if (d.cyl < RW_PROTO_MAX_CYL) {
+                p->cdiag[d.cyl][d.index] = d.value;
+                p->cdiag_seen[d.cyl][d.index] = 1;
+            }
             if (d.index == RW_DIAG_RX_FRAMES && d.value > p->ecu_rx_max) {
                 p->ecu_rx_max = d.value;
             }
@@ -156,25 +176,37 @@ static void handle_rx(play_t *p, const rw_can_frame_t *f)
         } else {
             p->rx_bad++;
         }
-    } else if (pgn == RW_PGN_RING) {
+    } else if ((pgn & ~RW_PGN_CYL_MASK) == RW_PGN_RING_BASE) {
         if (rw_proto_dec_ring(f, &r) == RW_OK) {
             p->rx_ring++;
             if (r.ring < RW_APP_MAX_RINGS) {
-                p->ring[r.ring] = r;
-                p->ring_seen[r.ring] = 1;
+                if (r.cyl == 0u) {
+                    p->ring[r.ring] = r;
+                    p->ring_seen[r.ring] = 1;
+                }
+                p->cring[r.cyl][r.ring] = r;
+                p->cring_seen[r.cyl][r.ring] = 1;
             }
         } else {
             p->rx_bad++;
         }
-    } else if (pgn == RW_PGN_WEAR) {
+    } else if ((pgn & ~RW_PGN_CYL_MASK) == RW_PGN_WEAR_BASE) {
         if (rw_proto_dec_wear(f, &w) == RW_OK) {
             p->rx_wear++;
             if (w.table == RW_WEAR_TABLE_LINER) {
-                p->wear_liner[w.index] = w.wear_raw;
-                p->wear_liner_seen[w.index] = 1;
+                if (w.cyl == 0u) {
+                    p->wear_liner[w.index] = w.wear_raw;
+                    p->wear_liner_seen[w.index] = 1;
+                }
+                p->cwear_liner[w.cyl][w.index] = w.wear_raw;
+                p->cwear_liner_seen[w.cyl][w.index] = 1;
             } else if (w.table == RW_WEAR_TABLE_RING && w.index < RW_APP_MAX_RINGS) {
-                p->wear_ring[w.index] = w.wear_raw;
-                p->wear_ring_seen[w.index] = 1;
+                if (w.cyl == 0u) {
+                    p->wear_ring[w.index] = w.wear_raw;
+                    p->wear_ring_seen[w.index] = 1;
+                }
+                p->cwear_ring[w.cyl][w.index] = w.wear_raw;
+                p->cwear_ring_seen[w.cyl][w.index] = 1;
             }
         } else {
             p->rx_bad++;
@@ -368,7 +400,8 @@ static int replay(play_t *p, const char *path, double speedup)
         if (speedup > 0.0) {
             sleep_until_us(t0 + (uint64_t)((t - t_first) * 1e6 / speedup));
         }
-        if (RW_J1939_PGN(f.id) == RW_PGN_PCYL || RW_J1939_PGN(f.id) == RW_PGN_PCYL_FD) {
+        if ((RW_J1939_PGN(f.id) & ~RW_PGN_CYL_MASK) == RW_PGN_PCYL_BASE ||
+            (RW_J1939_PGN(f.id) & ~RW_PGN_CYL_MASK) == RW_PGN_PCYL_FD_BASE) {
             p->sent_pcyl++;
         }
         if (send_frame(p, &f) != 0) {
@@ -463,7 +496,7 @@ static int lb_wait(void *ctx, uint32_t timeout_us)
     return 0;
 }
 
-static int lb_open(play_t *p, const unsigned long *timeouts_ms, int bench)
+static int lb_open(play_t *p, const unsigned long *timeouts_ms, int bench, unsigned n_cyl)
 {
     play_lb_t *e = calloc(1, sizeof *e);
     if (e == NULL) {
@@ -475,7 +508,7 @@ static int lb_open(play_t *p, const unsigned long *timeouts_ms, int bench)
         return -1;
     }
     rw_loopback_time(&e->bus, &e->tm);
-    if (rs_ecu_sim_boot(&e->ecu, &e->port_ecu, &e->tm, timeouts_ms) != 0) {
+    if (rs_ecu_sim_boot(&e->ecu, &e->port_ecu, &e->tm, timeouts_ms, n_cyl) != 0) {
         free(e);
         return -1;
     }
@@ -522,9 +555,13 @@ static const char *const g_help =
     "usage: ringsim play --can IFACE --engine FILE [--trace FILE] [--cycles N]\n"
     "                    [--rate realtime|max|xK|ecu] [--layout classic|fd] [--schedule full|window]\n"
     "                    [--load FRAC] [--log FILE] [--replay LOG] [--wait-ms N] [--burst N]\n"
-    "                    [--ecu-timeouts P,S,E] [--ecu-bench]\n"
-    "Play cylinder pressure (PropB 0xFF10 / 0xFF11), EEC1 and ET1 of the engine onto a\n"
-    "SocketCAN bus for the ringwear ECU and report what it answers (docs/PROTOCOL.md).\n"
+    "                    [--ecu-timeouts P,S,E] [--ecu-bench] [--cylinders N [--spread PCT]]\n"
+    "Play cylinder pressure (PropB 0xFF40 / 0xFF60 + cylinder - 1), EEC1 and ET1 of the engine\n"
+    "onto a SocketCAN bus for the ringwear ECU and report what it answers (docs/PROTOCOL.md).\n"
+    "--cylinders N (1..20, default 1): cylinders 1..N, fired evenly (720 / N deg apart), each\n"
+    "on its own PGN with its own crank angle (its firing TDC at 360 deg) and counter; --spread\n"
+    "PCT (0..20, default 0): the synthetic cylinders' loads spread by +-PCT/2 %% from the first to\n"
+    "the last (a real engine's cylinder-to-cylinder variation); the in-process ECU estimates N.\n"
     "--can loopback runs the ECU firmware in this process on the in-memory bus instead\n"
     "(--ecu-timeouts P,S,E: its pressure, EEC1, ET1 timeouts [ms], as ringwear-ecu --timeouts;\n"
     "--ecu-bench: its time check off, in a bench build only (rw_hil), refused by ringsim).\n"
@@ -544,8 +581,8 @@ static const char *const g_help =
 /* The command line. */
 typedef struct {
     const char *iface, *engine, *trace, *rate, *log, *replay, *ecu_timeouts;
-    int cycles, fd, window, wait_ms, burst, ecu_bench;
-    double load, speedup;
+    int cycles, fd, window, wait_ms, burst, ecu_bench, cylinders;
+    double load, speedup, spread_pct;
     unsigned long timeouts_ms[3];
 } play_args_t;
 
@@ -567,9 +604,12 @@ static int parse(const char *prog, int argc, char **argv, play_args_t *a)
                            RS_OPT_FLAG("--ecu-bench", &a->ecu_bench),
                            RS_OPT_INT("--burst", &a->burst, 1, 4096),
                            RS_OPT_INT("--wait-ms", &a->wait_ms, 0, 60000),
+                           RS_OPT_INT("--cylinders", &a->cylinders, 1, (long)RW_PROTO_MAX_CYL),
+                           RS_OPT_DBLB("--spread", &a->spread_pct, 0.0, 20.0, 0),
                            RS_OPT_END};
     rs_cli_t cli = {prog, g_help, NULL, 0, 0};
     memset(a, 0, sizeof *a);
+    a->cylinders = 1;
     a->rate = "realtime";
     a->cycles = 10;
     a->load = 1.0;
@@ -584,6 +624,13 @@ static int parse(const char *prog, int argc, char **argv, play_args_t *a)
     }
     if (parse_rate(prog, a->rate, &a->speedup) != 0) {
         return RS_EXIT_USAGE;
+    }
+    if (a->cylinders > (int)RW_APP_MAX_CYL) {
+        return rs_cli_usage(prog, "--cylinders %d: this build's ECU estimates at most %u", a->cylinders,
+                            (unsigned)RW_APP_MAX_CYL);
+    }
+    if (a->spread_pct > 0.0 && a->trace != NULL) {
+        return rs_cli_usage(prog, "--spread is for the synthetic trace (not with --trace)");
     }
     if (a->ecu_bench && strcmp(a->iface, "loopback") != 0) {
         return rs_cli_usage(prog, "--ecu-bench is for --can loopback (an ECU on a bus: ringsim service bench S)");
@@ -601,7 +648,7 @@ static int open_bus(play_t *p, const play_args_t *a)
     int rc;
     p->iface = a->iface;
     if (strcmp(a->iface, "loopback") == 0) {
-        rc = lb_open(p, a->ecu_timeouts != NULL ? a->timeouts_ms : NULL, a->ecu_bench);
+        rc = lb_open(p, a->ecu_timeouts != NULL ? a->timeouts_ms : NULL, a->ecu_bench, (unsigned)a->cylinders);
         if (rc == -2) {
             fprintf(stderr, "%s: --ecu-bench: this build's ECU has no bench mode (the time check stays on; "
                     "the HIL's rw_hil is a bench build)\n", p->prog);
@@ -687,6 +734,12 @@ static int report_samples(const play_t *p)
     nan_ = p->diag[RW_DIAG_EST_REJ_NAN];
     range = p->diag[RW_DIAG_EST_REJ_RANGE];
     order = p->diag[RW_DIAG_EST_REJ_ORDER];
+    for (i = 1; i < (int)p->n_cyl; ++i) { /* every cylinder's estimator (cylinder 1's above) */
+        ok += p->cdiag[i][RW_DIAG_EST_SAMPLES_OK];
+        nan_ += p->cdiag[i][RW_DIAG_EST_REJ_NAN];
+        range += p->cdiag[i][RW_DIAG_EST_REJ_RANGE];
+        order += p->cdiag[i][RW_DIAG_EST_REJ_ORDER];
+    }
     rej = nan_ + range + order;
     printf("play samples accepted %lu rejected %lu nan %lu range %lu order %lu time %lu\n", ok, rej, nan_, range,
            order, (unsigned long)p->diag[RW_DIAG_SAMPLE_TIME]);
@@ -712,69 +765,141 @@ static int report_samples(const play_t *p)
 }
 /* ---- end of the PCYL range and the rejected samples ------------------------------------------- */
 
-/* the engine: --cycles cycles of pressure frames on the schedule, with EEC1 and ET1 */
+/* one pressure frame of the merged schedule of every cylinder (play_engine) */
+typedef struct {
+    double deg;   /* engine crank angle of its last sample in the schedule's cycle, [0, 720 + offset) */
+    int cyl, k;   /* cylinder index, frame of that cylinder's cycle */
+} play_slot_t;
+
+static int slot_cmp(const void *x, const void *y)
+{
+    const play_slot_t *a = x, *b = y;
+    if (a->deg != b->deg) {
+        return a->deg < b->deg ? -1 : 1;
+    }
+    return a->cyl != b->cyl ? (a->cyl < b->cyl ? -1 : 1) : (a->k < b->k ? -1 : (a->k > b->k));
+}
+
+/* the engine: --cycles cycles of pressure frames on the schedule, with EEC1 and ET1.  With
+ * --cylinders N, cylinder j fires j x 720 / N deg after cylinder 1: its frames (its own crank angle,
+ * the trace's) are sent that much later in engine time, each on its PGN with its own counter. */
 static int play_engine(play_t *p, const play_args_t *a)
 {
     static rs_config_t cfg;
-    static rs_engine_pcyl_t fr[RS_ENGINE_MAX_FRAMES];
+    rs_engine_pcyl_t *fr = NULL;      /* [cyl][RS_ENGINE_MAX_FRAMES] */
+    play_slot_t *slot = NULL;         /* the merged schedule of one engine cycle */
+    int nfr[RW_PROTO_MAX_CYL];
+    uint8_t ctr[RW_PROTO_MAX_CYL];
     rs_trace_t tr;
     rs_err_t err;
     rs_status_t st;
     rs_engine_slow_t slow;
-    uint8_t ctr = 0;
     double rpm;
     long c;
-    int nfr;
+    int j, ns = 0, rc = RS_EXIT_OK;
+    const int n_cyl = a->cylinders;
     memset(&tr, 0, sizeof tr);
     memset(&slow, 0, sizeof slow);
+    memset(ctr, 0, sizeof ctr);
     if ((st = rs_config_load(a->engine, &cfg, &err)) != RS_OK) {
         return rs_cli_error(p->prog, st, &err);
     }
     rpm = cfg.speed_rpm;
-    if (a->trace != NULL) {
-        if ((st = rs_trace_load_max(a->trace, PLAY_P_MAX_PA, PLAY_P_MAX_WHY, &tr, &err)) != RS_OK ||
-            (st = rs_trace_check_cycle(&tr, a->trace, &err)) != RS_OK) {
-            rs_trace_free(&tr);
-            return rs_cli_error(p->prog, st, &err);
-        }
-        if (tr.has_speed) {
-            rpm = tr.speed_rpm;
-        }
-    } else if ((st = rs_trace_synth(&cfg, a->load, rpm, 0.5, &tr, NULL, &err)) != RS_OK) {
-        return rs_cli_error(p->prog, st, &err);
-    } else if (synth_fits_frame(p, a->engine, &tr) != RS_EXIT_OK) {
-        rs_trace_free(&tr);
+    fr = malloc((size_t)n_cyl * RS_ENGINE_MAX_FRAMES * sizeof *fr);
+    slot = malloc((size_t)n_cyl * RS_ENGINE_MAX_FRAMES * sizeof *slot);
+    if (fr == NULL || slot == NULL) {
+        free(fr);
+        free(slot);
+        fprintf(stderr, "%s: out of memory\n", p->prog);
         return RS_EXIT_FAIL;
     }
-    nfr = rs_engine_pcyl_cycle(&tr, a->fd, a->window, fr);
-    p->t0_us = now_us();
-    for (c = 0; c < a->cycles; ++c) {
+    for (j = 0; j < n_cyl && rc == RS_EXIT_OK; ++j) {
+        /* the cylinder's load: --spread from -PCT/2 (cylinder 1) to +PCT/2 (cylinder N) */
+        const double load = a->load * (1.0 + (n_cyl > 1 ? a->spread_pct * 0.01 * ((double)j / (n_cyl - 1) - 0.5) : 0.0));
         int k;
-        for (k = 0; k < nfr; ++k) {
-            rw_msg_pcyl_t m = fr[k].m;
+        if (a->trace != NULL) {
+            if (j == 0 && ((st = rs_trace_load_max(a->trace, PLAY_P_MAX_PA, PLAY_P_MAX_WHY, &tr, &err)) != RS_OK ||
+                           (st = rs_trace_check_cycle(&tr, a->trace, &err)) != RS_OK)) {
+                rc = rs_cli_error(p->prog, st, &err);
+                break;
+            }
+            if (tr.has_speed) {
+                rpm = tr.speed_rpm;
+            }
+        } else {
+            rs_trace_free(&tr);
+            memset(&tr, 0, sizeof tr);
+            if ((st = rs_trace_synth(&cfg, load > 1.2 ? 1.2 : load, rpm, 0.5, &tr, NULL, &err)) != RS_OK) {
+                rc = rs_cli_error(p->prog, st, &err);
+                break;
+            }
+            if (synth_fits_frame(p, a->engine, &tr) != RS_EXIT_OK) {
+                rc = RS_EXIT_FAIL;
+                break;
+            }
+        }
+        nfr[j] = rs_engine_pcyl_cycle(&tr, a->fd, a->window, fr + (size_t)j * RS_ENGINE_MAX_FRAMES);
+        for (k = 0; k < nfr[j]; ++k) {
+            fr[(size_t)j * RS_ENGINE_MAX_FRAMES + k].m.cyl = (uint8_t)j;
+            slot[ns].deg = (double)fr[(size_t)j * RS_ENGINE_MAX_FRAMES + k].last_deg + 720.0 * j / n_cyl;
+            slot[ns].cyl = j;
+            slot[ns].k = k;
+            ns++;
+        }
+    }
+    rs_trace_free(&tr);
+    if (rc != RS_EXIT_OK) {
+        free(fr);
+        free(slot);
+        return rc;
+    }
+    /* in engine-time order; a slot past 720 deg belongs to its cylinder's cycle of the previous
+     * schedule cycle (sent in this one, before that cylinder's next cycle starts) */
+    for (j = 0; j < ns; ++j) {
+        if (slot[j].deg >= 720.0) {
+            slot[j].deg -= 720.0;
+            slot[j].k -= RS_ENGINE_MAX_FRAMES; /* marks "of the previous cycle" */
+        }
+    }
+    qsort(slot, (size_t)ns, sizeof *slot, slot_cmp);
+    p->t0_us = now_us();
+    for (c = 0; c <= a->cycles && rc == RS_EXIT_OK; ++c) {
+        int q;
+        for (q = 0; q < ns; ++q) {
+            const int prev = slot[q].k < 0;
+            const int k = prev ? slot[q].k + RS_ENGINE_MAX_FRAMES : slot[q].k;
+            const long cc = c - (prev ? 1 : 0); /* the cylinder's own cycle of this frame */
+            rw_msg_pcyl_t m;
             rw_can_frame_t f;
+            double t_engine_us;
+            if (cc < 0 || cc >= a->cycles) {
+                continue;
+            }
+            m = fr[(size_t)slot[q].cyl * RS_ENGINE_MAX_FRAMES + k].m;
             /* engine time of the frame's last sample */
-            const double t_engine_us = ((double)c * 720.0 + (double)fr[k].last_deg) / (6.0 * rpm) * 1e6;
-            m.counter = ctr;
-            ctr = (uint8_t)((ctr + 1u) % 15u);
+            t_engine_us = ((double)c * 720.0 + slot[q].deg) / (6.0 * rpm) * 1e6;
+            m.counter = ctr[slot[q].cyl];
+            ctr[slot[q].cyl] = (uint8_t)((ctr[slot[q].cyl] + 1u) % 15u);
             send_slow(p, a, rpm, t_engine_us, &slow);
             if (a->speedup > 0.0) {
                 sleep_until_us(p->t0_us + (uint64_t)(t_engine_us / a->speedup));
             }
             (void)rw_proto_enc_pcyl(&m, a->fd, RW_SA_ENGINE, &f);
-            if (c > 0 && k == 0) { /* this frame's first sample wraps the crank: the ECU closes a cycle */
+            if (cc > 0 && k == 0 && slot[q].cyl == 0) { /* cylinder 1's cycle wraps: the ECU closes one */
                 p->wrap_sent_us = now_us(); /* before write(): the answer can beat its return */
                 p->wrap_pending = 1;
             }
             if (send_frame(p, &f) != 0) {
+                rc = RS_EXIT_IO;
                 break;
             }
             p->sent_pcyl++;
             drain(p);
         }
     }
-    rs_trace_free(&tr);
-    return RS_EXIT_OK;
+    free(fr);
+    free(slot);
+    return rc == RS_EXIT_IO ? RS_EXIT_OK : rc; /* a send failure: counted (send_errors), as before */
 }
 
 /* after the run: the ECU's last frames, the whole wear table and its counters */
@@ -788,17 +913,24 @@ static void collect(play_t *p, unsigned wait_ms)
     }
     /* read the whole wear table out on request (it is otherwise multiplexed, one entry per
      * wear period): the values after the last cycle, whatever the pacing was */
-    if (rw_proto_enc_request(RW_PGN_WEAR, RW_SA_RINGWEAR, 0xF9u, &rq) == RW_OK) {
-        (void)send_frame_raw(p, &rq);
-        p->requests++;
+    {
+        unsigned k;
+        for (k = 0; k < p->n_cyl; ++k) { /* every cylinder's table */
+            if (rw_proto_enc_request(RW_PGN_CYL(RW_PGN_WEAR_BASE, k), RW_SA_RINGWEAR, 0xF9u, &rq) == RW_OK) {
+                (void)send_frame_raw(p, &rq);
+                p->requests++;
+            }
+            drain(p);
+        }
     }
-    request_diag(p, wait_ms > 1200 ? wait_ms : 1200);
+    request_diag(p, wait_ms > 1200 ? wait_ms : 1200 + 100u * p->n_cyl);
 }
 
 /* the `play KEY VALUE...` lines */
 static void report(const play_t *p, const play_args_t *a, uint64_t t_start, uint64_t t_end)
 {
     int i;
+    unsigned c;
     unsigned long nl = 0, digest = 5381u;
     printf("play sent %lu pcyl %lu busy %lu send_errors %lu layout %s schedule %s requests %lu\n", p->sent,
            p->sent_pcyl, p->busy, p->send_err, a->fd ? "fd" : "classic", a->window ? "window" : "full", p->requests);
@@ -848,6 +980,38 @@ static void report(const play_t *p, const play_args_t *a, uint64_t t_start, uint
         }
     }
     printf("play wear_table bins %lu digest %08lX\n", nl, digest);
+    for (c = 1; c < p->n_cyl; ++c) { /* cylinders 2..N: the same lines after "play cyl C" */
+        unsigned long cn = 0, cdig = 5381u;
+        printf("play cyl %u cycle n %u p_max_pa %.0f p_max_deg %.2f flags %u\n", c + 1u, (unsigned)p->ccycle[c].cycle,
+               (double)rw_proto_p_from_raw(p->ccycle[c].p_max_raw),
+               (double)rw_proto_crank_from_raw(p->ccycle[c].p_max_crank_raw), (unsigned)p->ccycle[c].flags);
+        for (i = 0; i < RW_DIAG_N_ALL; ++i) {
+            const char *name = rw_app_diag_name((uint32_t)i);
+            if (name != NULL && p->cdiag_seen[c][i] && rw_app_diag_per_cyl((uint32_t)i)) {
+                printf("play cyl %u diag %s %lu\n", c + 1u, name, (unsigned long)p->cdiag[c][i]);
+            }
+        }
+        for (i = 0; i < (int)RW_APP_MAX_RINGS; ++i) {
+            if (p->cring_seen[c][i]) {
+                printf("play cyl %u ring %d h_min_m %.6e w_asp_max_n %.6e p_fric_mean_w %.6e\n", c + 1u, i + 1,
+                       (double)p->cring[c][i].h_min_m, (double)p->cring[c][i].w_asp_max_n,
+                       (double)p->cring[c][i].p_fric_mean_w);
+            }
+        }
+        for (i = 0; i < 256; ++i) {
+            if (p->cwear_liner_seen[c][i]) {
+                printf("play cyl %u wear liner %d raw_pm %lu\n", c + 1u, i, (unsigned long)p->cwear_liner[c][i]);
+                cdig = (cdig * 33u + (unsigned long)i * 7919u + p->cwear_liner[c][i]) & 0xFFFFFFFFul;
+                cn++;
+            }
+        }
+        for (i = 0; i < (int)RW_APP_MAX_RINGS; ++i) {
+            if (p->cwear_ring_seen[c][i]) {
+                printf("play cyl %u wear ring %d raw_pm %lu\n", c + 1u, i + 1, (unsigned long)p->cwear_ring[c][i]);
+            }
+        }
+        printf("play cyl %u wear_table bins %lu digest %08lX\n", c + 1u, cn, cdig);
+    }
     if (p->lb != NULL) {
         printf("play loopback fifo_dropped %lu\n", p->lb->fifo_dropped);
     }
@@ -865,6 +1029,7 @@ int rs_play_cmd(const char *prog, int argc, char **argv)
         return rc;
     }
     p.pace = strcmp(a.rate, "ecu") == 0;
+    p.n_cyl = (unsigned)a.cylinders;
     p.burst = (unsigned long)a.burst;
     if ((rc = open_bus(&p, &a)) != RS_EXIT_OK) {
         return rc;

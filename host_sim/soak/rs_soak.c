@@ -148,7 +148,7 @@ static rw_status_t store_boot(soak_t *s)
     ent.ctx = &s->rng_entropy;
     ent.fill = entropy_fill;
     memset(&s->svc, 0, sizeof s->svc);
-    if (rs_ecu_sim_boot(&s->ecu, &s->ecu_port, &s->tm, NULL) != 0) {
+    if (rs_ecu_sim_boot(&s->ecu, &s->ecu_port, &s->tm, NULL, 1u) != 0) {
         return RW_E_CONFIG;
     }
     {
@@ -247,7 +247,7 @@ static void observe_boot(soak_t *s)
         s->pass_e[a] = s->e_now;
     }
     s->sweep_prev = s->e_now;
-    s->seen_next = s->ecu.model.wear_next;
+    s->seen_next = s->ecu.model[0].wear_next;
     s->seen_cycles = s->ecu.app.cyl[0].est.cycles_total;
     s->seen_commits = store_count(s, RW_SVC_CNT_COMMITS);
     s->seen_errors = store_count(s, RW_SVC_CNT_COMMIT_ERRORS);
@@ -289,7 +289,7 @@ static void observe(soak_t *s)
         }
         s->seen_errors = n;
     }
-    while (s->seen_next != s->ecu.model.wear_next) {
+    while (s->seen_next != s->ecu.model[0].wear_next) {
         s->sweep_prev = s->pass_e[s->seen_next];
         s->pass_e[s->seen_next] = s->e_obs;
         s->seen_next = (s->seen_next + 1u) % N_ACC;

@@ -111,6 +111,9 @@ expect "play integer trailing garbage" 2 "ringsim play: --cycles: expected an in
 expect "play bad rate" 2 "ringsim play: --rate" "$RS" play --can loopback --engine "$E" --rate x0
 expect "play bad tuple" 2 "ringsim play: --ecu-timeouts: expected P,S,E" "$RS" play --can loopback --engine "$E" --ecu-timeouts 1,2
 expect "play unknown option" 2 "ringsim play: unknown option '--speed'" "$RS" play --can loopback --engine "$E" --speed 2
+expect "play --cylinders out of range" 2 "ringsim play: --cylinders" "$RS" play --can loopback --engine "$E" --cylinders 21
+expect "play --spread needs the synthetic trace" 2 "ringsim play: --spread is for the synthetic trace" "$RS" play --can loopback --engine "$E" --trace "$E" --spread 4
+expect "ringwear-ecu --cylinders beyond the engine" 2 "ringwear-ecu: --cylinders 17: the calibration.s engine has 16" "$ECU" --can "$NOCAN" --cylinders 17
 expect "service no truncation" 2 "ringsim service: --sa: expected an integer in \[0, 255\]" "$RS" service --can "$NOCAN" --sa 0x1F9 read
 expect "service trailing garbage" 2 "ringsim service: --timeout-ms: expected an integer" "$RS" service --can "$NOCAN" --timeout-ms 5s read
 expect "service bad argument" 2 "ringsim service: INDEX: expected an integer in \[0, 255\]" "$RS" service --can "$NOCAN" write liner 256 1

@@ -159,14 +159,17 @@ else
     bad "candied: every message and signal of the DBC" "$out"
 fi
 # 3. a recorded bus log decoded by candied, against what the ECU sent: `ringsim play --can loopback`
-# (the ECU firmware in process, 20 cycles in real time) logs the bus in candump -L and prints the
-# last values it received (decoded by the project's codec, rw_proto); candied decodes the log's
-# frames of the monitor and its last RING per ring index, DIAG per counter, CYCLE, STATUS, WEAR per
-# entry and DM1 must agree with them.  (candied 2.2.0 decodes every multiplexed signal of a frame whatever the
+# (the ECU firmware in process, 20 cycles in real time, six cylinders fired 120 deg apart on CAN FD,
+# their loads spread by 4 %) logs the bus in candump -L and prints the last values it received
+# (decoded by the project's codec, rw_proto); candied decodes the log's frames of the monitor and
+# its last RING per cylinder and ring index, DIAG per counter and cylinder, CYCLE per cylinder,
+# STATUS, every cylinder's whole WEAR table (read back by a request per cylinder) and DM1 must
+# agree with them.  (candied 2.2.0 decodes every multiplexed signal of a frame whatever the
 # multiplexer's value: the one of the frame's own index is taken.)
 RS="$BUILD/ringsim"
-if "$RS" play --can loopback --engine host_sim/engines/study_5ring.ini --cycles 20 --log "$T/bus.log" > "$T/play.txt" 2> "$T/play.err"; then
-    ok "play --can loopback: a bus log of 20 cycles ($(wc -l < "$T/bus.log") frames)"
+if "$RS" play --can loopback --engine host_sim/engines/study_5ring.ini --cycles 20 --cylinders 6 --layout fd --spread 4 \
+    --log "$T/bus.log" > "$T/play.txt" 2> "$T/play.err"; then
+    ok "play --can loopback: a bus log of 20 cycles of 6 cylinders ($(wc -l < "$T/bus.log") frames)"
 else
     bad "play --can loopback" "$(tail -2 "$T/play.err")"
 fi
@@ -205,6 +208,7 @@ if out=$(python3 - "$T/decoded.json" "$T/play.txt" <<'PY'
 import json, sys
 d = json.load(open(sys.argv[1]))
 last, errs, n = d["last"], [], 0
+per_cyl = {}
 play = [l.split() for l in open(sys.argv[2])]
 def near(a, b, lsb):
     return abs(a - b) <= 0.5 * lsb + 1e-9 * max(1.0, abs(b))
@@ -215,6 +219,8 @@ for f in play:
     cyl = 1
     if f[:2] == ["play", "cyl"]:
         cyl, f = int(f[2]), ["play"] + f[3:]
+    if f[:2] in (["play", "ring"], ["play", "wear"], ["play", "cycle"]) and len(f) >= 4:
+        per_cyl[cyl] = per_cyl.get(cyl, 0) + 1
     if f[:2] == ["play", "ring"]:
         k = int(f[2])
         v = last.get("RING_C%d:%d" % (cyl, k - 1), {})
@@ -261,10 +267,19 @@ for f in play:
             errs.append("DM1: candied spn %d fmi %r oc %r, the ECU %s" % (spn, v.get("DM1_FMI"), v.get("DM1_OccurrenceCount"), f[3:]))
 if n < 5 * 3 + 50:
     errs.append("only %d values compared" % n)
+# every cylinder: its 5 rings, its cycle and its whole wear table (64 liner bins + 5 rings)
+for c in range(1, 7):
+    if per_cyl.get(c, 0) < 5 + 1 + 64 + 5:
+        errs.append("cylinder %d: %d values (rings, cycle, wear table) in the ECU's output" % (c, per_cyl.get(c, 0)))
+# the cylinders differ (their loads spread): a table read back under another cylinder's PGN would not
+dig = sorted(set(l.split()[-1] for l in open(sys.argv[2]) if "wear_table" in l))
+if len(dig) != 6:
+    errs.append("wear tables of the 6 cylinders: %d distinct digests" % len(dig))
 if errs:
     print("; ".join(errs[:6]) + (" ... (%d)" % len(errs) if len(errs) > 6 else ""))
     sys.exit(1)
-print("%d frames of the monitor, %d values (5 rings x 3, every DIAG counter, CYCLE, STATUS, the wear table, DM1) as the ECU sent them" % (d["frames"], n))
+print("%d frames of the monitor, %d values (6 cylinders x (5 rings x 3, their DIAG counters, CYCLE, the whole wear table), "
+      "the ECU's counters, STATUS, DM1) as the ECU sent them" % (d["frames"], n))
 PY
 ); then
     ok "candied decodes the bus log to the values sent: $out"
