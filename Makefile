@@ -74,7 +74,7 @@ ARM_CPU := -mcpu=cortex-m4 -mfpu=fpv4-sp-d16 -mfloat-abi=hard -mthumb
 # the target carries one cylinder's estimator (an rw_est_model_t is ~17 KiB of its RAM; docs/PROTOCOL.md
 # "Cylinders": what fits where)
 ARM_CFLAGS := $(ARM_CPU) $(WARN_FW) $(FREESTANDING) -O2 -g -ffunction-sections -fdata-sections \
-              -fstack-usage -fcallgraph-info=su -DRW_APP_MAX_CYL=1u
+              -fstack-usage -fcallgraph-info=su -DRW_APP_MAX_CYL=1u -DRW_WEAR_REC_CYL=1u
 ARM_LD := linker/stm32f405_ringwear.ld
 ARM_LDFLAGS := $(ARM_CPU) -nostdlib -T $(ARM_LD) -Wl,--gc-sections -Wl,--print-memory-usage \
                -Wl,--fatal-warnings -Wl,--no-warn-rwx-segments

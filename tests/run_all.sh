@@ -120,7 +120,9 @@ else
     skip "arm-memory-report, arm-no-undefined-symbols, arm-budgets" "the ARM build failed"
 fi
 run target-test make --no-print-directory BUILD="$BUILD" target-test
-run target-counts-match-host bash -c "h=\$(grep -E '^[0-9]+ passed' '$LOGS/unit-host.log'); t=\$(grep -E '^[0-9]+ passed' '$LOGS/target-test.log'); echo \"host=[\$h] target=[\$t]\"; [ -n \"\$h\" ] && [ \"\$h\" = \"\$t\" ]"
+# the same suites on both: the host's passed = the target's passed + its multi-cylinder tests that the
+# target's one-cylinder build does not hold (RW_RUN_CYL), none failed
+run target-counts-match-host bash tests/tools/counts_match.sh "$LOGS/unit-host.log" "$LOGS/target-test.log"
 run lint make --no-print-directory BUILD="$BUILD" lint
 run fuzz make --no-print-directory BUILD="$BUILD" fuzz
 for t in tests/sh/test_*.sh; do

@@ -3,6 +3,7 @@
 
 static rw_test_write_fn g_write;
 static unsigned long g_passed;
+static unsigned long g_cyl_run, g_cyl_skipped; /* RW_RUN_CYL */
 static unsigned long g_failed;
 static int g_case_failed;
 static unsigned long g_case_checks; /* checks evaluated in the running case */
@@ -174,6 +175,19 @@ void rw_test_note(const char *key, double value)
     rw_test_puts("\n");
 }
 
+void rw_test_cyl_count(int ran)
+{
+    g_cyl_run += ran ? 1ul : 0ul;
+}
+
+void rw_test_cyl_skip(const char *name)
+{
+    ++g_cyl_skipped;
+    rw_test_puts("cyl  ");
+    rw_test_puts(name);
+    rw_test_puts(": not in this build (its application carries fewer cylinders)\n");
+}
+
 int rw_test_end(void)
 {
     char b[32];
@@ -181,5 +195,12 @@ int rw_test_end(void)
     rw_test_puts(" passed, ");
     rw_test_puts(rw_test_fmt_i(b, (long)g_failed));
     rw_test_puts(" failed\n");
+    if (g_cyl_run + g_cyl_skipped > 0ul) {
+        rw_test_puts("multi-cylinder ");
+        rw_test_puts(rw_test_fmt_i(b, (long)g_cyl_run));
+        rw_test_puts(" run, ");
+        rw_test_puts(rw_test_fmt_i(b, (long)g_cyl_skipped));
+        rw_test_puts(" not in this build\n");
+    }
     return g_failed != 0ul ? 1 : 0;
 }

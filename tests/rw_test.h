@@ -7,7 +7,8 @@
  * values) but do not abort the case.  A case passes when at least one of
  * its checks ran and none failed: a case that checks nothing fails, so a
  * skipped branch or an empty loop cannot pass by accident.  rw_test_end()
- * prints the closing line `N passed, M failed` and returns 0 when M is 0,
+ * prints the closing line `N passed, M failed` (then `multi-cylinder R run, S not in this build` when
+ * the suites hold such tests, RW_RUN_CYL) and returns 0 when M is 0,
  * 1 otherwise (use it as the exit status).
  *
  * Output goes through one function pointer given to rw_test_begin(): stdio
@@ -49,6 +50,17 @@ char *rw_test_fmt_e(char *buf, double v); /* %.6e-like */
             rw_test_fail(#fn, (why));  \
         }                              \
     } while (0)
+/** A test of several cylinders, for a build whose application carries 3 or more (the host):
+ *  `#if` the build does, RW_RUN_CYL(fn), `#else` rw_test_cyl_skip("fn") (the Cortex-M4F target carries
+ *  1, RW_APP_MAX_CYL): both counted, so the runner can match the two builds' counts
+ *  (tests/run_all.sh target-counts-match-host). */
+#define RW_RUN_CYL(fn)           \
+    do {                         \
+        RW_RUN(fn);              \
+        rw_test_cyl_count(1);    \
+    } while (0)
+void rw_test_cyl_count(int ran);
+void rw_test_cyl_skip(const char *name);
 #define RW_CHECK(cond) rw_test_check((cond) ? 1 : 0, __FILE__, __LINE__, #cond)
 /** |got - want| <= abs_tol + rel_tol*|want| (NaN never passes). */
 #define RW_CHECK_NEAR(got, want, abs_tol, rel_tol) \

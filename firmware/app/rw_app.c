@@ -350,16 +350,17 @@ static void wear_rebase(rw_app_t *app, rw_app_cyl_t *c)
 {
     const rw_est_model_t *m = c->est.model;
     rw_wear_rec_t *rec = rw_svc_rec(app->svc);
+    const uint32_t k = (uint32_t)(c - app->cyl); /* the cylinder's table in the record */
     uint32_t j;
     if (rec == NULL) {
         return;
     }
     c->svc_gen = app->svc->generation;
     for (j = 0u; j < RW_APP_MAX_WEAR_BINS; ++j) {
-        c->base_liner_fm[j] = j < RW_WEAR_REC_BINS ? rec->liner_fm[(size_t)j * RW_WEAR_REC_SECTORS] : 0u;
+        c->base_liner_fm[j] = j < RW_WEAR_REC_BINS ? rec->cyl[k].liner_fm[j] : 0u;
     }
     for (j = 0u; j < RW_APP_MAX_RINGS; ++j) {
-        c->base_ring_fm[j] = j < RW_WEAR_REC_RINGS ? rec->ring_fm[j] : 0u;
+        c->base_ring_fm[j] = j < RW_WEAR_REC_RINGS ? rec->cyl[k].ring_fm[j] : 0u;
         c->est_ring_at_base[j] = (m != NULL && j < RW_CAL_RINGS) ? m->wear.ring_lsb[j] : 0u;
     }
     for (j = 0u; j < RW_WEAR_BINS; ++j) {
@@ -397,7 +398,8 @@ static void rw_app_collect_outputs(rw_app_t *app, rw_app_cyl_t *c)
         /* the record (and what CAN reports) = base + the estimator's wear since the base;
          * bins merged 200 -> 64 by the deepest, as above */
         rw_wear_rec_t *rec = rw_svc_rec(app->svc);
-        for (j = 0u; j < RW_APP_MAX_WEAR_BINS && j < RW_WEAR_REC_BINS && rec != NULL; ++j) {
+        rw_wear_rec_cyl_t *rc = rec != NULL ? &rec->cyl[c - app->cyl] : NULL;
+        for (j = 0u; j < RW_APP_MAX_WEAR_BINS && j < RW_WEAR_REC_BINS && rc != NULL; ++j) {
             uint32_t b, b1 = (j + 1u) * RW_WEAR_BINS / RW_APP_MAX_WEAR_BINS;
             uint64_t deepest = 0u, fm;
             for (b = j * RW_WEAR_BINS / RW_APP_MAX_WEAR_BINS; b < b1; ++b) {
@@ -405,18 +407,22 @@ static void rw_app_collect_outputs(rw_app_t *app, rw_app_cyl_t *c)
                 deepest = d > deepest ? d : deepest;
             }
             fm = c->base_liner_fm[j] + deepest / 1000u;
-            rec->liner_fm[(size_t)j * RW_WEAR_REC_SECTORS] = fm;
+            rc->liner_fm[j] = fm;
             out->liner_wear_pm[j] = (uint32_t)((fm / RW_WEAR_FM_PER_PM) > UINT32_MAX ? UINT32_MAX : fm / RW_WEAR_FM_PER_PM);
         }
-        for (r = 0u; r < RW_APP_MAX_RINGS && r < RW_CAL_RINGS && r < RW_WEAR_REC_RINGS && rec != NULL; ++r) {
+        for (r = 0u; r < RW_APP_MAX_RINGS && r < RW_CAL_RINGS && r < RW_WEAR_REC_RINGS && rc != NULL; ++r) {
             const uint64_t fm = c->base_ring_fm[r] + (m->wear.ring_lsb[r] - c->est_ring_at_base[r]) / 1000u;
-            rec->ring_fm[r] = fm;
+            rc->ring_fm[r] = fm;
             out->ring_wear_pm[r] = (uint32_t)((fm / RW_WEAR_FM_PER_PM) > UINT32_MAX ? UINT32_MAX : fm / RW_WEAR_FM_PER_PM);
         }
         if (rec != NULL) {
+            const uint32_t k = (uint32_t)(c - app->cyl) + 1u;
             rec->n_bins = (uint8_t)RW_APP_MAX_WEAR_BINS;
             rec->n_sectors = 1u;
             rec->n_rings = (uint8_t)r;
+            if (rec->n_cyl < k) {
+                rec->n_cyl = (uint8_t)k; /* the record grows to every cylinder estimated (never shrinks) */
+            }
         }
     }
     out->n_rings = (uint8_t)r;

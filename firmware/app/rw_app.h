@@ -301,6 +301,7 @@ typedef struct {
  * estimator wear into the record) */
 RW_STATIC_ASSERT(sizeof(rw_app_t) <= 2048u + RW_APP_MAX_CYL * sizeof(rw_app_cyl_t), rw_app_t_fits_budget);
 RW_STATIC_ASSERT(RW_APP_MAX_CYL >= 1u && RW_APP_MAX_CYL <= RW_PROTO_MAX_CYL, rw_app_max_cyl_in_protocol);
+RW_STATIC_ASSERT(RW_APP_MAX_CYL <= RW_WEAR_REC_CYL, rw_app_cylinders_in_the_record);
 
 /**
  * Check cfg, reset app, install the acceptance filters on can.

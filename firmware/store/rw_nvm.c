@@ -254,6 +254,22 @@ rw_status_t rw_nvm_mount(rw_nvm_t *nvm, uint8_t *buf, uint32_t cap, uint32_t *le
     return RW_OK;
 }
 
+rw_status_t rw_nvm_adopt(rw_nvm_t *nvm, const rw_nvm_t *legacy)
+{
+    if (nvm == NULL || legacy == NULL || !legacy->mounted || legacy->seq == 0u || legacy->newest_page == RW_NVM_NONE ||
+        legacy->hal.n_pages != nvm->hal.n_pages || legacy->hal.page_bytes != nvm->hal.page_bytes ||
+        nvm->slots_per_page == 0u) {
+        return RW_E_ARG;
+    }
+    nvm->seq = legacy->seq;
+    nvm->newest_page = legacy->newest_page;
+    nvm->wr_page = legacy->newest_page;
+    nvm->wr_slot = nvm->slots_per_page; /* the next commit erases the page after it */
+    nvm->fault = 0u;
+    nvm->mounted = 1u;
+    return RW_OK;
+}
+
 uint32_t rw_nvm_commit_units(const rw_nvm_t *nvm, uint32_t len)
 {
     if (nvm == NULL || nvm->hal.write_bytes == 0u) {

@@ -43,7 +43,7 @@
 #define RW_NVM_COMMIT 0x7A11C0DEu /**< trailer word: the record is complete */
 #define RW_NVM_HDR_BYTES 16u
 #define RW_NVM_TRAILER_BYTES 8u
-#define RW_NVM_MAX_PAYLOAD 4096u  /**< largest payload any configuration may use */
+#define RW_NVM_MAX_PAYLOAD 16360u /**< largest payload any configuration may use (one slot per 16 KiB page) */
 #define RW_NVM_MAX_PAGES 64u      /**< bound of the page loops */
 #define RW_NVM_MAX_PAGE_BYTES 131072u
 #define RW_NVM_NONE 0xFFFFFFFFu
@@ -113,6 +113,16 @@ rw_status_t rw_nvm_mount(rw_nvm_t *nvm, uint8_t *buf, uint32_t cap, uint32_t *le
  *         (sequence numbers exhausted: 4e9 commits).
  */
 rw_status_t rw_nvm_commit(rw_nvm_t *nvm, const uint8_t *payload, uint32_t len, uint16_t fmt);
+
+/**
+ * Take over the newest record found by legacy, a mount of the same NVM in another slot geometry
+ * (an older payload size: a store written before a format change), into nvm, initialised but not
+ * mounted in its own: nvm continues its sequence numbers, counts it as its newest page and commits
+ * next into a fresh page, never legacy's newest one, so a cut before that commit completes leaves
+ * the legacy record as it was (found again by the next legacy mount).  @return RW_OK, RW_E_ARG
+ * (NULL, legacy not mounted or without a record, other HAL geometry).
+ */
+rw_status_t rw_nvm_adopt(rw_nvm_t *nvm, const rw_nvm_t *legacy);
 
 /** HAL operations (erases + program units) one commit of len bytes costs without / with a page erase. */
 uint32_t rw_nvm_commit_units(const rw_nvm_t *nvm, uint32_t len);

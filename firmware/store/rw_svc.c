@@ -54,6 +54,14 @@ static void rec_empty(rw_wear_rec_t *r)
 {
     bytes_zero((uint8_t *)r, (uint32_t)sizeof *r);
     r->version = (uint16_t)RW_WEAR_REC_VERSION;
+    r->n_sectors = 1u;
+    r->n_cyl = 1u;
+}
+
+/* the record's cylinders, within this build's capacity */
+static uint32_t rec_n_cyl(const rw_wear_rec_t *r)
+{
+    return r->n_cyl >= 1u && r->n_cyl <= RW_WEAR_REC_CYL ? r->n_cyl : 1u;
 }
 
 static void cnt(rw_svc_t *svc, rw_svc_cnt_t i)
@@ -210,7 +218,8 @@ static rw_status_t commit(rw_svc_t *svc)
     if (svc->unread) {
         return RW_E_IO; /* the store could not be read at power-up: a commit could erase its record */
     }
-    st = rw_nvm_commit(&svc->nvm, (const uint8_t *)&svc->rec, (uint32_t)sizeof svc->rec,
+    svc->rec.n_cyl = (uint8_t)rec_n_cyl(&svc->rec);
+    st = rw_nvm_commit(&svc->nvm, (const uint8_t *)&svc->rec, RW_WEAR_REC_LEN(svc->rec.n_cyl),
                        (uint16_t)RW_WEAR_REC_VERSION);
     if (st == RW_OK) {
         cnt(svc, RW_SVC_CNT_COMMITS);
@@ -223,47 +232,90 @@ static rw_status_t commit(rw_svc_t *svc)
     return st;
 }
 
-/* a format-1 record (same size and offsets, a log of 8 service operations at the place of the
- * event ring): its service entries become acknowledged events (the newest RW_WEAR_REC_EVENTS - 1;
- * older ones remain counted in op_seq), then RW_EV_CONVERTED, unacknowledged */
-static void rec_convert_v1(rw_svc_t *svc)
+static uint64_t le64(const uint8_t *p)
 {
+    return (uint64_t)rw_le_get_u32(p) | ((uint64_t)rw_le_get_u32(p + 4) << 32);
+}
+
+/* The mount buffer: rec and rec_tail, RW_WEAR_REC_V2_BYTES at least (a format-2 record). */
+static uint8_t *rec_buf(rw_svc_t *svc)
+{
+    return (uint8_t *)svc + offsetof(rw_svc_t, rec);
+}
+RW_STATIC_ASSERT(offsetof(rw_svc_t, rec_tail) == offsetof(rw_svc_t, rec) + sizeof(rw_wear_rec_t) &&
+                     sizeof(rw_wear_rec_t) + RW_SVC_REC_TAIL >= RW_WEAR_REC_V2_BYTES,
+                 rw_svc_mount_buffer_holds_format_2);
+
+/* A format-1 or format-2 record in the mount buffer (one cylinder, bins x 4 sectors, the service
+ * state and log at the end) into format 3 (rw_wear_rec.h).  Format 1's log of 8 service operations
+ * (at the place of format 2's events) becomes acknowledged events (the newest RW_WEAR_REC_EVENTS - 1;
+ * older ones remain counted in op_seq).  The liner keeps sector 0 of each bin, the only one ever
+ * written (rw_app).  The caller logs RW_EV_CONVERTED. */
+static void rec_convert_v12(rw_svc_t *svc, uint16_t fmt)
+{
+    uint8_t *raw = rec_buf(svc);
     rw_wear_rec_t *r = &svc->rec;
-    rw_wear_log_v1_t old[RW_WEAR_REC_V1_LOG];
-    const uint8_t *raw = (const uint8_t *)r;
-    const uint8_t *src = raw + offsetof(rw_wear_rec_t, ev);
-    /* format 1: log_head and log_count at bytes 5 and 6 (ev_head, ev_count in format 2) */
-    const uint32_t head = (uint32_t)raw[5] % RW_WEAR_REC_V1_LOG;
-    uint32_t n = raw[6] > RW_WEAR_REC_V1_LOG ? RW_WEAR_REC_V1_LOG : (uint32_t)raw[6];
+    uint64_t liner[RW_WEAR_REC_BINS];
+    uint64_t ring[RW_WEAR_REC_RINGS];
+    uint8_t tail[RW_WEAR_REC_V2_BYTES - RW_WEAR_REC_V2_SVC]; /* service state, log, ack */
     uint32_t i;
-    for (i = 0u; i < (uint32_t)sizeof old; ++i) {
-        ((uint8_t *)old)[i] = src[i];
+    for (i = 0u; i < RW_WEAR_REC_BINS; ++i) {
+        liner[i] = le64(&raw[RW_WEAR_REC_V2_LINER + 8u * RW_WEAR_REC_V2_SECTORS * i]);
     }
-    bytes_zero((uint8_t *)r->ev, (uint32_t)(sizeof r->ev + sizeof r->ev_acked + sizeof r->reserved));
+    for (i = 0u; i < RW_WEAR_REC_RINGS; ++i) {
+        ring[i] = le64(&raw[RW_WEAR_REC_V2_RING + 8u * i]);
+    }
+    for (i = 0u; i < (uint32_t)sizeof tail; ++i) {
+        tail[i] = raw[RW_WEAR_REC_V2_SVC + i];
+    }
+    /* the header (bytes 0..23) stays; format 1 / 2's pad0 is format 3's n_cyl */
+    bytes_zero(raw + 24u, (uint32_t)sizeof *r + RW_SVC_REC_TAIL - 24u);
+    for (i = 0u; i < 16u; ++i) { /* nonce_reserved .. lockouts */
+        ((uint8_t *)r)[offsetof(rw_wear_rec_t, nonce_reserved) + i] = tail[i];
+    }
+    if (fmt == RW_WEAR_REC_VERSION_2) {
+        for (i = 0u; i < (uint32_t)(sizeof r->ev + sizeof r->ev_acked + sizeof r->reserved); ++i) {
+            ((uint8_t *)r)[offsetof(rw_wear_rec_t, ev) + i] = tail[16u + i];
+        }
+    } else {
+        /* format 1: log_head and log_count at bytes 5 and 6 (ev_head, ev_count since) */
+        rw_wear_log_v1_t old[RW_WEAR_REC_V1_LOG];
+        const uint32_t head = (uint32_t)raw[5] % RW_WEAR_REC_V1_LOG;
+        uint32_t n = raw[6] > RW_WEAR_REC_V1_LOG ? RW_WEAR_REC_V1_LOG : (uint32_t)raw[6];
+        for (i = 0u; i < (uint32_t)sizeof old; ++i) {
+            ((uint8_t *)old)[i] = tail[16u + i];
+        }
+        r->ev_seq = 0u; /* format 1's pad1 */
+        if (n > RW_WEAR_REC_EVENTS - 1u) {
+            n = RW_WEAR_REC_EVENTS - 1u;
+        }
+        for (i = 0u; i < n; ++i) { /* oldest kept first */
+            const rw_wear_log_v1_t *o = &old[(head + RW_WEAR_REC_V1_LOG - n + i) % RW_WEAR_REC_V1_LOG];
+            rw_wear_event_t *e = &r->ev[i];
+            r->ev_seq++;
+            e->value = o->value_pm;
+            e->cycles = o->cycles;
+            e->seq = (uint16_t)r->ev_seq;
+            e->boots = 0u; /* not recorded by format 1 */
+            e->kind = RW_EV_SERVICE;
+            e->code = o->op_table;
+            e->index = o->index;
+        }
+        r->ev_head = (uint8_t)(n % RW_WEAR_REC_EVENTS);
+        r->ev_count = (uint8_t)n;
+        r->ev_acked = r->ev_seq;
+        rw_wipe((uint8_t *)old, (uint32_t)sizeof old);
+    }
+    for (i = 0u; i < RW_WEAR_REC_BINS; ++i) {
+        r->cyl[0].liner_fm[i] = liner[i];
+    }
+    for (i = 0u; i < RW_WEAR_REC_RINGS; ++i) {
+        r->cyl[0].ring_fm[i] = ring[i];
+    }
     r->version = (uint16_t)RW_WEAR_REC_VERSION;
-    r->ev_head = 0u;
-    r->ev_count = 0u;
-    r->ev_seq = 0u; /* format 1's pad1 */
-    r->pad0 = 0u;
-    if (n > RW_WEAR_REC_EVENTS - 1u) {
-        n = RW_WEAR_REC_EVENTS - 1u;
-    }
-    for (i = 0u; i < n; ++i) { /* oldest kept first */
-        const rw_wear_log_v1_t *o = &old[(head + RW_WEAR_REC_V1_LOG - n + i) % RW_WEAR_REC_V1_LOG];
-        rw_wear_event_t *e = &r->ev[i];
-        r->ev_seq++;
-        e->value = o->value_pm;
-        e->cycles = o->cycles;
-        e->seq = (uint16_t)r->ev_seq;
-        e->boots = 0u; /* not recorded by format 1 */
-        e->kind = RW_EV_SERVICE;
-        e->code = o->op_table;
-        e->index = o->index;
-    }
-    r->ev_head = (uint8_t)(n % RW_WEAR_REC_EVENTS);
-    r->ev_count = (uint8_t)n;
-    r->ev_acked = r->ev_seq;
-    rw_wipe((uint8_t *)old, (uint32_t)sizeof old);
+    r->n_sectors = 1u;
+    r->n_cyl = 1u;
+    rw_wipe(tail, (uint32_t)sizeof tail);
 }
 
 rw_status_t rw_svc_init(rw_svc_t *svc, const rw_svc_cfg_t *cfg, const rw_hal_nvm_t *hal, const uint8_t *key,
@@ -297,19 +349,42 @@ rw_status_t rw_svc_init(rw_svc_t *svc, const rw_svc_cfg_t *cfg, const rw_hal_nvm
         svc->key[i] = key[i];
     }
     svc->key_len = key_len;
-    st = rw_nvm_init(&svc->nvm, hal, (uint32_t)sizeof svc->rec);
+    st = rw_nvm_init(&svc->nvm, hal, RW_SVC_NVM_PAYLOAD);
     if (st != RW_OK) {
         return st;
     }
-    st = rw_nvm_mount(&svc->nvm, (uint8_t *)&svc->rec, (uint32_t)sizeof svc->rec, &len, &fmt);
-    if (st == RW_OK && len == (uint32_t)sizeof svc->rec && fmt == RW_WEAR_REC_VERSION &&
-        svc->rec.version == RW_WEAR_REC_VERSION) {
+    st = rw_nvm_mount(&svc->nvm, rec_buf(svc), (uint32_t)sizeof svc->rec + RW_SVC_REC_TAIL, &len, &fmt);
+    if (RW_SVC_NVM_PAYLOAD != RW_WEAR_REC_V2_BYTES && ((st == RW_OK && len == 0u) || st == RW_E_CORRUPT)) {
+        /* nothing in this build's slot geometry: a store written before format 3 has format 2's (a
+         * 2256-byte payload); its newest record is taken over, and the first commit goes to a page
+         * that does not hold it (rw_nvm_adopt) */
+        rw_nvm_t old;
+        uint32_t len2 = 0u;
+        uint16_t fmt2 = 0u;
+        if (rw_nvm_init(&old, hal, RW_WEAR_REC_V2_BYTES) == RW_OK &&
+            rw_nvm_mount(&old, rec_buf(svc), (uint32_t)sizeof svc->rec + RW_SVC_REC_TAIL, &len2, &fmt2) == RW_OK &&
+            len2 == RW_WEAR_REC_V2_BYTES && (fmt2 == RW_WEAR_REC_VERSION_2 || fmt2 == RW_WEAR_REC_VERSION_1) &&
+            rw_nvm_adopt(&svc->nvm, &old) == RW_OK) {
+            st = RW_OK;
+            len = len2;
+            fmt = fmt2;
+        }
+    }
+    if (st == RW_OK && fmt == RW_WEAR_REC_VERSION && svc->rec.version == RW_WEAR_REC_VERSION &&
+        svc->rec.n_cyl >= 1u && len == RW_WEAR_REC_LEN(svc->rec.n_cyl)) {
         svc->flags |= RW_SVC_F_LOADED;
-    } else if (st == RW_OK && len == (uint32_t)sizeof svc->rec && fmt == RW_WEAR_REC_VERSION_1 &&
-               svc->rec.version == RW_WEAR_REC_VERSION_1) {
-        rec_convert_v1(svc);
+        if (svc->rec.n_cyl > RW_WEAR_REC_CYL) {
+            /* a record of more cylinders than this build holds: the first RW_WEAR_REC_CYL are kept
+             * (logged: the value is format 3's 0x300 + the record's count) */
+            converted = (uint8_t)svc->rec.n_cyl;
+            svc->rec.n_cyl = (uint8_t)RW_WEAR_REC_CYL;
+        }
+    } else if (st == RW_OK && len == RW_WEAR_REC_V2_BYTES &&
+               ((fmt == RW_WEAR_REC_VERSION_2 && svc->rec.version == RW_WEAR_REC_VERSION_2) ||
+                (fmt == RW_WEAR_REC_VERSION_1 && svc->rec.version == RW_WEAR_REC_VERSION_1))) {
+        rec_convert_v12(svc, fmt);
         svc->flags |= RW_SVC_F_LOADED;
-        converted = 1u;
+        converted = (uint8_t)fmt;
     } else if (st == RW_OK && len == 0u) { /* blank: started only on request (rw_svc_new_record) */
         rec_empty(&svc->rec);
         svc->flags |= RW_SVC_F_NVM_FAULT;
@@ -336,8 +411,9 @@ rw_status_t rw_svc_init(rw_svc_t *svc, const rw_svc_cfg_t *cfg, const rw_hal_nvm
         svc->unread = 1u;
     }
     rw_sat_inc_u32(&svc->rec.boots);
-    if (converted) {
-        event_log(svc, RW_EV_CONVERTED, 0u, 0u, RW_WEAR_REC_VERSION_1);
+    if (converted != 0u) {
+        /* the format converted from (1, 2), or 0x300 + the cylinders of a record cut to this build's */
+        event_log(svc, RW_EV_CONVERTED, 0u, 0u, converted <= RW_WEAR_REC_VERSION_2 ? converted : 0x300u + converted);
     }
     if (reset != 0u) {
         /* the restart from zero is recorded in the new record itself, committed now (not when
@@ -404,8 +480,8 @@ rw_status_t rw_svc_shutdown(rw_svc_t *svc)
 
 /* ------------------------------------------------------------ authentication */
 
-void rw_svc_mac(const uint8_t *key, uint32_t key_len, uint8_t ecu_sa, const uint8_t chal[RW_SVC_CHAL_BYTES],
-                uint8_t op_table, uint8_t index, uint32_t value_pm, uint8_t mac[RW_SVC_MAC_BYTES])
+void rw_svc_mac_cyl(const uint8_t *key, uint32_t key_len, uint8_t ecu_sa, const uint8_t chal[RW_SVC_CHAL_BYTES],
+                    uint8_t op_table, uint8_t index, uint32_t value_pm, uint8_t cyl, uint8_t mac[RW_SVC_MAC_BYTES])
 {
     static const uint8_t label[6] = {'R', 'W', 'S', 'V', 'C', '1'};
     rw_hmac_sha256_t h;
@@ -419,17 +495,24 @@ void rw_svc_mac(const uint8_t *key, uint32_t key_len, uint8_t ecu_sa, const uint
     m[1] = op_table;
     m[2] = index;
     rw_le_put_u32(&m[3], value_pm);
-    m[7] = 0u;
+    m[7] = cyl;
     rw_hmac_sha256_init(&h, key, key_len);
     rw_hmac_sha256_update(&h, label, 6u);
     rw_hmac_sha256_update(&h, &m[0], 1u);
     rw_hmac_sha256_update(&h, chal, RW_SVC_CHAL_BYTES);
-    rw_hmac_sha256_update(&h, &m[1], 6u);
+    /* cylinder 1: the message of format 2's ECU (13 + 6 bytes); another: one byte longer */
+    rw_hmac_sha256_update(&h, &m[1], cyl == 0u ? 6u : 7u);
     rw_hmac_sha256_final(&h, out);
     for (i = 0u; i < RW_SVC_MAC_BYTES; ++i) {
         mac[i] = out[i];
     }
     rw_wipe(out, (uint32_t)sizeof out);
+}
+
+void rw_svc_mac(const uint8_t *key, uint32_t key_len, uint8_t ecu_sa, const uint8_t chal[RW_SVC_CHAL_BYTES],
+                uint8_t op_table, uint8_t index, uint32_t value_pm, uint8_t mac[RW_SVC_MAC_BYTES])
+{
+    rw_svc_mac_cyl(key, key_len, ecu_sa, chal, op_table, index, value_pm, 0u, mac);
 }
 
 /* the request's operation, table, index and value [pm; ACK: event number; BENCH: s] */
@@ -441,7 +524,9 @@ static int args_ok(const rw_svc_t *svc, uint8_t op_table, uint8_t index, uint32_
         return table == 0u;
     }
     if (op == RW_SVC_OP_WRITE || op == RW_SVC_OP_REBASE) {
-        return (table == RW_SVC_TABLE_LINER) || (table == RW_SVC_TABLE_RING && index < RW_WEAR_REC_RINGS);
+        /* liner: the bin (REBASE: every bin, index 0); ring: the ring */
+        return (table == RW_SVC_TABLE_LINER && index < (op == RW_SVC_OP_WRITE ? RW_WEAR_REC_BINS : 1u)) ||
+               (table == RW_SVC_TABLE_RING && index < RW_WEAR_REC_RINGS);
     }
     if (op == RW_SVC_OP_ACK) { /* events that were logged and not yet acknowledged */
         return table == 0u && index == 0u && value >= svc->rec.ev_acked && value <= svc->rec.ev_seq;
@@ -460,6 +545,7 @@ static void apply(rw_svc_t *svc)
     const uint32_t value = svc->chal_value_pm;
     const uint32_t ev_seq0 = r->ev_seq;
     uint64_t v = (uint64_t)value * RW_WEAR_FM_PER_PM;
+    rw_wear_rec_cyl_t *c = &r->cyl[svc->chal_cyl < RW_WEAR_REC_CYL ? svc->chal_cyl : 0u];
     uint32_t i;
     r->op_seq++;
     event_log(svc, RW_EV_SERVICE, svc->chal_op_table, svc->chal_index, value);
@@ -472,20 +558,20 @@ static void apply(rw_svc_t *svc)
         r->ev_acked = value >= ev_seq0 ? r->ev_seq : (value > r->ev_acked ? value : r->ev_acked);
         return; /* the table is unchanged: no new generation */
     }
-    if (op == RW_SVC_OP_CLEAR) {
-        for (i = 0u; i < RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS; ++i) {
-            r->liner_fm[i] = 0u;
+    if (op == RW_SVC_OP_CLEAR) { /* the cylinder's liner and rings */
+        for (i = 0u; i < RW_WEAR_REC_BINS; ++i) {
+            c->liner_fm[i] = 0u;
         }
         for (i = 0u; i < RW_WEAR_REC_RINGS; ++i) {
-            r->ring_fm[i] = 0u;
+            c->ring_fm[i] = 0u;
         }
     } else if (table == RW_SVC_TABLE_RING) { /* WRITE or REBASE of one ring */
-        r->ring_fm[svc->chal_index] = v;
+        c->ring_fm[svc->chal_index] = v;
     } else if (op == RW_SVC_OP_WRITE) {
-        r->liner_fm[svc->chal_index] = v;
+        c->liner_fm[svc->chal_index] = v;
     } else { /* REBASE of the liner: a new liner starts at value everywhere */
-        for (i = 0u; i < RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS; ++i) {
-            r->liner_fm[i] = v;
+        for (i = 0u; i < RW_WEAR_REC_BINS; ++i) {
+            c->liner_fm[i] = v;
         }
     }
     svc->generation++;
@@ -542,7 +628,8 @@ static void issue_challenge(rw_svc_t *svc, const uint8_t *b, uint64_t now)
         send_result(svc, op_table, RW_SVC_R_NO_RECORD, now);
         return;
     }
-    if (!args_ok(svc, op_table, b[1], rw_le_get_u32(&b[2]))) {
+    if (!args_ok(svc, op_table, b[1], rw_le_get_u32(&b[2])) || svc->sel_cyl >= rec_n_cyl(&svc->rec)) {
+        svc->sel_cyl = 0u;
         send_result(svc, op_table, RW_SVC_R_BAD_ARG, now);
         return;
     }
@@ -597,6 +684,8 @@ static void issue_challenge(rw_svc_t *svc, const uint8_t *b, uint64_t now)
     svc->chal_t_us = now;
     svc->chal_op_table = op_table;
     svc->chal_index = b[1];
+    svc->chal_cyl = svc->sel_cyl; /* SELECT holds for this one request */
+    svc->sel_cyl = 0u;
     svc->chal_value_pm = rw_le_get_u32(&b[2]);
     svc->next_chal_us = now + svc->cfg->challenge_gap_us;
     svc->mac_mask = 0u;
@@ -637,7 +726,8 @@ static void check_response(rw_svc_t *svc, uint64_t now)
         return;
     }
     svc->chal_live = 0u; /* one response per challenge, right or wrong */
-    rw_svc_mac(svc->key, svc->key_len, svc->cfg->sa, svc->chal, op_table, svc->chal_index, svc->chal_value_pm, want);
+    rw_svc_mac_cyl(svc->key, svc->key_len, svc->cfg->sa, svc->chal, op_table, svc->chal_index, svc->chal_value_pm,
+                   svc->chal_cyl, want);
     good = rw_ct_equal(want, svc->mac, RW_SVC_MAC_BYTES);
     rw_wipe(want, (uint32_t)sizeof want);
     if (!good) {
@@ -709,15 +799,17 @@ static void read_step(rw_svc_t *svc)
             svc->read_what = 0xFFu;
         }
     } else if (svc->read_what == RW_SVC_READ_TABLE) {
-        const uint32_t nl = RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS;
+        /* the cylinder's bins, then its rings; DATA byte 2: the table, bits 2-7 the cylinder */
+        const uint32_t nl = RW_WEAR_REC_BINS;
+        const rw_wear_rec_cyl_t *c = &r->cyl[svc->read_cyl < RW_WEAR_REC_CYL ? svc->read_cyl : 0u];
         if (i < nl) {
-            b[0] = RW_SVC_TABLE_LINER;
+            b[0] = (uint8_t)(RW_SVC_TABLE_LINER | (uint32_t)svc->read_cyl << 2);
             b[1] = (uint8_t)i;
-            rw_le_put_u32(&b[2], fm_to_pm(r->liner_fm[i]));
+            rw_le_put_u32(&b[2], fm_to_pm(c->liner_fm[i]));
         } else {
-            b[0] = RW_SVC_TABLE_RING;
+            b[0] = (uint8_t)(RW_SVC_TABLE_RING | (uint32_t)svc->read_cyl << 2);
             b[1] = (uint8_t)(i - nl);
-            rw_le_put_u32(&b[2], fm_to_pm(r->ring_fm[i - nl]));
+            rw_le_put_u32(&b[2], fm_to_pm(c->ring_fm[i - nl]));
         }
         txq_put(svc, RW_SVC_RSP_DATA, b);
         if (i + 1u >= nl + RW_WEAR_REC_RINGS) {
@@ -786,9 +878,13 @@ void rw_svc_rx(rw_svc_t *svc, const rw_can_frame_t *f, uint64_t now_us)
             svc->mac[12u + i] = b[i];
         }
         svc->mac_mask |= 4u;
-    } else if (type == RW_SVC_CMD_READ && b[0] <= RW_SVC_READ_LOG) {
+    } else if (type == RW_SVC_CMD_READ && b[0] <= RW_SVC_READ_LOG &&
+               (b[0] != RW_SVC_READ_TABLE || b[1] < rec_n_cyl(&svc->rec) || b[1] == 0xFFu)) {
         svc->read_what = b[0];
+        svc->read_cyl = b[0] == RW_SVC_READ_TABLE && b[1] != 0xFFu ? b[1] : 0u; /* 0xFF: a tool of format 2 */
         svc->read_idx = 0u;
+    } else if (type == RW_SVC_CMD_SELECT && b[0] < rec_n_cyl(&svc->rec)) {
+        svc->sel_cyl = b[0];
     } else {
         cnt(svc, RW_SVC_CNT_BAD_FRAMES);
     }

@@ -28,8 +28,8 @@
  * time.  A success resets the failures, is applied, logged in the record and
  * committed.  ACK (also authenticated) acknowledges the event log.
  *
- * Memory: rw_svc_t is caller-owned (static), about 2.8 KiB, most of it the
- * record.  Time: rw_svc_rx is O(1) plus one HMAC (about 6 compressions); a
+ * Memory: rw_svc_t is caller-owned (static), about 2.9 KiB for one cylinder's record (the
+ * format-2 mount buffer), 552 bytes more per cylinder of RW_WEAR_REC_CYL.  Time: rw_svc_rx is O(1) plus one HMAC (about 6 compressions); a
  * commit is bounded by rw_nvm_commit (one page erase at most).  Not
  * reentrant; never blocks except inside the NVM HAL.
  */
@@ -54,7 +54,9 @@
 #define RW_SVC_CMD_RESP0 2u    /**< bytes 2-7 MAC[0..5] */
 #define RW_SVC_CMD_RESP1 3u    /**< bytes 2-7 MAC[6..11] */
 #define RW_SVC_CMD_RESP2 4u    /**< bytes 2-5 MAC[12..15] */
-#define RW_SVC_CMD_READ 5u     /**< byte 2: RW_SVC_READ_* */
+#define RW_SVC_CMD_READ 5u     /**< byte 2: RW_SVC_READ_*; byte 3: the cylinder of a table read (0 = cylinder 1) */
+#define RW_SVC_CMD_SELECT 6u   /**< byte 2: the cylinder (0 = cylinder 1) the next CHAL_REQ's operation is for;
+                                    bound into its MAC (rw_svc_mac_cyl) */
 /* SVC_RSP types */
 #define RW_SVC_RSP_CHAL0 1u    /**< bytes 2-7 challenge[0..5] */
 #define RW_SVC_RSP_CHAL1 2u    /**< bytes 2-7 challenge[6..11] */
@@ -153,12 +155,20 @@ typedef rw_hal_entropy_t rw_svc_entropy_t;
 #define RW_SVC_CHAL_BYTES 12u
 #define RW_SVC_MAC_BYTES 16u
 #define RW_SVC_TXQ 8u
+/** Bytes after rw_svc_t.rec that, with it, hold a format-2 record at mount (a store written before
+ *  format 3 has its slot geometry, rw_svc_init) */
+/** The largest payload the store's slots hold (rw_nvm_init's max_payload): this build's record, and
+ *  no less than a format-2 record, so that a store written before format 3 keeps its slot geometry
+ *  (the target's one-cylinder record fits it: its store is mounted as it was) */
+#define RW_SVC_NVM_PAYLOAD (sizeof(rw_wear_rec_t) > RW_WEAR_REC_V2_BYTES ? (uint32_t)sizeof(rw_wear_rec_t) : RW_WEAR_REC_V2_BYTES)
+#define RW_SVC_REC_TAIL (RW_WEAR_REC_V2_BYTES > sizeof(rw_wear_rec_t) ? RW_WEAR_REC_V2_BYTES - sizeof(rw_wear_rec_t) + 8u : 8u)
 
 typedef struct {
     const rw_svc_cfg_t *cfg;
     rw_svc_entropy_t entropy;
     rw_nvm_t nvm;
-    rw_wear_rec_t rec;          /**< the table and service state (persisted) */
+    rw_wear_rec_t rec;          /**< the tables and service state (persisted) */
+    uint8_t rec_tail[RW_SVC_REC_TAIL]; /**< with rec, the mount buffer of a format-2 record (2256 bytes) */
     uint8_t key[RW_SVC_KEY_MAX];
     uint8_t chal[RW_SVC_CHAL_BYTES];
     uint8_t mac[RW_SVC_MAC_BYTES]; /**< response being received */
@@ -181,6 +191,9 @@ typedef struct {
     uint8_t read_what;          /**< 0xFF: no burst */
     uint8_t chal_live;
     uint8_t chal_op_table, chal_index;
+    uint8_t sel_cyl;            /**< the cylinder SELECT chose for the next CHAL_REQ (0 after it) */
+    uint8_t chal_cyl;           /**< the live challenge's cylinder */
+    uint8_t read_cyl;           /**< the cylinder of a table READ */
     uint8_t mac_mask;           /**< RESP parts received (bits 0..2) */
     uint8_t have_cycles;
     uint8_t flags;              /**< RW_SVC_F_LOADED / NVM_FAULT / COMMIT_ERR */
@@ -189,9 +202,10 @@ typedef struct {
     uint8_t no_record;          /**< blank store and no record started: nothing is committed */
     uint8_t ev_once;            /**< bit per RW_EV_FAULT_* code already logged this power-up */
     uint8_t unread;             /**< the mount could not read the store: nothing is committed this power-up */
-    uint8_t pad_[4];
+    uint8_t pad_[1];
 } rw_svc_t;
-RW_STATIC_ASSERT(sizeof(rw_svc_t) <= 2816, rw_svc_t_fits_budget);
+/* a record of one cylinder: ~2.9 KiB with the format-2 mount buffer; each further cylinder 552 bytes */
+RW_STATIC_ASSERT(sizeof(rw_svc_t) <= 2816u + RW_WEAR_REC_CYL * sizeof(rw_wear_rec_cyl_t), rw_svc_t_fits_budget);
 
 /**
  * Check cfg, mount the NVM (hal) and load the newest valid record (a format-1
@@ -259,9 +273,14 @@ rw_status_t rw_svc_shutdown(rw_svc_t *svc);
 /** The record (the estimator's wear table lives here). */
 rw_wear_rec_t *rw_svc_rec(rw_svc_t *svc);
 
-/** The response MAC (tester side and tests): HMAC-SHA-256 over the bound fields, first 16 bytes. */
+/** The response MAC (tester side and tests): HMAC-SHA-256 over the bound fields, first 16 bytes;
+ *  an operation on cylinder 1. */
 void rw_svc_mac(const uint8_t *key, uint32_t key_len, uint8_t ecu_sa, const uint8_t chal[RW_SVC_CHAL_BYTES],
                 uint8_t op_table, uint8_t index, uint32_t value_pm, uint8_t mac[RW_SVC_MAC_BYTES]);
+/** The same for cylinder cyl (0-based): for cyl > 0 the cylinder byte follows the value in the MAC'd
+ *  message (one byte longer, so no MAC of one cylinder's operation is another's). */
+void rw_svc_mac_cyl(const uint8_t *key, uint32_t key_len, uint8_t ecu_sa, const uint8_t chal[RW_SVC_CHAL_BYTES],
+                    uint8_t op_table, uint8_t index, uint32_t value_pm, uint8_t cyl, uint8_t mac[RW_SVC_MAC_BYTES]);
 
 /** Build an 8-byte service frame (pgn SVC_CMD or SVC_RSP): type in byte 1 bits 4-7, body = bytes 2..7,
  *  E2E counter and CRC-8 (data ID = PGN low 16 bits).  RW_OK or RW_E_ARG. */

@@ -30,10 +30,9 @@
 
 #include "rw_port.h"
 
-#define RW_WEAR_REC_VERSION 2u   /**< payload format written by this firmware */
+#define RW_WEAR_REC_VERSION 3u   /**< payload format written by this firmware */
 #define RW_WEAR_REC_VERSION_1 1u /**< the previous format (service log only): converted at mount */
 #define RW_WEAR_REC_BINS 64u     /**< liner axial bins (from TDC) */
-#define RW_WEAR_REC_SECTORS 4u   /**< liner circumferential sectors (thrust, anti-thrust, front, rear) */
 #define RW_WEAR_REC_RINGS 5u
 #define RW_WEAR_REC_EVENTS 7u    /**< event log entries kept (ring buffer; format 1 kept 8 service entries) */
 #define RW_WEAR_FM_PER_PM 1000u  /**< CAN carries picometres */
@@ -68,21 +67,34 @@ typedef struct {
 } rw_wear_event_t;
 RW_STATIC_ASSERT(sizeof(rw_wear_event_t) == 16, rw_wear_event_t_size);
 
-/* Format 2 keeps format 1's size and every offset up to the log (so the store's slot geometry,
- * which follows from the payload size, is unchanged and a format-1 record converts in place). */
+/** Format 3 (issue 17: every cylinder): the ECU's part first (header, service state, event log), then
+ *  one wear table per cylinder, 64 liner bins from TDC and the rings' totals (format 2's four
+ *  circumferential sectors, never written, are gone).  The record's length is that of its cylinders:
+ *  RW_WEAR_REC_LEN(n_cyl); rw_wear_rec_t holds RW_WEAR_REC_CYL of them (a build's capacity: the host
+ *  ECU 20, the Cortex-M4F target 1).  Format 2 (and 1) records are converted at mount (rw_svc_init). */
+#define RW_WEAR_REC_VERSION_2 2u /**< one cylinder, 4 sectors per bin (2256 bytes): converted at mount */
+#ifndef RW_WEAR_REC_CYL
+#define RW_WEAR_REC_CYL 20u      /**< cylinders a record of this build holds (<= 255) */
+#endif
+
+/** One cylinder's wear table. */
+typedef struct {
+    uint64_t liner_fm[RW_WEAR_REC_BINS]; /**< liner wear per axial bin from TDC [1e-15 m] */
+    uint64_t ring_fm[RW_WEAR_REC_RINGS]; /**< radial wear per ring [1e-15 m] */
+} rw_wear_rec_cyl_t;
+RW_STATIC_ASSERT(sizeof(rw_wear_rec_cyl_t) == (size_t)8u * (RW_WEAR_REC_BINS + RW_WEAR_REC_RINGS), rw_wear_rec_cyl_t_size);
+
 typedef struct {
     uint16_t version;   /**< RW_WEAR_REC_VERSION */
     uint8_t n_bins;     /**< bins in use (estimator), <= RW_WEAR_REC_BINS; 0 = not yet known */
-    uint8_t n_sectors;  /**< sectors in use, <= RW_WEAR_REC_SECTORS */
+    uint8_t n_sectors;  /**< 1 (format 2's sectors; kept at its offset) */
     uint8_t n_rings;    /**< rings in use, <= RW_WEAR_REC_RINGS */
     uint8_t ev_head;    /**< next event entry written */
     uint8_t ev_count;   /**< entries used, <= RW_WEAR_REC_EVENTS */
-    uint8_t pad0;
+    uint8_t n_cyl;      /**< cylinders in the record, 1..RW_WEAR_REC_CYL (format 2's pad0: 0 there) */
     uint32_t boots;     /**< power-ups that mounted this record's chain */
     uint32_t ev_seq;    /**< events logged since the record was started (saturating) */
-    uint64_t cycles;    /**< engine cycles accumulated */
-    uint64_t liner_fm[RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS]; /**< [bin * SECTORS + sector] liner wear [1e-15 m] */
-    uint64_t ring_fm[RW_WEAR_REC_RINGS]; /**< radial wear per ring [1e-15 m] */
+    uint64_t cycles;    /**< engine cycles accumulated (the most any cylinder counted) */
     uint32_t nonce_reserved;  /**< service challenges below this may have been issued (next boot starts here) */
     uint32_t op_seq;          /**< service operations done */
     uint32_t auth_fail_total; /**< failed authentications (saturating) */
@@ -91,13 +103,32 @@ typedef struct {
     rw_wear_event_t ev[RW_WEAR_REC_EVENTS];
     uint32_t ev_acked;        /**< events acknowledged by a service ACK (<= ev_seq); the rest are reported */
     uint32_t reserved[3];     /**< 0 */
+    rw_wear_rec_cyl_t cyl[RW_WEAR_REC_CYL]; /**< [0, n_cyl): the cylinders' tables (cylinder = index + 1) */
 } rw_wear_rec_t;
-RW_STATIC_ASSERT(sizeof(rw_wear_rec_t) == 2256, rw_wear_rec_t_size);
+#define RW_WEAR_REC_HEAD_BYTES 168u /**< the ECU's part, before the tables */
+/** Payload bytes of a record of n cylinders. */
+#define RW_WEAR_REC_LEN(n) (RW_WEAR_REC_HEAD_BYTES + (uint32_t)(n) * (uint32_t)sizeof(rw_wear_rec_cyl_t))
 RW_STATIC_ASSERT(offsetof(rw_wear_rec_t, cycles) == 16, rw_wear_rec_t_cycles_offset);
-RW_STATIC_ASSERT(offsetof(rw_wear_rec_t, liner_fm) == 24, rw_wear_rec_t_liner_offset);
-RW_STATIC_ASSERT(offsetof(rw_wear_rec_t, nonce_reserved) == 2112, rw_wear_rec_t_svc_offset);
-RW_STATIC_ASSERT(offsetof(rw_wear_rec_t, ev) == 2128, rw_wear_rec_t_log_offset);
-RW_STATIC_ASSERT(offsetof(rw_wear_rec_t, ev_acked) == 2240, rw_wear_rec_t_ack_offset);
+RW_STATIC_ASSERT(offsetof(rw_wear_rec_t, nonce_reserved) == 24, rw_wear_rec_t_svc_offset);
+RW_STATIC_ASSERT(offsetof(rw_wear_rec_t, ev) == 40, rw_wear_rec_t_log_offset);
+RW_STATIC_ASSERT(offsetof(rw_wear_rec_t, ev_acked) == 152, rw_wear_rec_t_ack_offset);
+RW_STATIC_ASSERT(offsetof(rw_wear_rec_t, cyl) == RW_WEAR_REC_HEAD_BYTES, rw_wear_rec_t_cyl_offset);
+RW_STATIC_ASSERT(sizeof(rw_wear_rec_t) == RW_WEAR_REC_LEN(RW_WEAR_REC_CYL), rw_wear_rec_t_size);
+RW_STATIC_ASSERT(RW_WEAR_REC_CYL >= 1u && RW_WEAR_REC_CYL <= 255u, rw_wear_rec_cyl_range);
+
+/* Format 2 (and 1, the same size and offsets up to the log): one cylinder, [bin * 4 + sector];
+ * read only to convert.  Its size fixes the slot geometry of a store written by it (rw_nvm). */
+#define RW_WEAR_REC_V2_BYTES 2256u
+#define RW_WEAR_REC_V2_SECTORS 4u
+#define RW_WEAR_REC_V2_LINER 24u   /**< offset of liner_fm[64 * 4] */
+#define RW_WEAR_REC_V2_RING 2072u  /**< offset of ring_fm[5] */
+#define RW_WEAR_REC_V2_SVC 2112u   /**< offset of nonce_reserved .. lockouts (16 bytes) */
+#define RW_WEAR_REC_V2_LOG 2128u   /**< offset of ev[7] (format 1: its log of 8) */
+#define RW_WEAR_REC_V2_ACK 2240u   /**< offset of ev_acked, reserved[3] */
+RW_STATIC_ASSERT(RW_WEAR_REC_V2_RING == RW_WEAR_REC_V2_LINER + 8u * RW_WEAR_REC_BINS * RW_WEAR_REC_V2_SECTORS &&
+                     RW_WEAR_REC_V2_SVC == RW_WEAR_REC_V2_RING + 8u * RW_WEAR_REC_RINGS + 0u &&
+                     RW_WEAR_REC_V2_BYTES == RW_WEAR_REC_V2_ACK + 16u,
+                 rw_wear_rec_v2_layout);
 
 /** Format 1's log entry (at offset 2128, 8 of them), read only to convert a format-1 record. */
 typedef struct {

@@ -21,6 +21,7 @@ typedef struct {
     rw_hal_can_t can;
     uint8_t sa, ecu;
     uint8_t ctr;
+    uint8_t cyl; /* --cylinder K: K - 1 */
     uint32_t timeout_ms;
     uint8_t key[RW_SVC_KEY_MAX];
     size_t key_len;
@@ -146,6 +147,16 @@ static int get_challenge(svc_tool_t *t, uint8_t op_table, uint8_t index, uint32_
                     (uint8_t)(value_pm >> 24)};
     uint8_t type;
     int have = 0;
+    if (t->cyl != 0u) {
+        /* the cylinder of the operation (bound into its MAC); not saved: a replay goes without it */
+        const uint8_t sel[6] = {t->cyl, 0xFFu, 0xFFu, 0xFFu, 0xFFu, 0xFFu};
+        rw_can_frame_t f;
+        (void)rw_svc_frame(RW_PGN_SVC_CMD, t->sa, RW_SVC_CMD_SELECT, sel, t->ctr, &f);
+        t->ctr = (uint8_t)((t->ctr + 1u) % 15u);
+        if (send_frame(t, &f) != 0) {
+            return -1;
+        }
+    }
     if (send_cmd(t, RW_SVC_CMD_CHAL_REQ, b) != 0) {
         return -1;
     }
@@ -178,7 +189,7 @@ static int do_op(svc_tool_t *t, uint8_t op_table, uint8_t index, uint32_t value_
     if (r <= 0) {
         return RS_EXIT_FAIL; /* refused, or no answer */
     }
-    rw_svc_mac(t->key, (uint32_t)t->key_len, t->ecu, chal, op_table, index, value_pm, mac);
+    rw_svc_mac_cyl(t->key, (uint32_t)t->key_len, t->ecu, chal, op_table, index, value_pm, t->cyl, mac);
     r = send_mac(t, mac, 1);
     return r == RW_SVC_R_OK ? RS_EXIT_OK : RS_EXIT_FAIL;
 }
@@ -378,21 +389,23 @@ static int do_read(svc_tool_t *t)
     }
     /* the table */
     b[0] = RW_SVC_READ_TABLE;
+    b[1] = t->cyl; /* the cylinder's table */
+    b[2] = b[3] = b[4] = b[5] = 0xFFu;
     if (send_cmd(t, RW_SVC_CMD_READ, b) != 0) {
         return RS_EXIT_IO;
     }
     got = 0;
-    need = RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS + RW_WEAR_REC_RINGS;
+    need = RW_WEAR_REC_BINS + RW_WEAR_REC_RINGS;
     while (got < need && wait_rsp(t, 1u << RW_SVC_RSP_DATA, &type, b, t->timeout_ms)) {
         uint32_t v = rw_le_get_u32(&b[2]);
         got++;
         sum += v;
         if (v != 0) {
             nonzero++;
-            printf("service %s %u %lu\n", b[0] == RW_SVC_TABLE_LINER ? "liner" : "ring", b[1], (unsigned long)v);
+            printf("service %s %u %lu\n", (b[0] & 3u) == RW_SVC_TABLE_LINER ? "liner" : "ring", b[1], (unsigned long)v);
         }
     }
-    printf("service table entries %u nonzero %u sum_pm %llu\n", got, nonzero, sum);
+    printf("service table entries %u nonzero %u sum_pm %llu cylinder %u\n", got, nonzero, sum, t->cyl + 1u);
     if (got < need) {
         fprintf(stderr, "%s: table incomplete\n", t->prog);
         return RS_EXIT_FAIL;
@@ -430,16 +443,18 @@ static int do_read(svc_tool_t *t)
 }
 
 static const char *const g_help =
-    "usage: ringsim service --can IFACE [--key-file F] [--sa N] [--ecu N] [--timeout-ms N] OPERATION\n"
-    "  read                          status, counters, the wear table and the event log\n"
+    "usage: ringsim service --can IFACE [--key-file F] [--sa N] [--ecu N] [--cylinder K] [--timeout-ms N]\n"
+    "                       OPERATION\n"
+    "  read                          status, counters, the cylinder's wear table and the event log\n"
     "  ack [N]                       acknowledge the event log up to event N (default: all\n"
     "                                logged so far; needs the key)\n"
-    "  clear                         CLEAR the table (needs the key)\n"
+    "  clear                         CLEAR the cylinder's table (needs the key)\n"
     "  bench S                       bench mode for S seconds (1..86400; 0 ends it): the ECU's\n"
     "                                time check off, for playing faster than real time; RAM only,\n"
     "                                logged (needs the key)\n"
-    "  write liner|ring INDEX PM     WRITE one entry (liner index = bin * 4 + sector) [--save FILE]\n"
-    "  rebase liner|ring INDEX PM    REBASE a replaced part [--save FILE]\n"
+    "  write liner|ring INDEX PM     WRITE one entry (liner: the bin from TDC, 0..63; ring 0..4)\n"
+    "                                [--save FILE]\n"
+    "  rebase liner|ring INDEX PM    REBASE a replaced part (liner: INDEX 0, every bin) [--save FILE]\n"
     "  replay FILE [--challenge]     send saved response frames again (after a fresh challenge\n"
     "                                for the same operation with --challenge)\n"
     "  guess N                       a burst of N responses with random MACs (after one challenge)\n"
@@ -449,6 +464,8 @@ static const char *const g_help =
     "  --key-file F    the ECU's service key, hex (16..64 bytes); clear / write / rebase need it\n"
     "  --sa N          this tool's source address, 0..255 (default 0xF9)\n"
     "  --ecu N         the ECU's source address, 0..255 (default the ringwear ECU's)\n"
+    "  --cylinder K    the cylinder (1..20, default 1) whose table read / clear / write / rebase\n"
+    "                  act on (a SELECT frame before the challenge request, bound into the MAC)\n"
     "  --timeout-ms N  wait for each answer, 1..3600000 ms (default 3000)\n"
     "  --save FILE     write the frames of the exchange (cansend format, challenge request first)\n"
     "Prints `service KEY VALUE...` lines (result, status, counter, liner, ring, table, event, events).\n"
@@ -492,9 +509,9 @@ static int run_op(svc_tool_t *t, const char *prog, char **pos, int n, int challe
             fprintf(stderr, "%s: %s: expected liner or ring, got '%s'\n", prog, pos[0], pos[1]);
             return RS_EXIT_USAGE;
         }
-        /* liner entries: bin * sectors + sector; ring entries: one per ring of the record */
+        /* liner entries: the bins from TDC (REBASE: index 0, the whole liner); ring entries: one per ring */
         if (rs_cli_long(prog, "INDEX", pos[2], 0,
-                        ring ? (long)RW_WEAR_REC_RINGS - 1 : (long)(RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS) - 1,
+                        ring ? (long)RW_WEAR_REC_RINGS - 1 : (op == RW_SVC_OP_REBASE ? 0L : (long)RW_WEAR_REC_BINS - 1),
                         &index) != 0 ||
             rs_cli_num(prog, "PM", pos[3], 0.0, SVC_PM_MAX, 0u, &pm) != 0) {
             return RS_EXIT_USAGE;
@@ -524,7 +541,7 @@ int rs_service_cmd(const char *prog, int argc, char **argv)
 {
     static svc_tool_t t;
     const char *iface = NULL, *keyf = NULL, *savef = NULL;
-    int sa = 0xF9, ecu = RW_SA_RINGWEAR, timeout_ms = 3000, challenge = 0, rc;
+    int sa = 0xF9, ecu = RW_SA_RINGWEAR, timeout_ms = 3000, challenge = 0, cyl = 1, rc;
     char *pos[4];
     rs_cli_opt_t opts[] = {RS_OPT_STR("--can", &iface),
                            RS_OPT_STR("--key-file", &keyf),
@@ -532,6 +549,7 @@ int rs_service_cmd(const char *prog, int argc, char **argv)
                            RS_OPT_INT("--sa", &sa, 0, 255),
                            RS_OPT_INT("--ecu", &ecu, 0, 255),
                            RS_OPT_INT("--timeout-ms", &timeout_ms, 1, 3600000),
+                           RS_OPT_INT("--cylinder", &cyl, 1, (long)RW_PROTO_MAX_CYL),
                            RS_OPT_FLAG("--challenge", &challenge),
                            RS_OPT_END};
     rs_cli_t cli = {prog, g_help, (const char **)pos, 4, 0};
@@ -550,6 +568,7 @@ int rs_service_cmd(const char *prog, int argc, char **argv)
     }
     t.sa = (uint8_t)sa; /* 0..255: checked by the parser */
     t.ecu = (uint8_t)ecu;
+    t.cyl = (uint8_t)(cyl - 1);
     t.timeout_ms = (uint32_t)timeout_ms;
     if (keyf != NULL && (st = rs_keyfile_read(keyf, t.key, sizeof t.key, &t.key_len, &err)) != RS_OK) {
         return rs_cli_error(prog, st, &err);

@@ -99,8 +99,7 @@ static uint64_t stream(uint32_t seed, uint64_t purpose)
 /* ---- the record: wear and cycle count, compared field by field */
 static int rec_same(const rw_wear_rec_t *a, const rw_wear_rec_t *b)
 {
-    return a->cycles == b->cycles && memcmp(a->liner_fm, b->liner_fm, sizeof a->liner_fm) == 0 &&
-           memcmp(a->ring_fm, b->ring_fm, sizeof a->ring_fm) == 0;
+    return a->cycles == b->cycles && memcmp(a->cyl, b->cyl, sizeof a->cyl) == 0; /* every cylinder's table */
 }
 
 /* 1 when a holds less than b anywhere (a liner bin, a ring, the cycle count) */
@@ -110,13 +109,13 @@ static int rec_less(const rw_wear_rec_t *a, const rw_wear_rec_t *b)
     if (a->cycles < b->cycles) {
         return 1;
     }
-    for (i = 0; i < (size_t)RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS; ++i) {
-        if (a->liner_fm[i] < b->liner_fm[i]) {
+    for (i = 0; i < (size_t)RW_WEAR_REC_BINS; ++i) {
+        if (a->cyl[0].liner_fm[i] < b->cyl[0].liner_fm[i]) {
             return 1;
         }
     }
     for (i = 0; i < RW_WEAR_REC_RINGS; ++i) {
-        if (a->ring_fm[i] < b->ring_fm[i]) {
+        if (a->cyl[0].ring_fm[i] < b->cyl[0].ring_fm[i]) {
             return 1;
         }
     }
@@ -205,7 +204,7 @@ static uint64_t store_cycles_counted(soak_t *s)
 static uint32_t store_commit_ops(const soak_t *s)
 {
     const rw_nvm_t *n = &s->svc.nvm;
-    return rw_nvm_commit_units(n, (uint32_t)sizeof(rw_wear_rec_t)) + (n->wr_slot >= n->slots_per_page ? 1u : 0u);
+    return rw_nvm_commit_units(n, RW_WEAR_REC_LEN(s->svc.rec.n_cyl)) + (n->wr_slot >= n->slots_per_page ? 1u : 0u);
 }
 
 /* the record as the next power-up will find it, by a reader of its own */
@@ -214,11 +213,12 @@ static rw_status_t store_read_back(soak_t *s, rw_wear_rec_t *rec)
     rw_nvm_t nvm;
     uint32_t len = 0u;
     uint16_t fmt = 0u;
-    rw_status_t st = rw_nvm_init(&nvm, &s->nvm_hal, (uint32_t)sizeof *rec);
+    rw_status_t st = rw_nvm_init(&nvm, &s->nvm_hal, RW_SVC_NVM_PAYLOAD);
     if (st == RW_OK) {
         st = rw_nvm_mount(&nvm, (uint8_t *)rec, (uint32_t)sizeof *rec, &len, &fmt);
     }
-    return (st == RW_OK && (len != sizeof *rec || fmt != RW_WEAR_REC_VERSION)) ? RW_E_CORRUPT : st;
+    return (st == RW_OK && (fmt != RW_WEAR_REC_VERSION || rec->n_cyl < 1u || rec->n_cyl > RW_WEAR_REC_CYL ||
+                            len != RW_WEAR_REC_LEN(rec->n_cyl))) ? RW_E_CORRUPT : st;
 }
 
 /* ---- the observer */
@@ -633,12 +633,12 @@ static rs_status_t finish(soak_t *s, double t_end_us)
     }
     r->cycles_recorded = s->fin.cycles;
     r->record_boots = s->fin.boots;
-    for (i = 0; i < (size_t)RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS; ++i) {
-        const double um = (double)s->fin.liner_fm[i] * 1e-9;
+    for (i = 0; i < (size_t)RW_WEAR_REC_BINS; ++i) {
+        const double um = (double)s->fin.cyl[0].liner_fm[i] * 1e-9;
         r->liner_wear_max_um = um > r->liner_wear_max_um ? um : r->liner_wear_max_um;
     }
     for (i = 0; i < RS_SOAK_RINGS; ++i) {
-        r->ring_wear_um[i] = (double)s->fin.ring_fm[i] * 1e-9;
+        r->ring_wear_um[i] = (double)s->fin.cyl[0].ring_fm[i] * 1e-9;
     }
     if (r->cycles_recorded + r->cycles_lost_total > r->engine_cycles) { /* more cycles than the engine ran */
         r->record_errors++;

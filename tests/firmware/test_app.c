@@ -1094,7 +1094,9 @@ void rw_tests_app(void)
     RW_RUN(test_app_time_check);
     RW_RUN(test_app_random_pcyl_flood);
 #if RW_APP_MAX_CYL >= 3u
-    RW_RUN(test_app_cylinders);
+    RW_RUN_CYL(test_app_cylinders);
+#else
+    rw_test_cyl_skip("test_app_cylinders");
 #endif
     RW_RUN(test_app_dead_sensor_dm1);
     RW_RUN(test_app_gain_needs_ic1);

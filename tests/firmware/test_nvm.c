@@ -15,8 +15,8 @@
 
 static uint8_t g_img[BIG_PAGE * BIG_PAGES];
 static uint8_t g_snap[BIG_PAGE * BIG_PAGES];
-static uint8_t g_buf[RW_NVM_MAX_PAYLOAD];
-static uint8_t g_want[sizeof(rw_wear_rec_t)];
+static uint8_t g_buf[RW_WEAR_REC_V2_BYTES]; /* the largest payload these tests use */
+static uint8_t g_want[RW_WEAR_REC_V2_BYTES];
 static rw_nvm_ram_t g_ram;
 static rw_hal_nvm_t g_hal;
 static rw_nvm_t g_nvm;
@@ -274,8 +274,9 @@ static void test_nvm_powercut_every_op_small(void)
     RW_CHECK(st.old_wins > 0u && st.new_wins > 0u);
 }
 
-/* the real record (rw_wear_rec_t, 2256 bytes) on 2 x 8 KiB pages, 4-byte units: the first commit,
- * an append, the last slot of a page and the page change with its erase */
+/* the target's slot geometry (RW_SVC_NVM_PAYLOAD there: a format-2 record's 2256 bytes, which its
+ * one-cylinder record fits) on 2 x 8 KiB pages, 4-byte units: the first commit, an append, the last
+ * slot of a page and the page change with its erase */
 static void test_nvm_powercut_every_op_wear_record(void)
 {
     cut_stats_t st = {0u, 0u, 0u, 0u, 0u};
@@ -285,10 +286,10 @@ static void test_nvm_powercut_every_op_wear_record(void)
         if (c == 2u) {
             continue; /* same shape as 3 */
         }
-        sweep_commit(c, (uint32_t)sizeof(rw_wear_rec_t), &st);
+        sweep_commit(c, RW_WEAR_REC_V2_BYTES, &st);
     }
     note_stats("wear record (2256 B) on 8 KiB x 2, 4-byte units, commits 1, 3, 4", &st);
-    rw_test_note("ops_per_commit_wear_record", (double)rw_nvm_commit_units(&g_nvm, (uint32_t)sizeof(rw_wear_rec_t)));
+    rw_test_note("ops_per_commit_wear_record", (double)rw_nvm_commit_units(&g_nvm, RW_WEAR_REC_V2_BYTES));
     RW_CHECK(st.cuts >= 2u * 3u * 570u);
     RW_CHECK(st.bad == 0u && st.recover_bad == 0u && st.old_wins > 0u && st.new_wins > 0u);
 }

@@ -9,7 +9,13 @@
 #include "rw_sha256.h"
 #include "rw_svc.h"
 
+/* a page holds at least one slot of the build's record: 8 KiB on the target (its one-cylinder record in
+ * format 2's geometry, 3 slots a page), 16 KiB on the host (20 cylinders, 1 slot a page) */
+#if RW_WEAR_REC_CYL > 3u
+#define PAGE 16384u
+#else
 #define PAGE 8192u
+#endif
 #define TESTER_SA 0xF9u
 #define MS 1000u
 
@@ -235,7 +241,7 @@ static void test_svc_blank_boot(void)
     tester_t t;
     setup();
     RW_CHECK((g_svc.flags & RW_SVC_F_LOADED) == 0u && !rw_svc_fault(&g_svc));
-    RW_CHECK(g_svc.rec.version == RW_WEAR_REC_VERSION && g_svc.rec.boots == 1u && g_svc.rec.liner_fm[0] == 0u);
+    RW_CHECK(g_svc.rec.version == RW_WEAR_REC_VERSION && g_svc.rec.boots == 1u && g_svc.rec.cyl[0].liner_fm[0] == 0u);
     RW_CHECK(rw_svc_rec(&g_svc) == &g_svc.rec);
     /* the start is logged: event INIT, boot 1, unacknowledged, committed */
     RW_CHECK(g_svc.rec.ev_seq == 1u && g_svc.rec.ev_count == 1u && ev_at(0)->kind == RW_EV_INIT &&
@@ -264,61 +270,62 @@ static void test_svc_right_key_operations(void)
     uint32_t i;
     setup();
     RW_CHECK(exchange(&t, g_key, WRITE_LINER, 5u, 1234u) == RW_SVC_R_OK);
-    RW_CHECK(g_svc.rec.liner_fm[5] == 1234000u && g_svc.rec.op_seq == 1u && g_svc.rec.ev_count == 2u);
+    RW_CHECK(g_svc.rec.cyl[0].liner_fm[5] == 1234000u && g_svc.rec.op_seq == 1u && g_svc.rec.ev_count == 2u);
     advance_ms(20u);
     RW_CHECK(exchange(&t, g_key, WRITE_RING, 2u, 777u) == RW_SVC_R_OK);
     advance_ms(20u);
-    RW_CHECK(exchange(&t, g_key, WRITE_LINER, 255u, 9u) == RW_SVC_R_OK);
-    RW_CHECK(g_svc.rec.ring_fm[2] == 777000u && g_svc.rec.liner_fm[255] == 9000u && g_svc.generation == 3u);
+    RW_CHECK(exchange(&t, g_key, WRITE_LINER, 63u, 9u) == RW_SVC_R_OK); /* the last bin */
+    RW_CHECK(g_svc.rec.cyl[0].ring_fm[2] == 777000u && g_svc.rec.cyl[0].liner_fm[63] == 9000u && g_svc.generation == 3u);
     /* power cycle: all of it is in the NVM */
     RW_CHECK(svc_boot(g_key, 32u) == RW_OK && (g_svc.flags & RW_SVC_F_LOADED) != 0u);
-    RW_CHECK(g_svc.rec.liner_fm[5] == 1234000u && g_svc.rec.ring_fm[2] == 777000u && g_svc.rec.boots == 2u);
+    RW_CHECK(g_svc.rec.cyl[0].liner_fm[5] == 1234000u && g_svc.rec.cyl[0].ring_fm[2] == 777000u && g_svc.rec.boots == 2u);
     RW_CHECK(g_svc.rec.ev_count == 4u && ev_at(2)->kind == RW_EV_SERVICE && ev_at(2)->code == WRITE_LINER &&
              ev_at(2)->index == 5u && ev_at(2)->value == 1234u && ev_at(2)->boots == 1u && ev_at(0)->seq == 4u);
     /* a ring change re-bases that ring only; a liner change the whole liner */
     advance_ms(20u);
     RW_CHECK(exchange(&t, g_key, REBASE_RING, 2u, 0u) == RW_SVC_R_OK);
-    RW_CHECK(g_svc.rec.ring_fm[2] == 0u && g_svc.rec.liner_fm[5] == 1234000u);
+    RW_CHECK(g_svc.rec.cyl[0].ring_fm[2] == 0u && g_svc.rec.cyl[0].liner_fm[5] == 1234000u);
     advance_ms(20u);
     RW_CHECK(exchange(&t, g_key, REBASE_LINER, 0u, 5u) == RW_SVC_R_OK);
-    for (i = 0u; i < RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS; ++i) {
-        RW_CHECK(g_svc.rec.liner_fm[i] == 5000u);
+    for (i = 0u; i < RW_WEAR_REC_BINS; ++i) {
+        RW_CHECK(g_svc.rec.cyl[0].liner_fm[i] == 5000u);
     }
     advance_ms(20u);
-    g_svc.rec.ring_fm[4] = 42u;
+    g_svc.rec.cyl[0].ring_fm[4] = 42u;
     RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_OK && t.fails == 0u);
     RW_CHECK(svc_boot(g_key, 32u) == RW_OK);
-    for (i = 0u; i < RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS; ++i) {
-        RW_CHECK(g_svc.rec.liner_fm[i] == 0u);
+    for (i = 0u; i < RW_WEAR_REC_BINS; ++i) {
+        RW_CHECK(g_svc.rec.cyl[0].liner_fm[i] == 0u);
     }
-    RW_CHECK(g_svc.rec.ring_fm[4] == 0u && g_svc.rec.op_seq == 6u && g_svc.rec.ev_count == 7u);
+    RW_CHECK(g_svc.rec.cyl[0].ring_fm[4] == 0u && g_svc.rec.op_seq == 6u && g_svc.rec.ev_count == 7u);
     RW_CHECK(ev_at(0)->kind == RW_EV_SERVICE && ev_at(0)->code == CLEAR && ev_at(0)->boots == 2u &&
              ev_at(6)->kind == RW_EV_INIT && rw_svc_events_unacked(&g_svc) == 7u);
     /* bad arguments get no challenge */
     advance_ms(20u);
     RW_CHECK(exchange(&t, g_key, WRITE_RING, 5u, 1u) == RW_SVC_R_BAD_ARG && t.have_chal == 0u);
+    RW_CHECK(exchange(&t, g_key, WRITE_LINER, RW_WEAR_REC_BINS, 1u) == RW_SVC_R_BAD_ARG && t.have_chal == 0u);
     RW_CHECK(exchange(&t, g_key, 0x07u, 0u, 1u) == RW_SVC_R_BAD_ARG);
 }
 
 static void fill_table(void)
 {
     uint32_t i;
-    for (i = 0u; i < RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS; ++i) {
-        g_svc.rec.liner_fm[i] = 1000u * (i + 1u);
+    for (i = 0u; i < RW_WEAR_REC_BINS; ++i) {
+        g_svc.rec.cyl[0].liner_fm[i] = 1000u * (i + 1u);
     }
-    g_svc.rec.ring_fm[0] = 5555000u;
+    g_svc.rec.cyl[0].ring_fm[0] = 5555000u;
     RW_CHECK(rw_svc_shutdown(&g_svc) == RW_OK);
 }
 
 static int table_intact(void)
 {
     uint32_t i;
-    for (i = 0u; i < RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS; ++i) {
-        if (g_svc.rec.liner_fm[i] != 1000u * (i + 1u)) {
+    for (i = 0u; i < RW_WEAR_REC_BINS; ++i) {
+        if (g_svc.rec.cyl[0].liner_fm[i] != 1000u * (i + 1u)) {
             return 0;
         }
     }
-    return g_svc.rec.ring_fm[0] == 5555000u && g_svc.rec.op_seq == 0u && g_svc.generation == 0u;
+    return g_svc.rec.cyl[0].ring_fm[0] == 5555000u && g_svc.rec.op_seq == 0u && g_svc.generation == 0u;
 }
 
 /* a wrong key fails, delays the next challenge exponentially, leaves the table as it was */
@@ -341,7 +348,7 @@ static void test_svc_wrong_key_and_delay(void)
     RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_DELAY && t.have_chal == 0u);
     advance_ms(200u);
     /* the right key then works and resets the count */
-    RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_OK && t.fails == 0u && g_svc.rec.liner_fm[7] == 0u);
+    RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_OK && t.fails == 0u && g_svc.rec.cyl[0].liner_fm[7] == 0u);
     /* a response with no key provisioned is refused, nothing changes */
     RW_CHECK(svc_boot(NULL, 0u) == RW_OK);
     advance_ms(20u);
@@ -384,7 +391,7 @@ static void test_svc_replay_rejected(void)
     rw_svc_mac(g_key, 32u, RW_SA_RINGWEAR, t.chal, CLEAR, 0u, 0u, t.mac);
     send_mac(t.mac);
     collect(&t);
-    RW_CHECK(t.result == RW_SVC_R_BAD_MAC && g_svc.rec.liner_fm[1] == 50000u);
+    RW_CHECK(t.result == RW_SVC_R_BAD_MAC && g_svc.rec.cyl[0].liner_fm[1] == 50000u);
     /* an expired challenge */
     advance_ms(500u);
     RW_CHECK(request(&t, WRITE_LINER, 1u, 60u));
@@ -392,7 +399,7 @@ static void test_svc_replay_rejected(void)
     advance_ms(1001u);
     send_mac(t.mac);
     collect(&t);
-    RW_CHECK(t.result == RW_SVC_R_NO_CHALLENGE && g_svc.rec.liner_fm[1] == 50000u);
+    RW_CHECK(t.result == RW_SVC_R_NO_CHALLENGE && g_svc.rec.cyl[0].liner_fm[1] == 50000u);
 }
 
 /* a burst of guesses locks the service out, across a reboot; the lockout ends; the right key works */
@@ -430,7 +437,7 @@ static void test_svc_burst_lockout(void)
     RW_CHECK(g_svc.rec.lockouts == 2u && table_intact());
     advance_ms(5001u);
     RW_CHECK(exchange(&t, g_key, CLEAR, 0u, 0u) == RW_SVC_R_OK && !g_svc.locked && g_svc.rec.auth_fail_run == 0u);
-    RW_CHECK(g_svc.rec.liner_fm[100] == 0u && g_svc.rec.ring_fm[0] == 0u);
+    RW_CHECK(g_svc.rec.cyl[0].liner_fm[50] == 0u && g_svc.rec.cyl[0].ring_fm[0] == 0u);
     /* flash wear since the reboot: the challenge-counter block of this power-up, the failure
      * that locked again and the CLEAR; refusals while locked commit nothing (so guessing costs at
      * most lockout_after commits per lockout_us) */
@@ -643,7 +650,7 @@ static void test_svc_periodic_commit(void)
     for (k = 1u; k <= 260u; ++k) {
         const uint32_t c0 = g_svc.cnt[RW_SVC_CNT_COMMITS];
         cyc++;
-        g_svc.rec.liner_fm[3] += 7u; /* the estimator accumulates */
+        g_svc.rec.cyl[0].liner_fm[3] += 7u; /* the estimator accumulates */
         rw_svc_poll(&g_svc, g_now, cyc);
         if (g_svc.cnt[RW_SVC_CNT_COMMITS] != c0) {
             RW_CHECK(n < 5u && k == at[n]);
@@ -653,19 +660,19 @@ static void test_svc_periodic_commit(void)
     /* the new record's (setup), three early and two periodic commits */
     RW_CHECK(n == 5u && g_svc.rec.cycles == 260u && g_svc.cnt[RW_SVC_CNT_COMMITS] == 6u && g_svc.nvm.seq == 6u);
     /* a power cut now loses the 10 cycles since the last commit */
-    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.cycles == 250u && g_svc.rec.liner_fm[3] == 1750u);
+    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.cycles == 250u && g_svc.rec.cyl[0].liner_fm[3] == 1750u);
     /* every power-up has its early commits again: a session of 30 polls (the first only takes the
      * count, 29 cycles) keeps 25 */
     for (k = 1u; k <= 30u; ++k) {
         cyc++;
-        g_svc.rec.liner_fm[3] += 7u;
+        g_svc.rec.cyl[0].liner_fm[3] += 7u;
         rw_svc_poll(&g_svc, g_now, cyc);
     }
-    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.cycles == 275u && g_svc.rec.liner_fm[3] == 1750u + 26u * 7u);
-    g_svc.rec.liner_fm[3] = 2100u;
+    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.cycles == 275u && g_svc.rec.cyl[0].liner_fm[3] == 1750u + 26u * 7u);
+    g_svc.rec.cyl[0].liner_fm[3] = 2100u;
     g_svc.rec.cycles = 300u;
     RW_CHECK(rw_svc_shutdown(&g_svc) == RW_OK);
-    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.cycles == 300u && g_svc.rec.liner_fm[3] == 2100u);
+    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.cycles == 300u && g_svc.rec.cyl[0].liner_fm[3] == 2100u);
 }
 
 /* corrupt NVM: an empty table and a fault, never a crash; then the first commit clears the fault */
@@ -677,12 +684,12 @@ static void test_svc_corrupt_nvm(void)
     for (i = 0u; i < 2u * PAGE; i += 97u) {
         g_img[i] ^= 0x5Au;
     }
-    RW_CHECK(svc_boot(g_key, 32u) == RW_E_CORRUPT && rw_svc_fault(&g_svc) && g_svc.rec.liner_fm[1] == 0u);
+    RW_CHECK(svc_boot(g_key, 32u) == RW_E_CORRUPT && rw_svc_fault(&g_svc) && g_svc.rec.cyl[0].liner_fm[1] == 0u);
     RW_CHECK(g_svc.rec.version == RW_WEAR_REC_VERSION && g_svc.cnt[RW_SVC_CNT_COMMITS] == 1u); /* the reset */
     RW_CHECK(rw_svc_shutdown(&g_svc) == RW_OK);
     RW_CHECK(svc_boot(g_key, 32u) == RW_OK && !rw_svc_fault(&g_svc));
     /* a record of an unknown format is not interpreted */
-    RW_CHECK(rw_nvm_commit(&g_svc.nvm, g_img, 100u, 99u) == RW_OK);
+    { static uint8_t junk[100]; RW_CHECK(rw_nvm_commit(&g_svc.nvm, junk, 100u, 99u) == RW_OK); }
     RW_CHECK(svc_boot(g_key, 32u) == RW_E_CORRUPT && rw_svc_fault(&g_svc));
 }
 
@@ -700,7 +707,7 @@ static void test_svc_reset_reported_until_ack(void)
     for (i = 0u; i < 2u * PAGE; i += 97u) {
         g_img[i] ^= 0x5Au;
     }
-    RW_CHECK(svc_boot(g_key, 32u) == RW_E_CORRUPT && g_svc.rec.liner_fm[1] == 0u);
+    RW_CHECK(svc_boot(g_key, 32u) == RW_E_CORRUPT && g_svc.rec.cyl[0].liner_fm[1] == 0u);
     RW_CHECK(ev_at(0)->kind == RW_EV_RESET && ev_at(0)->code == RW_EV_RESET_CORRUPT && ev_at(0)->value > 0u &&
              ev_at(0)->boots == 1u && g_svc.nvm.diag.commits == 1u);
     /* a power cut right after: the reset is already in the flash */
@@ -729,26 +736,58 @@ static void test_svc_reset_reported_until_ack(void)
     RW_CHECK(rw_svc_events_unacked(&g_svc) == 2u); /* the fault and the ACK itself */
 }
 
+/* a record of format 1 or 2 (2256 bytes: one cylinder, bins x 4 sectors) in the store as the firmware
+ * before format 3 wrote it: in its slot geometry (on the host another than this build's: the mount
+ * falls back to it and the store adopts it, rw_nvm_adopt) */
+static uint8_t g_legacy[RW_WEAR_REC_V2_BYTES];
+static void legacy_put(uint16_t fmt)
+{
+    rw_nvm_t old;
+    uint32_t len = 0u;
+    uint16_t f = 0u;
+    static uint8_t scratch[RW_WEAR_REC_V2_BYTES]; /* what the mount finds (the record setup started) */
+    RW_CHECK(rw_nvm_init(&old, &g_hal, RW_WEAR_REC_V2_BYTES) == RW_OK);
+    (void)rw_nvm_mount(&old, scratch, (uint32_t)sizeof scratch, &len, &f);
+    g_legacy[0] = (uint8_t)fmt;
+    g_legacy[1] = 0u;
+    RW_CHECK(rw_nvm_commit(&old, g_legacy, RW_WEAR_REC_V2_BYTES, fmt) == RW_OK);
+}
+
+static void le64_put(uint8_t *p, uint64_t v)
+{
+    uint32_t i;
+    for (i = 0u; i < 8u; ++i) {
+        p[i] = (uint8_t)(v >> (8u * i));
+    }
+}
+
+/* the common part of a legacy record: boots 9, cycles 123456, bin 17 and ring 3 of the table
+ * (sector 0; sector 1 of bin 17 too, which format 3 has not), op_seq 8, nonce_reserved 512 */
+static void legacy_fill(void)
+{
+    uint32_t i;
+    for (i = 0u; i < RW_WEAR_REC_V2_BYTES; ++i) {
+        g_legacy[i] = 0u;
+    }
+    rw_le_put_u32(&g_legacy[8], 9u);
+    le64_put(&g_legacy[16], 123456u);
+    le64_put(&g_legacy[RW_WEAR_REC_V2_LINER + 8u * (17u * RW_WEAR_REC_V2_SECTORS)], 4242000u);
+    le64_put(&g_legacy[RW_WEAR_REC_V2_LINER + 8u * (17u * RW_WEAR_REC_V2_SECTORS + 1u)], 1u);
+    le64_put(&g_legacy[RW_WEAR_REC_V2_LINER + 8u * (63u * RW_WEAR_REC_V2_SECTORS)], 6363000u);
+    le64_put(&g_legacy[RW_WEAR_REC_V2_RING + 8u * 3u], 99000u);
+    rw_le_put_u32(&g_legacy[RW_WEAR_REC_V2_SVC], 512u);     /* nonce_reserved */
+    rw_le_put_u32(&g_legacy[RW_WEAR_REC_V2_SVC + 4u], 8u);  /* op_seq */
+}
+
 /* A format-1 record (firmware before the event log) is converted at mount, nothing lost: the
  * table, the counters and the newest service entries (as acknowledged events), and the
  * conversion itself is an unacknowledged event. */
 static void test_svc_convert_format1(void)
 {
-    static rw_wear_rec_t v1;
     rw_wear_log_v1_t lg[RW_WEAR_REC_V1_LOG];
-    uint8_t *raw = (uint8_t *)&v1;
     uint32_t i;
     setup();
-    for (i = 0u; i < (uint32_t)sizeof v1; ++i) {
-        raw[i] = 0u;
-    }
-    v1.version = RW_WEAR_REC_VERSION_1;
-    v1.boots = 9u;
-    v1.cycles = 123456u;
-    v1.liner_fm[17] = 4242000u;
-    v1.ring_fm[3] = 99000u;
-    v1.op_seq = 8u;
-    v1.nonce_reserved = 512u;
+    legacy_fill();
     for (i = 0u; i < RW_WEAR_REC_V1_LOG; ++i) { /* 8 operations, log_head wrapped to 0 */
         lg[i].nonce = 300u + i;
         lg[i].value_pm = 10u * (i + 1u);
@@ -758,14 +797,16 @@ static void test_svc_convert_format1(void)
         lg[i].index = (uint8_t)i;
     }
     for (i = 0u; i < (uint32_t)sizeof lg; ++i) {
-        raw[offsetof(rw_wear_rec_t, ev) + i] = ((const uint8_t *)lg)[i];
+        g_legacy[RW_WEAR_REC_V2_LOG + i] = ((const uint8_t *)lg)[i];
     }
-    raw[5] = 0u; /* log_head */
-    raw[6] = 8u; /* log_count */
-    RW_CHECK(rw_nvm_commit(&g_svc.nvm, raw, (uint32_t)sizeof v1, RW_WEAR_REC_VERSION_1) == RW_OK);
+    g_legacy[5] = 0u; /* log_head */
+    g_legacy[6] = 8u; /* log_count */
+    legacy_put(RW_WEAR_REC_VERSION_1);
     RW_CHECK(svc_boot(g_key, 32u) == RW_OK && (g_svc.flags & RW_SVC_F_LOADED) != 0u && !rw_svc_fault(&g_svc));
-    RW_CHECK(g_svc.rec.version == RW_WEAR_REC_VERSION && g_svc.rec.boots == 10u && g_svc.rec.cycles == 123456u);
-    RW_CHECK(g_svc.rec.liner_fm[17] == 4242000u && g_svc.rec.ring_fm[3] == 99000u && g_svc.rec.op_seq == 8u &&
+    RW_CHECK(g_svc.rec.version == RW_WEAR_REC_VERSION && g_svc.rec.boots == 10u && g_svc.rec.cycles == 123456u &&
+             g_svc.rec.n_cyl == 1u);
+    RW_CHECK(g_svc.rec.cyl[0].liner_fm[17] == 4242000u && g_svc.rec.cyl[0].liner_fm[63] == 6363000u &&
+             g_svc.rec.cyl[0].liner_fm[18] == 0u && g_svc.rec.cyl[0].ring_fm[3] == 99000u && g_svc.rec.op_seq == 8u &&
              g_svc.nonce_next == 512u);
     RW_CHECK(g_svc.rec.ev_count == RW_WEAR_REC_EVENTS && g_svc.rec.ev_seq == RW_WEAR_REC_EVENTS &&
              g_svc.rec.ev_acked == RW_WEAR_REC_EVENTS - 1u && rw_svc_events_unacked(&g_svc) == 1u);
@@ -776,11 +817,108 @@ static void test_svc_convert_format1(void)
     for (i = 0u; i < 3u; ++i) {
         RW_CHECK(g_svc.rec.reserved[i] == 0u);
     }
-    /* committed as format 2 at the next commit, and read back the same */
+    /* committed as format 3 at the next commit, and read back the same */
     RW_CHECK(rw_svc_shutdown(&g_svc) == RW_OK && svc_boot(g_key, 32u) == RW_OK);
     RW_CHECK(g_svc.rec.ev_seq == RW_WEAR_REC_EVENTS && ev_at(0)->kind == RW_EV_CONVERTED &&
-             g_svc.rec.liner_fm[17] == 4242000u);
+             g_svc.rec.cyl[0].liner_fm[17] == 4242000u && g_svc.rec.boots == 11u);
 }
+
+/* A format-2 record (before every cylinder) is converted at mount: the table's sector 0, the rings,
+ * the service state and the event log as they were, RW_EV_CONVERTED (value 2) after them.  Until the
+ * first format-3 commit every power-up finds the format-2 record again (a power cut loses nothing),
+ * and after it the format-3 one. */
+static void test_svc_convert_format2(void)
+{
+    uint32_t i;
+    setup();
+    legacy_fill();
+    g_legacy[4] = 1u;                                       /* n_rings */
+    g_legacy[5] = 1u;                                       /* ev_head */
+    g_legacy[6] = 1u;                                       /* ev_count */
+    rw_le_put_u32(&g_legacy[12], 1u);                       /* ev_seq */
+    rw_le_put_u32(&g_legacy[RW_WEAR_REC_V2_LOG], 5u);       /* ev[0].value */
+    g_legacy[RW_WEAR_REC_V2_LOG + 12u] = RW_EV_INIT;        /* ev[0].kind */
+    legacy_put(RW_WEAR_REC_VERSION_2);
+    for (i = 0u; i < 2u; ++i) { /* twice: no commit in between, the format-2 record is still the one */
+        RW_CHECK(svc_boot(g_key, 32u) == RW_OK && (g_svc.flags & RW_SVC_F_LOADED) != 0u && !rw_svc_fault(&g_svc));
+        RW_CHECK(g_svc.rec.version == RW_WEAR_REC_VERSION && g_svc.rec.n_cyl == 1u && g_svc.rec.boots == 10u &&
+                 g_svc.rec.cycles == 123456u && g_svc.rec.n_rings == 1u);
+        RW_CHECK(g_svc.rec.cyl[0].liner_fm[17] == 4242000u && g_svc.rec.cyl[0].liner_fm[63] == 6363000u &&
+                 g_svc.rec.cyl[0].ring_fm[3] == 99000u && g_svc.rec.op_seq == 8u && g_svc.nonce_next == 512u);
+        RW_CHECK(g_svc.rec.ev_count == 2u && g_svc.rec.ev_seq == 2u && ev_at(1)->kind == RW_EV_INIT &&
+                 ev_at(1)->value == 5u && ev_at(0)->kind == RW_EV_CONVERTED && ev_at(0)->value == RW_WEAR_REC_VERSION_2);
+    }
+    RW_CHECK(rw_svc_shutdown(&g_svc) == RW_OK && svc_boot(g_key, 32u) == RW_OK);
+    RW_CHECK(g_svc.rec.version == RW_WEAR_REC_VERSION && g_svc.rec.boots == 11u && g_svc.rec.ev_seq == 2u &&
+             g_svc.rec.cyl[0].liner_fm[17] == 4242000u && g_svc.rec.cyl[0].ring_fm[3] == 99000u);
+    /* the next commits: the store's own geometry from here on (the page with the old record reused) */
+    for (i = 0u; i < 3u; ++i) {
+        g_svc.rec.cyl[0].liner_fm[0] = 1000u * (i + 1u);
+        RW_CHECK(rw_svc_shutdown(&g_svc) == RW_OK);
+    }
+    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.cyl[0].liner_fm[0] == 3000u && g_svc.rec.boots == 12u);
+}
+
+#if RW_WEAR_REC_CYL >= 3u
+/* every cylinder's table in the one record: an operation on cylinder 3 is SELECTed before its
+ * challenge and bound into its MAC; its table read back alone; the record keeps all of them */
+static void test_svc_cylinders(void)
+{
+    tester_t t;
+    uint8_t b[6] = {2u, 0xFFu, 0xFFu, 0xFFu, 0xFFu, 0xFFu};
+    rw_can_frame_t f;
+    uint8_t type;
+    uint8_t body[6];
+    uint32_t n, ok = 0u, cyl_ok = 0u;
+    setup();
+    g_svc.rec.n_cyl = 3u;
+    g_svc.rec.cyl[1].liner_fm[10] = 7000u;
+    RW_CHECK(rw_svc_shutdown(&g_svc) == RW_OK && svc_boot(g_key, 32u) == RW_OK);
+    RW_CHECK(g_svc.rec.n_cyl == 3u && g_svc.rec.cyl[1].liner_fm[10] == 7000u);
+    RW_CHECK(g_svc.nvm.diag.valid >= 1u && rw_nvm_commit_units(&g_svc.nvm, RW_WEAR_REC_LEN(3)) < rw_nvm_commit_units(&g_svc.nvm, RW_WEAR_REC_LEN(20)));
+    /* WRITE bin 5 of cylinder 3 */
+    send_cmd(RW_SVC_CMD_SELECT, b);
+    RW_CHECK(request(&t, WRITE_LINER, 5u, 321u));
+    rw_svc_mac_cyl(g_key, 32u, RW_SA_RINGWEAR, t.chal, WRITE_LINER, 5u, 321u, 2u, t.mac);
+    t.result = 0xFFu;
+    send_mac(t.mac);
+    collect(&t);
+    RW_CHECK(t.result == RW_SVC_R_OK && g_svc.rec.cyl[2].liner_fm[5] == 321000u && g_svc.rec.cyl[0].liner_fm[5] == 0u);
+    /* the MAC of cylinder 1's operation does not authorise cylinder 3's */
+    advance_ms(20u);
+    send_cmd(RW_SVC_CMD_SELECT, b);
+    RW_CHECK(request(&t, WRITE_LINER, 6u, 1u));
+    rw_svc_mac(g_key, 32u, RW_SA_RINGWEAR, t.chal, WRITE_LINER, 6u, 1u, t.mac);
+    t.result = 0xFFu;
+    send_mac(t.mac);
+    collect(&t);
+    RW_CHECK(t.result == RW_SVC_R_BAD_MAC && g_svc.rec.cyl[2].liner_fm[6] == 0u && g_svc.rec.cyl[0].liner_fm[6] == 0u);
+    /* SELECT holds for one request: the next is cylinder 1's; a cylinder the record has not is refused */
+    advance_ms(3000u);
+    b[0] = 3u;
+    send_cmd(RW_SVC_CMD_SELECT, b);
+    RW_CHECK(g_svc.cnt[RW_SVC_CNT_BAD_FRAMES] == 1u);
+    /* cylinder 2's table read alone: 64 bins and 5 rings, DATA byte 2 bits 2-7 the cylinder */
+    b[0] = RW_SVC_READ_TABLE;
+    b[1] = 1u;
+    send_cmd(RW_SVC_CMD_READ, b);
+    for (n = 0u; n < 400u; ++n) {
+        rw_svc_poll(&g_svc, g_now, g_svc.last_cycles);
+        if (!rw_svc_next_tx(&g_svc, RW_SA_RINGWEAR, &f)) {
+            break;
+        }
+        if (rw_svc_parse(&f, RW_PGN_SVC_RSP, &type, body) == RW_OK && type == RW_SVC_RSP_DATA) {
+            const uint32_t v = (uint32_t)body[2] | ((uint32_t)body[3] << 8) | ((uint32_t)body[4] << 16) | ((uint32_t)body[5] << 24);
+            cyl_ok += (body[0] >> 2) == 1u;
+            ok += (body[0] & 3u) == 0u && body[1] == 10u ? v == 7u : v == 0u;
+        }
+    }
+    RW_CHECK(n == RW_WEAR_REC_BINS + RW_WEAR_REC_RINGS && ok == n && cyl_ok == n);
+    /* all of it persisted */
+    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.n_cyl == 3u && g_svc.rec.cyl[2].liner_fm[5] == 321000u &&
+             g_svc.rec.cyl[1].liner_fm[10] == 7000u);
+}
+#endif
 
 /* reading is open: the table, the status and the log, with no key */
 static void test_svc_read_open(void)
@@ -808,7 +946,8 @@ static void test_svc_read_open(void)
             }
         }
     }
-    RW_CHECK(ok == 261u && n == 261u && !rw_svc_pending(&g_svc));
+    RW_CHECK(ok == RW_WEAR_REC_BINS + RW_WEAR_REC_RINGS && n == RW_WEAR_REC_BINS + RW_WEAR_REC_RINGS &&
+             !rw_svc_pending(&g_svc));
     b[0] = RW_SVC_READ_STATUS;
     t.n_other = t.n_data = 0u;
     t.result = 0xFFu;
@@ -1092,7 +1231,7 @@ static void test_svc_late_response_refused(void)
     t.result = 0xFFu;
     send_mac(t.mac);
     collect(&t);
-    RW_CHECK(t.result == RW_SVC_R_NO_CHALLENGE && g_svc.rec.liner_fm[3] == 0u && g_svc.rec.op_seq == 0u);
+    RW_CHECK(t.result == RW_SVC_R_NO_CHALLENGE && g_svc.rec.cyl[0].liner_fm[3] == 0u && g_svc.rec.op_seq == 0u);
 }
 
 /* a power-up that cannot read the flash never commits over the record it could not read: the
@@ -1107,13 +1246,13 @@ static void test_svc_unreadable_boot_keeps_record(void)
         RW_CHECK(rw_svc_shutdown(&g_svc) == RW_OK);
     }
     g_ram.powered = 0u; /* the flash is off at the power-up (a brown-out of its supply): reads fail */
-    RW_CHECK(svc_boot(g_key, 32u) == RW_E_IO && rw_svc_fault(&g_svc) && g_svc.rec.liner_fm[1] == 0u);
+    RW_CHECK(svc_boot(g_key, 32u) == RW_E_IO && rw_svc_fault(&g_svc) && g_svc.rec.cyl[0].liner_fm[1] == 0u);
     rw_nvm_ram_power_on(&g_ram); /* it comes back while the ECU runs */
     rw_svc_poll(&g_svc, g_now, 0u);
     rw_svc_poll(&g_svc, g_now, 500u); /* 5 commit intervals */
     (void)rw_svc_shutdown(&g_svc);
     RW_CHECK(g_svc.nvm.diag.commits == 0u && rw_svc_fault(&g_svc));
-    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.cycles == 777u && g_svc.rec.liner_fm[1] == 2000u);
+    RW_CHECK(svc_boot(g_key, 32u) == RW_OK && g_svc.rec.cycles == 777u && g_svc.rec.cyl[0].liner_fm[1] == 2000u);
 }
 
 void rw_tests_svc(void)
@@ -1132,6 +1271,12 @@ void rw_tests_svc(void)
     RW_RUN(test_svc_corrupt_nvm);
     RW_RUN(test_svc_reset_reported_until_ack);
     RW_RUN(test_svc_convert_format1);
+    RW_RUN(test_svc_convert_format2);
+#if RW_WEAR_REC_CYL >= 3u
+    RW_RUN_CYL(test_svc_cylinders);
+#else
+    rw_test_cyl_skip("test_svc_cylinders");
+#endif
     RW_RUN(test_svc_read_open);
     RW_RUN(test_svc_answer_waits_for_address);
     RW_RUN(test_svc_in_app);

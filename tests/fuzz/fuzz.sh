@@ -15,6 +15,9 @@ SECS=${FUZZ_SECONDS:-20}
 F="$BUILD/fuzz"
 mkdir -p "$F/corpus" "$F/seeds"
 CLANG=${CLANG:-clang}
+# the target's configuration: one cylinder, its record in format 2's slot geometry (8 KiB pages of
+# the rig; the host's 20-cylinder record needs 16 KiB ones, tests/firmware/test_svc.c covers it)
+cyl=(-DRW_APP_MAX_CYL=1u -DRW_WEAR_REC_CYL=1u)
 read -r -a fw_src <<<"${FUZZ_SRC:?fuzz.sh is run by make fuzz}"
 read -r -a inc <<<"${FUZZ_INC:?fuzz.sh is run by make fuzz}"
 inc+=(-Itests/fuzz)
@@ -52,7 +55,7 @@ if [ "${FUZZ_COV:-0}" = 1 ]; then
     PROFDATA=$(tool llvm-profdata) || fail "fuzz-cov: no llvm-profdata (apt-get install llvm)"
     LLVMCOV=$(tool llvm-cov) || fail "fuzz-cov: no llvm-cov (apt-get install llvm)"
     if ! "$CLANG" -std=c99 -g -O1 -fsanitize=fuzzer -fprofile-instr-generate -fcoverage-mapping \
-            "${inc[@]}" "${harness[@]}" "${fw_src[@]}" -lm -o "$C/fuzz_proto_cov" 2>"$C/build.log"; then
+            "${cyl[@]}" "${inc[@]}" "${harness[@]}" "${fw_src[@]}" -lm -o "$C/fuzz_proto_cov" 2>"$C/build.log"; then
         cat "$C/build.log"; fail "fuzz-cov: build failed"
     fi
     rm -f "$C"/*.profraw
@@ -74,7 +77,7 @@ if [ "${FUZZ_COV:-0}" = 1 ]; then
 fi
 
 if ! "$CLANG" -std=c99 -g -O1 -Wall -Wextra -Werror -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all \
-        -fsanitize-coverage-ignorelist=tests/fuzz/sancov_ignore.txt "${inc[@]}" "${harness[@]}" "${fw_src[@]}" -lm -o "$F/fuzz_proto" 2>"$F/build.log"; then
+        -fsanitize-coverage-ignorelist=tests/fuzz/sancov_ignore.txt "${cyl[@]}" "${inc[@]}" "${harness[@]}" "${fw_src[@]}" -lm -o "$F/fuzz_proto" 2>"$F/build.log"; then
     cat "$F/build.log"; fail "fuzz_proto: build failed"
 fi
 "$F/fuzz_proto" -max_total_time="$SECS" -max_len=1024 -timeout=5 -rss_limit_mb=1024 \

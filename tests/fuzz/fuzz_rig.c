@@ -51,7 +51,7 @@
 /* per-input work bounds: an input of max_len bytes stays in the millisecond range */
 #define FZ_POLLS_MAX 4096u
 #define FZ_ENGINE_FRAMES_MAX 192u
-#define FZ_LINER_N (RW_WEAR_REC_BINS * RW_WEAR_REC_SECTORS)
+#define FZ_LINER_N (RW_WEAR_REC_BINS)
 
 /* the tester's key (the ECU is provisioned with the same) */
 static const uint8_t fz_key[32] = {0x66, 0x75, 0x7a, 0x7a, 0x2d, 0x6b, 0x65, 0x79, 0x2d, 0x52, 0x57, 0x2d,
@@ -337,7 +337,7 @@ static void fz_check_bounds(const fz_rig_t *r)
 {
     const rw_wear_rec_t *rec = &r->svc.rec;
     FZ_REQUIRE(rec->version == RW_WEAR_REC_VERSION && rec->n_bins <= RW_WEAR_REC_BINS &&
-                   rec->n_sectors <= RW_WEAR_REC_SECTORS && rec->n_rings <= RW_WEAR_REC_RINGS &&
+                   rec->n_sectors <= 1u && rec->n_rings <= RW_WEAR_REC_RINGS &&
                    rec->ev_head < RW_WEAR_REC_EVENTS && rec->ev_count <= RW_WEAR_REC_EVENTS &&
                    rec->ev_acked <= rec->ev_seq,
                "record fields in bounds");
@@ -383,10 +383,10 @@ static void fz_check_monotonic(const fz_rig_t *r)
     const rw_wear_rec_t *p = &r->prev;
     uint32_t i;
     for (i = 0u; i < FZ_LINER_N; ++i) {
-        FZ_REQUIRE(rec->liner_fm[i] >= p->liner_fm[i], "wear never decreases without an authenticated op (liner)");
+        FZ_REQUIRE(rec->cyl[0].liner_fm[i] >= p->cyl[0].liner_fm[i], "wear never decreases without an authenticated op (liner)");
     }
     for (i = 0u; i < RW_WEAR_REC_RINGS; ++i) {
-        FZ_REQUIRE(rec->ring_fm[i] >= p->ring_fm[i], "wear never decreases without an authenticated op (ring)");
+        FZ_REQUIRE(rec->cyl[0].ring_fm[i] >= p->cyl[0].ring_fm[i], "wear never decreases without an authenticated op (ring)");
     }
     FZ_REQUIRE(rec->op_seq == p->op_seq && rec->ev_acked == p->ev_acked && rec->ev_seq >= p->ev_seq,
                "no operation, no acknowledgement without an authenticated op");
@@ -429,10 +429,10 @@ static void fz_check_applied(const fz_rig_t *r)
     FZ_REQUIRE(op != RW_SVC_OP_BENCH || rw_svc_bench(s, s->chal_t_us) == (s->chal_value_pm != 0u),
                "BENCH switches bench mode for its duration");
     for (i = 0u; i < FZ_LINER_N; ++i) {
-        uint64_t want_fm = p->liner_fm[i];
+        uint64_t want_fm = p->cyl[0].liner_fm[i];
         if (!table_op) {
-            want_fm = p->liner_fm[i]; /* the engine's wear of this poll may add (ACK / BENCH) */
-            FZ_REQUIRE(rec->liner_fm[i] >= want_fm, "ACK / BENCH leave the table (liner)");
+            want_fm = p->cyl[0].liner_fm[i]; /* the engine's wear of this poll may add (ACK / BENCH) */
+            FZ_REQUIRE(rec->cyl[0].liner_fm[i] >= want_fm, "ACK / BENCH leave the table (liner)");
             continue;
         }
         if (op == RW_SVC_OP_CLEAR) {
@@ -440,12 +440,12 @@ static void fz_check_applied(const fz_rig_t *r)
         } else if (table == RW_SVC_TABLE_LINER && (op == RW_SVC_OP_REBASE || i == s->chal_index)) {
             want_fm = v;
         }
-        FZ_REQUIRE(rec->liner_fm[i] == want_fm, "op applied exactly (liner)");
+        FZ_REQUIRE(rec->cyl[0].liner_fm[i] == want_fm, "op applied exactly (liner)");
     }
     for (i = 0u; i < RW_WEAR_REC_RINGS; ++i) {
-        uint64_t want_fm = p->ring_fm[i];
+        uint64_t want_fm = p->cyl[0].ring_fm[i];
         if (!table_op) {
-            FZ_REQUIRE(rec->ring_fm[i] >= want_fm, "ACK / BENCH leave the table (ring)");
+            FZ_REQUIRE(rec->cyl[0].ring_fm[i] >= want_fm, "ACK / BENCH leave the table (ring)");
             continue;
         }
         if (op == RW_SVC_OP_CLEAR) {
@@ -453,7 +453,7 @@ static void fz_check_applied(const fz_rig_t *r)
         } else if (table == RW_SVC_TABLE_RING && i == s->chal_index) {
             want_fm = v;
         }
-        FZ_REQUIRE(rec->ring_fm[i] == want_fm, "op applied exactly (ring)");
+        FZ_REQUIRE(rec->cyl[0].ring_fm[i] == want_fm, "op applied exactly (ring)");
     }
     g_stats.ops[op & 7u][table & 1u]++;
 }
@@ -777,13 +777,16 @@ static int fz_rec_eq(const rw_wear_rec_t *a, const rw_wear_rec_t *b)
 /* the newest valid record on the image through a second store: 1 = *out, 0 = none */
 static int fz_image(fz_rig_t *r, rw_wear_rec_t *out)
 {
+    static uint8_t buf[RW_SVC_NVM_PAYLOAD]; /* the store's slot geometry: the service's */
     rw_nvm_t nvm2;
     uint32_t len = 0u;
     uint16_t fmt = 0u;
     rw_status_t st;
-    FZ_REQUIRE(rw_nvm_init(&nvm2, &r->nvm, (uint32_t)sizeof *out) == RW_OK, "second store");
-    st = rw_nvm_mount(&nvm2, (uint8_t *)out, (uint32_t)sizeof *out, &len, &fmt);
-    FZ_REQUIRE((st == RW_OK && (len == 0u || (len == sizeof *out && fmt == RW_WEAR_REC_VERSION))) ||
+    FZ_REQUIRE(rw_nvm_init(&nvm2, &r->nvm, RW_SVC_NVM_PAYLOAD) == RW_OK, "second store");
+    st = rw_nvm_mount(&nvm2, buf, (uint32_t)sizeof buf, &len, &fmt);
+    memcpy(out, buf, sizeof *out);
+    FZ_REQUIRE((st == RW_OK && (len == 0u || (fmt == RW_WEAR_REC_VERSION && out->n_cyl >= 1u &&
+                                              out->n_cyl <= RW_WEAR_REC_CYL && len == RW_WEAR_REC_LEN(out->n_cyl)))) ||
                    (st == RW_E_CORRUPT && len == 0u),
                "the image mounts");
     return len != 0u;

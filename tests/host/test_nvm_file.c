@@ -222,40 +222,47 @@ static void test_file_service_record(void)
     rw_nvm_file_hal(&f, &h);
     st = rw_svc_init(&g_svc, &g_cfg, &h, NULL, 0, NULL, 0);
     RW_CHECK(st == RW_E_EMPTY && (g_svc.flags & RW_SVC_F_LOADED) == 0 && rw_svc_new_record(&g_svc) == RW_OK);
-    g_svc.rec.liner_fm[17] = 123456789ull;
-    g_svc.rec.ring_fm[4] = 42;
+    g_svc.rec.cyl[0].liner_fm[17] = 123456789ull;
+    g_svc.rec.cyl[0].ring_fm[4] = 42;
     RW_CHECK(rw_svc_shutdown(&g_svc) == RW_OK);
     rw_nvm_file_close(&f);
     RW_CHECK(rw_nvm_file_open(&f, g_path, PAGE, PAGES, 4u) == RW_OK);
     rw_nvm_file_hal(&f, &h);
     st = rw_svc_init(&g_svc, &g_cfg, &h, NULL, 0, NULL, 0);
-    RW_CHECK(st == RW_OK && (g_svc.flags & RW_SVC_F_LOADED) != 0 && g_svc.rec.liner_fm[17] == 123456789ull &&
-             g_svc.rec.ring_fm[4] == 42 && g_svc.rec.boots == 2);
+    RW_CHECK(st == RW_OK && (g_svc.flags & RW_SVC_F_LOADED) != 0 && g_svc.rec.cyl[0].liner_fm[17] == 123456789ull &&
+             g_svc.rec.cyl[0].ring_fm[4] == 42 && g_svc.rec.boots == 2);
     rw_nvm_file_close(&f);
     /* truncated to nothing: a blank device again, which is not taken for a record (RW_E_EMPTY,
      * fault; ringwear-ecu then needs --nvm-init) */
     RW_CHECK(truncate(g_path, 0) == 0);
     RW_CHECK(rw_nvm_file_open(&f, g_path, PAGE, PAGES, 4u) == RW_OK);
     rw_nvm_file_hal(&f, &h);
-    RW_CHECK(rw_svc_init(&g_svc, &g_cfg, &h, NULL, 0, NULL, 0) == RW_E_EMPTY && g_svc.rec.liner_fm[17] == 0 &&
+    RW_CHECK(rw_svc_init(&g_svc, &g_cfg, &h, NULL, 0, NULL, 0) == RW_E_EMPTY && g_svc.rec.cyl[0].liner_fm[17] == 0 &&
              rw_svc_fault(&g_svc));
     rw_nvm_file_close(&f);
 }
 
-/* the commit cost of the wear record at the default geometry (2 x 16 KiB, 4-byte units) */
+/* the commit cost of the wear record at the default geometry (2 x 16 KiB, 4-byte units): the host's
+ * slots hold a record of every cylinder it may estimate (RW_WEAR_REC_CYL), one per page; a commit
+ * writes the cylinders the record has (RW_WEAR_REC_LEN) */
 static void test_commit_cost(void)
 {
     rw_nvm_file_t f;
     rw_nvm_t nvm;
-    uint32_t len;
+    rw_hal_nvm_t h;
     unlink(g_path);
-    RW_CHECK(boot(&f, &nvm, &len) == RW_OK);
-    rw_test_note("record_payload_bytes", (double)sizeof(rw_wear_rec_t));
+    RW_CHECK(rw_nvm_file_open(&f, g_path, 16384u, 2u, 4u) == RW_OK);
+    rw_nvm_file_hal(&f, &h);
+    RW_CHECK(rw_nvm_init(&nvm, &h, RW_SVC_NVM_PAYLOAD) == RW_OK);
+    rw_test_note("record_payload_bytes_max", (double)RW_SVC_NVM_PAYLOAD);
+    rw_test_note("record_payload_bytes_1_cylinder", (double)RW_WEAR_REC_LEN(1));
     rw_test_note("slot_bytes", (double)nvm.slot_bytes);
     rw_test_note("slots_per_16k_page", (double)nvm.slots_per_page);
-    rw_test_note("program_units_per_commit", (double)rw_nvm_commit_units(&nvm, sizeof(rw_wear_rec_t)));
-    RW_CHECK(nvm.slot_bytes == 2280 && nvm.slots_per_page == 7);
-    RW_CHECK(rw_nvm_commit_units(&nvm, sizeof(rw_wear_rec_t)) == 570);
+    rw_test_note("program_units_per_commit_1_cylinder", (double)rw_nvm_commit_units(&nvm, RW_WEAR_REC_LEN(1)));
+    rw_test_note("program_units_per_commit_6_cylinders", (double)rw_nvm_commit_units(&nvm, RW_WEAR_REC_LEN(6)));
+    RW_CHECK(RW_WEAR_REC_LEN(1) == 720u && RW_WEAR_REC_LEN(20) == 11208u);
+    RW_CHECK(nvm.slot_bytes == 16u + 11208u + 8u && nvm.slots_per_page == 1u);
+    RW_CHECK(rw_nvm_commit_units(&nvm, RW_WEAR_REC_LEN(1)) == 186u && rw_nvm_commit_units(&nvm, RW_WEAR_REC_LEN(6)) == 876u);
     rw_nvm_file_close(&f);
 }
 

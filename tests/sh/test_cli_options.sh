@@ -116,10 +116,10 @@ expect "play --spread needs the synthetic trace" 2 "ringsim play: --spread is fo
 expect "ringwear-ecu --cylinders beyond the engine" 2 "ringwear-ecu: --cylinders 17: the calibration.s engine has 16" "$ECU" --can "$NOCAN" --cylinders 17
 expect "service no truncation" 2 "ringsim service: --sa: expected an integer in \[0, 255\]" "$RS" service --can "$NOCAN" --sa 0x1F9 read
 expect "service trailing garbage" 2 "ringsim service: --timeout-ms: expected an integer" "$RS" service --can "$NOCAN" --timeout-ms 5s read
-expect "service bad argument" 2 "ringsim service: INDEX: expected an integer in \[0, 255\]" "$RS" service --can "$NOCAN" write liner 256 1
+expect "service bad argument" 2 "ringsim service: INDEX: expected an integer in \[0, 63\]" "$RS" service --can "$NOCAN" write liner 64 1
 # the cases of the service-write finding: an index past the table is not truncated into it
 # (300 used to write entry 44), a negative value is not wrapped (-1 used to become 4.3 mm)
-expect "service write liner 300 refused" 2 "ringsim service: INDEX: expected an integer in \[0, 255\], got '300'" "$RS" service --can "$NOCAN" write liner 300 5
+expect "service write liner 300 refused" 2 "ringsim service: INDEX: expected an integer in \[0, 63\], got .300." "$RS" service --can "$NOCAN" write liner 300 5
 expect "service write ring 5 refused" 2 "ringsim service: INDEX: expected an integer in \[0, 4\], got '5'" "$RS" service --can "$NOCAN" write ring 5 5
 expect "service write -1 refused" 2 "ringsim service: .*'-1'" "$RS" service --can "$NOCAN" write liner 3 -1
 expect "service ecu address checked" 2 "ringsim service: --ecu: expected an integer in \[0, 255\], got '999'" "$RS" service --can "$NOCAN" --ecu 999 read
