@@ -323,6 +323,14 @@ EST_RUN_ARM_OBJ := $(call obj,arm,tests/target/est_run.c $(HAL_ARM_SRC) firmware
 $(EST_RUN_ELF): $(EST_RUN_ARM_OBJ) $(LIB_FW_arm) $(ARM_LD)
 	@mkdir -p $(@D)
 	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_TEST_LDFLAGS) $(filter %.o %.a,$^) -lgcc -o $@
+# the same on the default bus schedule's samples only (the cost of one cylinder there, make bench)
+EST_RUN_WIN_ELF := $(BUILD)/arm/est_run_window.elf
+$(BUILD)/arm/obj/est_run_window.o: tests/target/est_run.c
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_CFLAGS) -Wno-missing-prototypes -DEST_RUN_WINDOW $(INC_FW) -MMD -MP -c $< -o $@
+$(EST_RUN_WIN_ELF): $(BUILD)/arm/obj/est_run_window.o $(call obj,arm,$(HAL_ARM_SRC) firmware/arm/startup.c) $(LIB_FW_arm) $(ARM_LD)
+	@mkdir -p $(@D)
+	$(ARM_CC) $(ARM_LDFLAGS) $(ARM_TEST_LDFLAGS) $(filter %.o %.a,$^) -lgcc -o $@
 $(call obj,rel,tests/target/est_run.c): EXTRA_CFLAGS := -DEST_RUN_HOST
 $(EST_RUN_HOST): $(call obj,rel,tests/target/est_run.c) $(LIB_FW_rel)
 	@mkdir -p $(@D)
@@ -360,7 +368,7 @@ demo:
 	@$(MAKE) --no-print-directory BUILD=$(BUILD) $(RINGSIM)
 	@bash tests/tools/demo.sh $(BUILD)
 
-bench: $(BUILD)/host/bench_model $(BUILD)/host/bench_nvm $(ARM_ELF) $(EST_RUN_ELF) $(RINGSIM)
+bench: $(BUILD)/host/bench_model $(BUILD)/host/bench_nvm $(ARM_ELF) $(EST_RUN_ELF) $(EST_RUN_WIN_ELF) $(RINGSIM)
 	@bash tests/tools/bench.sh $(BUILD)
 
 plots:

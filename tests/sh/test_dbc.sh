@@ -50,7 +50,8 @@ for (const [name, msg] of data.messages) {
     for (const [sn, s] of msg.signals) {
         sigs[sn] = { start: s.startBit, length: s.length, factor: s.factor, offset: s.offset, min: s.min,
                      max: s.max, unit: s.unit, multiplex: s.multiplex, multiplexer: s.multiplexer,
-                     values: s.valueTable ? Object.fromEntries(s.valueTable) : {} };
+                     values: s.valueTable ? Object.fromEntries(s.valueTable) : {},
+                     spn: (s.attributes && s.attributes.get && s.attributes.get('SPN')) ? s.attributes.get('SPN').value : null };
     }
     out[name] = { id: msg.id, dlc: msg.dlc, signals: sigs };
 }
@@ -140,6 +141,12 @@ for c in range(1, NCYL + 1):
     for r in range(1, 6):
         if rs.get("RING_MinFilm_R%d" % r, {}).get("multiplex") != "m%d" % (r - 1):
             errs.append("RING_C%d.RING_MinFilm_R%d: multiplexed on %r, want %d" % (c, r, rs.get("RING_MinFilm_R%d" % r, {}).get("multiplex"), r - 1))
+# the J1939 signals carry their SPN (the SPN attribute, BA_ "SPN" SG_): what a J1939 tool names them by
+for msg, sn, spn in (("EEC1", "EngineSpeed", 190), ("IC1", "BoostPressure", 102), ("ET1", "EngineCoolantTemp", 110),
+                     ("ET1", "EngineOilTemp1", 175), ("STATUS", "STATUS_EngineSpeed", 190)):
+    got = cj.get(msg, {}).get("signals", {}).get(sn, {}).get("spn")
+    if got is None or int(got) != spn:
+        errs.append("%s.%s: SPN attribute %r, want %d" % (msg, sn, got, spn))
 if cj.get("DIAG", {}).get("signals", {}).get("DIAG_Cylinder", {}).get("values", {}).get("255") is None:
     errs.append("DIAG_Cylinder: no value table entry for 255 (the ECU's counters)")
 # the active-fault count reaches every fault kind of the application
@@ -151,7 +158,7 @@ if errs:
     print("; ".join(errs[:8]) + (" ... (%d)" % len(errs) if len(errs) > 8 else ""))
     sys.exit(1)
 print("%d messages, %d of %d signals, factor / offset / range / unit as written; 0xFFFF not available on %d; "
-      "active faults to %d" % (len(cj), n_got, n_sig, n_na, nf[0]))
+      "active faults to %d; SPN attributes of the J1939 signals" % (len(cj), n_got, n_sig, n_na, nf[0]))
 PY
 ); then
     ok "candied: every message and signal of the DBC, as written: $out"

@@ -167,8 +167,20 @@ static uint32_t calib_loop(uint32_t n)
 }
 #endif
 
+/* EST_RUN_WINDOW (a measurement build, build/arm/est_run_window.elf): the samples of the bus's default
+ * schedule only (docs/PROTOCOL.md "Pressure streams": every degree in [350, 390), every 5 deg
+ * elsewhere, 176 a cycle), as an ECU estimating several cylinders on a classic bus gets them */
+#ifdef EST_RUN_WINDOW
+static int est_run_take(uint32_t deg)
+{
+    const uint32_t d = deg % 720u;
+    return (d >= 350u && d < 390u) || d % 5u == 0u;
+}
+#endif
+
 int main(void)
 {
+    uint32_t n_taken = 0u;
     uint32_t k, r, b, n = (uint32_t)EST_RUN_CYCLES * 720u;
     uint32_t tmax = 0u, tmax_step = 0u, tmax_warm = 0u;
     uint64_t tsum = 0u;
@@ -222,6 +234,11 @@ int main(void)
     for (k = 0u; k <= n; ++k) {
         const uint32_t deg = k % 720u;
         const float p_pa = noise_p_pa(rw_cal_study_trace_pa[deg]);
+#ifdef EST_RUN_WINDOW
+        if (!est_run_take(deg)) {
+            continue;
+        }
+#endif
 #ifndef EST_RUN_HOST
         const uint32_t t0 = ticks();
 #endif
@@ -248,6 +265,11 @@ int main(void)
                 }
             }
         }
+#endif
+#ifdef EST_RUN_WINDOW
+        n_taken += k > 0u ? 1u : 0u; /* (after the timed step) */
+#else
+        n_taken = k; /* every sample after the first */
 #endif
         if (k + 720u > n && k > 0u) {
             for (r = 0u; r < RW_CAL_RINGS; ++r) {
@@ -288,16 +310,23 @@ int main(void)
     put_c('S');
     put_u(insn_per_tick_x1e6);
     put_u((uint32_t)(((uint64_t)tmax * insn_per_tick_x1e6 + 500000u) / 1000000u));
-    put_u((uint32_t)((tsum * insn_per_tick_x1e6 / 1000000u + n / 2u) / n));
+    put_u((uint32_t)((tsum * insn_per_tick_x1e6 / 1000000u + n_taken / 2u) / n_taken));
     put_u(tmax_step);
     put_u(tmax);
     put_u((uint32_t)(((uint64_t)tmax_warm * insn_per_tick_x1e6 + 500000u) / 1000000u));
+    flush_line();
+    /* Y: instructions per engine cycle (the mean over the run) and samples taken per cycle: one
+     * cylinder's cost, which the cylinders an ECU estimates multiply */
+    put_c('Y');
+    put_u((uint32_t)(tsum * insn_per_tick_x1e6 / 1000000u / (uint64_t)EST_RUN_CYCLES));
+    put_u((n_taken + EST_RUN_CYCLES / 2u) / EST_RUN_CYCLES);
     flush_line();
 #else
     (void)tmax;
     (void)tmax_step;
     (void)tmax_warm;
     (void)tsum;
+    (void)n_taken;
     (void)insn_per_tick_x1e6;
 #endif
     put_str("done");
