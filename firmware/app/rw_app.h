@@ -35,13 +35,15 @@
 
 #define RW_APP_MAX_RINGS 5u
 #define RW_APP_MAX_WEAR_BINS 64u
-#define RW_APP_TXQ 16u /**< transmit queue (frames) */
 /** Cylinders one instance can estimate (rw_app_cfg_t.n_cyl <= this): each costs an rw_app_cyl_t here and
  *  an rw_est_model_t the caller attaches (~17 KiB).  The host ECU carries the protocol's 20; a target
  *  build sets what its RAM holds (firmware/arm: 1, docs/PROTOCOL.md "Cylinders"). */
 #ifndef RW_APP_MAX_CYL
 #define RW_APP_MAX_CYL 20u
 #endif
+/** Transmit queue (frames): 16, and room for each further cylinder's cycle close (CYCLE + 5 RING), so
+ *  that cylinders closing their cycles in one poll (an ECU handed a burst of frames) lose no output */
+#define RW_APP_TXQ (16u + 6u * (RW_APP_MAX_CYL - 1u))
 
 /** Indices of the diagnostic counters (DIAG frame mux index, PROTOCOL.md table). */
 typedef enum {
@@ -297,9 +299,10 @@ typedef struct {
     uint8_t ac_cannot_due; /**< a cannot-claim to send at ac_t_us */
     uint8_t pad_ac_;
 } rw_app_t;
-/* 2 KiB of loop state (1.3 KiB of it the transmit queue) + per cylinder 2.9 KiB (2.2 KiB of it carrying the
- * estimator wear into the record) */
-RW_STATIC_ASSERT(sizeof(rw_app_t) <= 2048u + RW_APP_MAX_CYL * sizeof(rw_app_cyl_t), rw_app_t_fits_budget);
+/* 1 KiB of loop state + the transmit queue + per cylinder 2.9 KiB (2.2 KiB of it carrying the estimator wear
+ * into the record) */
+RW_STATIC_ASSERT(sizeof(rw_app_t) <= 1024u + RW_APP_TXQ * sizeof(rw_can_frame_t) + RW_APP_MAX_CYL * sizeof(rw_app_cyl_t),
+                 rw_app_t_fits_budget);
 RW_STATIC_ASSERT(RW_APP_MAX_CYL >= 1u && RW_APP_MAX_CYL <= RW_PROTO_MAX_CYL, rw_app_max_cyl_in_protocol);
 RW_STATIC_ASSERT(RW_APP_MAX_CYL <= RW_WEAR_REC_CYL, rw_app_cylinders_in_the_record);
 

@@ -28,3 +28,8 @@ int rs_ecu_sim_boot(rs_ecu_sim_t *e, const rw_hal_can_t *can, const rw_hal_time_
     }
     return 0;
 }
+
+const rw_cal_img_hdr_t *rs_ecu_sim_cal_hdr(void)
+{
+    return &rw_cal_study_img.hdr;
+}

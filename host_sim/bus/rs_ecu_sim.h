@@ -20,6 +20,7 @@
 #define RS_ECU_SIM_H
 
 #include "rw_app.h"
+#include "rw_cal_img.h"
 
 typedef struct {
     rw_app_cfg_t cfg;      /**< the configuration (borrowed by app) */
@@ -35,5 +36,9 @@ typedef struct {
  */
 int rs_ecu_sim_boot(rs_ecu_sim_t *e, const rw_hal_can_t *can, const rw_hal_time_t *tm,
                     const unsigned long *timeouts_ms, unsigned n_cyl);
+
+/** The header of the calibration image the in-process ECU runs on (the built-in study engine's,
+ *  build/gen/rw_cal_study.h): its engine id and cylinder count for the player's checks. */
+const rw_cal_img_hdr_t *rs_ecu_sim_cal_hdr(void);
 
 #endif /* RS_ECU_SIM_H */

@@ -11,6 +11,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "rs_calimg.h"
 #include "rs_candump.h"
 #include "rs_cli.h"
 #include "rs_config.h"
@@ -848,6 +849,21 @@ static int play_engine(play_t *p, const play_args_t *a)
         }
     }
     rs_trace_free(&tr);
+    if (rc == RS_EXIT_OK && n_cyl > cfg.cylinders) {
+        fprintf(stderr, "%s: --cylinders %d: %s has %d ([engine] cylinders)\n", p->prog, n_cyl, a->engine, cfg.cylinders);
+        rc = RS_EXIT_USAGE;
+    }
+    if (rc == RS_EXIT_OK && p->lb != NULL) {
+        /* the in-process ECU runs on the built-in calibration: an engine file it was not made from
+         * would be played against another engine's maps (issue 17); over a real bus the ECU's own
+         * calibration is not known to the player (it checks its image at power-on) */
+        rs_calimg_t built_in;
+        memset(&built_in, 0, sizeof built_in);
+        built_in.hdr = rs_ecu_sim_cal_hdr();
+        if ((st = rs_calimg_match(&built_in, a->engine, rs_config_id(&cfg), "--can loopback", &err)) != RS_OK) {
+            rc = rs_cli_error(p->prog, st, &err);
+        }
+    }
     if (rc != RS_EXIT_OK) {
         free(fr);
         free(slot);

@@ -673,7 +673,7 @@ extern rw_est_model_t rw_test_model; /* test_est_model.c: one model for the suit
 static rw_est_model_t g_cyl_model[3];
 
 /* Three cylinders on one calibration (issue 17): cylinders 1 and 3 send pressure, each with its own
- * crank angle (cylinder 3 fires 240 deg after cylinder 1), counter and PGN; cylinder 2 sends none. */
+ * crank angle (cylinder 3 fires 120 deg after cylinder 1), counter and PGN; cylinder 2 sends none. */
 static void test_app_cylinders(void)
 {
     rig_t *r = &g_rig;
@@ -683,7 +683,7 @@ static void test_app_cylinders(void)
     r->cfg.n_cyl = 3u;
     r->p_mode = 1u;           /* the study cycle */
     r->cyl_mask = 0x5u;       /* cylinders 1 and 3 */
-    r->cyl_off_raw = 6000u;   /* 120 deg per cylinder index */
+    r->cyl_off_raw = 3000u;   /* 60 deg per cylinder index */
     RW_CHECK(rw_app_init(&r->app, &r->cfg, &r->ecu, &r->time) == RW_OK);
     for (c = 0u; c < 3u; ++c) {
         RW_CHECK(rw_est_model_init(&g_cyl_model[c], &rw_cal_study) == RW_OK);
@@ -748,6 +748,22 @@ static void test_app_cylinders(void)
     (void)r->eng.send(r->eng.ctx, &f);
     rig_run(r, 50u);
     RW_CHECK(r->n_wear_c[1] == 0u && r->n_ack == k && r->n_wear - n0 <= 1u);
+    /* CAN FD frames delivered in bursts (an ECU that fell behind: 50 ms of the bus at once): cylinders
+     * close their cycles in the same poll and queue their CYCLE and RING frames together, and none
+     * is lost (the transmit queue holds every cylinder's) */
+    r->cyl_mask = 0x7u; /* every cylinder now */
+    rig_run(r, 400u);   /* cylinder 2's first cycles (flagged: the start) */
+    n0 = r->n_ring_c[0] + r->n_ring_c[1] + r->n_ring_c[2];
+    k = r->n_cycle_c[0] + r->n_cycle_c[1] + r->n_cycle_c[2];
+    r->fd = 1u; /* 30 samples a frame: a burst holds 315 deg of every cylinder, all three close in it */
+    r->burst_ms = 50u;
+    rig_run(r, 1000u);
+    r->burst_ms = 0u;
+    r->fd = 0u;
+    rig_run(r, 20u);
+    RW_CHECK(r->app.diag[RW_DIAG_TX_DROPPED] == 0u && r->n_cycle_c[0] + r->n_cycle_c[1] + r->n_cycle_c[2] >= k + 24u);
+    RW_CHECK(r->n_ring_c[0] + r->n_ring_c[1] + r->n_ring_c[2] - n0 ==
+             5u * (r->n_cycle_c[0] + r->n_cycle_c[1] + r->n_cycle_c[2] - k));
 }
 #endif
 

@@ -311,6 +311,47 @@ ecu_stop
 ok_if time-check-no-cycles-faster-than-real-time '[ "$(val $OUT/play_tc.txt est_cycles)" -le 2 ] && [ "$(val $OUT/play_tc.txt sample_time)" -gt 1000 ] && grep -qi "07 F0 E2" "$OUT/tc_dm1.txt"' \
     "est_cycles=$(val $OUT/play_tc.txt est_cycles) (19 in bench mode), sample_time=$(val $OUT/play_tc.txt sample_time), DM1 520199 seen $(grep -ci '07 F0 E2' "$OUT/tc_dm1.txt")"
 
+# ---- 5c. six cylinders (issue 17): the engine's pressure of cylinders 1..6 on CAN FD, one sample per
+# degree, fired 120 deg apart, their loads spread by 4 %, each on its own PGN; the ECU over vcan
+# estimates every one and reads each wear table back on request (rw_hil play requests every
+# cylinder's at the end), equal to the same play through the in-process ECU (loopback); can-utils
+# record every cylinder's WEAR frames and ask for cylinder 6's table themselves
+ECU_CYL=6
+ecu_start_bench cyl6 --fd $LOSSLESS
+ECU_CYL=1
+dump_start "$OUT/cyl6_wear.log" -r 16777216 -L "$IF,18FFA000:1FFFE000"
+CD6=$DUMP_PID
+"$BIN/rw_hil" play --can "$IF" --engine "$ENG" --cycles 10 --layout fd --rate ecu --cylinders 6 --spread 4 \
+    > "$OUT/play_c6.txt" 2>&1
+n6a=$(grep -c ' 18FFA5A0#' "$OUT/cyl6_wear.log")
+cansend "$IF" 18EAA0F9#A5FF00 # can-utils: request cylinder 6's table (PGN 0xFFA5) as a burst
+wait_until 30 '[ "$(grep -c " 18FFA5A0#" "$OUT/cyl6_wear.log")" -ge $((n6a + 69)) ]'
+ecu_stop
+dump_stop $CD6 "$OUT/cyl6_wear.log" "18FFBFF9#$MARK"
+"$BIN/rw_hil" play --can loopback --engine "$ENG" --cycles 10 --layout fd --rate ecu --cylinders 6 --spread 4 \
+    --ecu-timeouts 10000,10000,10000 --ecu-bench > "$OUT/play_c6_lb.txt" 2>&1
+grep -E '^play (cyl [0-9]+ )?(ring|wear) ' "$OUT/play_c6.txt" > "$OUT/outputs_c6_vcan.txt"
+grep -E '^play (cyl [0-9]+ )?(ring|wear) ' "$OUT/play_c6_lb.txt" > "$OUT/outputs_c6_lb.txt"
+ndig=$(grep -E '^play (cyl [0-9]+ )?wear_table ' "$OUT/play_c6.txt" | awk '{print $NF}' | sort -u | wc -l)
+nbins=$(grep -E '^play (cyl [0-9]+ )?wear_table ' "$OUT/play_c6.txt" | awk '{s += $(NF - 2)} END {print s + 0}')
+ok_if cyl6-every-cylinder-read-back '[ "$ndig" -eq 6 ] && [ "$nbins" -eq $((6 * 64)) ] && [ "$(grep -c "ring" "$OUT/outputs_c6_vcan.txt")" -eq $((6 * 5 + 6 * 5)) ]' \
+    "$ndig distinct tables of 6, $nbins liner bins of $((6 * 64)) read back over vcan"
+ok_if cyl6-vcan-equals-loopback 'cmp -s "$OUT/outputs_c6_vcan.txt" "$OUT/outputs_c6_lb.txt"' \
+    "$(wc -l < "$OUT/outputs_c6_vcan.txt") output lines vcan, $(wc -l < "$OUT/outputs_c6_lb.txt") loopback, $(paste -d '|' "$OUT/outputs_c6_vcan.txt" "$OUT/outputs_c6_lb.txt" | awk -F'|' '$1 != $2' | wc -l) differ"
+wc6=""
+few=0
+for c in 0 1 2 3 4 5; do
+    _n=$(grep -c " 18FFA${c}A0#" "$OUT/cyl6_wear.log")
+    wc6="$wc6 $_n"
+    [ "$_n" -ge 69 ] || few=$((few + 1))
+done
+n6b=$(grep -c ' 18FFA5A0#' "$OUT/cyl6_wear.log")
+ok_if cyl6-candump-every-table '[ "$few" -eq 0 ] && [ "$n6b" -ge $((n6a + 69)) ]' \
+    "WEAR frames per cylinder recorded by candump:$wc6; cylinder 6 after cansend's request $n6a -> $n6b"
+samples=$(( $(val $OUT/play_c6.txt est_samples_ok) + $(val $OUT/play_c6.txt sample_nospeed) ))
+ok_if cyl6-samples '[ "$samples" -eq 7200 ] && [ "$(val $OUT/play_c6.txt e2e_error)" -eq 0 ] && [ "$(val $OUT/play_c6.txt e2e_lost)" -eq 0 ] && [ "$(val $OUT/play_c6.txt tx_dropped)" -eq 0 ]' \
+    "cylinder 1 accepted+nospeed $samples of 7200; e2e_error $(val $OUT/play_c6.txt e2e_error), e2e_lost $(val $OUT/play_c6.txt e2e_lost), the ECU's tx_dropped $(val $OUT/play_c6.txt tx_dropped)"
+
 # ---- 6. throughput: one sample per degree in classic frames (3150 frames/s at 1050 rpm in real time)
 ecu_start tp_play
 dump_start "$OUT/tp.log" -r 16777216 -L "$IF,08FF4000:1FFFFFFF,0CF00400:1FFFFFFF"

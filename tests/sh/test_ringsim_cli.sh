@@ -148,6 +148,15 @@ expect "trace: Wiebe m 10 refused" 1 "wiebe.ini:[0-9]+: \[combustion\] key 'wieb
 sed 's/^soc_deg = 355 /soc_deg = 100 /' "$ENGINE" >"$T/soc.ini"
 expect "trace: start of combustion 100 deg refused" 1 "soc.ini:[0-9]+: \[combustion\] key 'soc_deg'" "$RS" trace --engine "$T/soc.ini"
 
+# play --can loopback runs the in-process ECU on the built-in calibration: an engine file it was not
+# made from (a 320 mm bore) is refused, not played against the study's maps (issue 17); more
+# cylinders than the engine has, too
+sed 's/^bore_m = 0.280 /bore_m = 0.320 /' "$ENGINE" >"$T/b320.ini"
+expect "play: an engine the calibration was not made for refused" 1 "b320.ini' \(id [0-9a-f]+\) does not match the calibration \(made for 'study_5ring.ini'" \
+    timeout 20 "$RS" play --can loopback --engine "$T/b320.ini" --cycles 1 --rate ecu
+expect "play: more cylinders than the engine has refused" 2 "--cylinders 17: .* has 16" \
+    timeout 20 "$RS" play --can loopback --engine "$ENGINE" --cycles 1 --rate ecu --cylinders 17
+
 # play: a trace sample the PCYL frame cannot carry (0..32.1275 MPa) is refused at its line instead of
 # being clamped; samples the ECU's estimator rejects fail the run (exit 1, counted on stdout), where a
 # 999 MPa trace used to be clamped, rejected by the ECU sample by sample, with exit 0
